@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.22)
+project(cedplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(CEDPLAN_BUILD_TESTS "Build the test suite" ON)
+option(CEDPLAN_BUILD_BENCH "Build the benchmarks (Google Benchmark)" OFF)
+
+# All dependencies are Debian 12 packages (scripts/setup.sh installs them).
+find_package(yaml-cpp CONFIG REQUIRED)
+find_package(nlohmann_json 3.11 CONFIG REQUIRED)
+find_package(valijson CONFIG REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Eigen3 3.4 CONFIG REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+# Dependencies run one way: model -> io -> analysis -> report -> cli.
+add_subdirectory(src)
+
+if(CEDPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CEDPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,16 @@
+#pragma once
+#include <optional>
+#include <string_view>
+
+namespace cedplan {
+
+// How line flows are bounded for a key line set (SPEC §5).
+enum class BoundMethod {
+  Faithful,   // Procedure 5.1 exactly as in the dissertation (reproduces Tables 5.2/5.3)
+  Tightened,  // key line half-edges use min(pmax, recursive value): valid, monotone
+};
+
+[[nodiscard]] const char* toString(BoundMethod method);
+[[nodiscard]] std::optional<BoundMethod> parseBoundMethod(std::string_view text);
+
+}  // namespace cedplan

@@ -1,0 +1,32 @@
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "cedplan/model/ids.hpp"
+#include "cedplan/model/network.hpp"
+#include "cedplan/model/scenario.hpp"
+
+namespace cedplan {
+
+// A cut V_C | V \ V_C with its imbalance and the capacity of the lines crossing it (Def. 3.5).
+struct CriticalCut {
+  std::vector<BusIndex> buses;   // V_C, the side with positive imbalance, in bus order
+  std::vector<LineIndex> lines;  // lines crossing the cut, in line order
+  double imbalance = 0.0;        // Delta P_C = sum of a_k over V_C (> 0)
+  double capacity = 0.0;         // sum of C over crossing lines
+};
+
+struct CutCheck {
+  double delta_omega_com = 0.0;      // eq. (14); 0 with an infinite bus
+  std::vector<double> injections;    // frequency-agreement injections a_k, sum 0
+  bool equilibrium_excluded = false; // Theorem 3.1: some |Delta P_C| > capacity
+  double max_excess = 0.0;           // max over cuts of |Delta P_C| - capacity, floored at 0
+  double loadability = 0.0;          // lambda*: largest lambda with lambda*a routable (+inf if a = 0)
+  std::optional<CriticalCut> critical_cut;  // the cut binding at lambda* (none if a = 0)
+  bool exact = false;                // radial network: Theorem 3.1 is also sufficient
+};
+
+// Theorem 3.1 via max-flow/min-cut (SPEC §4), with the loadability margin.
+[[nodiscard]] CutCheck checkCuts(const Network& network, const Injections& inputs);
+
+}  // namespace cedplan

@@ -1,0 +1,5 @@
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(cedplan ${cli_sources})
+target_compile_options(cedplan PRIVATE -Wall -Wextra -Wpedantic)
+target_link_libraries(cedplan PRIVATE cedplan::core CLI11::CLI11)
+set_target_properties(cedplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
