@@ -1,1 +1,96 @@
-int main() { return 0; }
+// cedplan command line: a table of subcommands, one library call each, and the exit codes
+// of SPEC §11 (0 done, 1 no valid configuration, 2 invalid input or usage, 3 internal error).
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "cedplan/io/diagnostic.hpp"
+#include "cedplan/report/json_report.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+namespace {
+
+using namespace cedplan::cli;
+
+void addNetworkAndOutput(CLI::App& cmd, CommonOptions& common) {
+  cmd.add_option("network", common.network, "Network file (YAML format version 1)")->required();
+  cmd.add_option("-o,--output", common.output, "Write the JSON here (atomically) instead of stdout");
+}
+
+int dispatch(int argc, char** argv) {
+  CLI::App app{"cedplan: constraint-enforcing droop (CED) design for inverter-based microgrids"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "cedplan 0.1.0");
+
+  ValidateOptions validate;
+  auto* validate_cmd = app.add_subcommand("validate", "Check network files; report every error");
+  validate_cmd->add_option("networks", validate.networks, "Network files")->required();
+
+  BoundsOptions bounds;
+  auto* bounds_cmd = app.add_subcommand("bounds", "Procedure 5.1: line flow bounds for a key line set");
+  addNetworkAndOutput(*bounds_cmd, bounds.common);
+  bounds_cmd->add_option("--key", bounds.key, "Key lines, comma-separated line ids (default: none)");
+  bounds_cmd->add_option("--method", bounds.method, "faithful | tightened")->capture_default_str();
+
+  SearchCommandOptions search;
+  auto* search_cmd = app.add_subcommand("search", "Procedure 5.2: constraint-satisficing key line sets");
+  addNetworkAndOutput(*search_cmd, search.common);
+  search_cmd->add_option("--mode", search.mode, "all")->capture_default_str();
+  search_cmd->add_option("--method", search.method, "faithful | tightened")->capture_default_str();
+  search_cmd->add_option("--time-limit", search.time_limit, "Stop after S seconds (result marked incomplete)");
+  search_cmd->add_flag("--force", search.force, "Run --mode all even where 2^L subsets are hopeless");
+
+  CutsOptions cuts;
+  auto* cuts_cmd = app.add_subcommand("cuts", "Theorem 3.1: cut check, loadability and critical cut");
+  addNetworkAndOutput(*cuts_cmd, cuts.common);
+  cuts_cmd->add_option("--scenario", cuts.scenario, "Take inputs from this scenario of the file");
+  cuts_cmd->add_option("--at", cuts.at, "Instant of the scenario, s (default: the worst piece)");
+  cuts_cmd->add_option("--pref", cuts.pref, "Explicit P_Ref: BUS=VALUE,...");
+  cuts_cmd->add_option("--pload", cuts.pload, "Explicit P0_L: BUS=VALUE,...");
+
+  DesignCommandOptions design;
+  auto* design_cmd = app.add_subcommand("design", "Key lines, CED placement and gamma_max: a validated configuration");
+  addNetworkAndOutput(*design_cmd, design.common);
+  design_cmd->add_option("--key", design.key, "Key lines (default: the minimal deployable set from the search)");
+  design_cmd->add_option("--placement", design.placement, "auto | asymmetric | symmetric")->capture_default_str();
+  design_cmd->add_option("--method", design.method, "faithful | tightened")->capture_default_str();
+  design_cmd->add_option("--gamma-margin", design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
+  design_cmd->add_option("--epsilon", design.epsilon, "Ramp width of eq. (138), 0 < eps < 1")->capture_default_str();
+  design_cmd->add_option("--time-limit", design.time_limit, "Time limit for the key line search, s");
+  design_cmd->add_flag("--force", design.force, "Search all subsets even on large networks");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kDone : kBadInput;
+  }
+
+  if (validate_cmd->parsed()) return runValidate(validate);
+  if (bounds_cmd->parsed()) return runBounds(bounds);
+  if (search_cmd->parsed()) return runSearch(search);
+  if (cuts_cmd->parsed()) return runCuts(cuts);
+  if (design_cmd->parsed()) return runDesign(design);
+  return kBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return dispatch(argc, argv);
+  } catch (const cedplan::InputError& e) {
+    for (const cedplan::Diagnostic& d : e.diagnostics()) std::cerr << d.format() << "\n";
+    return kBadInput;
+  } catch (const UsageError& e) {
+    std::cerr << "cedplan: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const cedplan::NumericalError& e) {
+    std::cerr << "cedplan: numerical error: " << e.what() << "\n";
+    return kInternalError;
+  } catch (const std::exception& e) {
+    std::cerr << "cedplan: internal error: " << e.what() << "\n";
+    return kInternalError;
+  }
+}

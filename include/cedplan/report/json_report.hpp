@@ -1,0 +1,44 @@
+#pragma once
+// JSON documents of SPEC §11. Infinite numbers become "inf"/"-inf"; a NaN anywhere is a
+// NumericalError (never written as null). Bus and line ids are strings; sets of lines are
+// arrays of line ids in input order.
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cedplan/analysis/cut_check.hpp"
+#include "cedplan/analysis/design.hpp"
+#include "cedplan/analysis/flow_bounds.hpp"
+#include "cedplan/analysis/key_line_search.hpp"
+#include "cedplan/model/network.hpp"
+
+namespace cedplan {
+
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A finite number as itself, +-inf as "inf"/"-inf"; NaN throws NumericalError naming `what`.
+[[nodiscard]] nlohmann::json jsonNumber(double value, const char* what);
+
+[[nodiscard]] nlohmann::json lineIdsJson(const Network& network, const KeyLineSet& set);
+
+[[nodiscard]] nlohmann::json boundsReport(const Network& network, const KeyLineSet& key,
+                                          BoundMethod method, const FlowBounds& bounds);
+[[nodiscard]] nlohmann::json searchReport(const Network& network, const SearchOptions& options,
+                                          const SearchResult& result);
+[[nodiscard]] nlohmann::json cutsReport(const Network& network, const CutCheck& check);
+[[nodiscard]] nlohmann::json designReport(const Network& network, const DesignOptions& options,
+                                          const Design& design);
+
+// Pretty-printed with a final newline; numbers round-trip (shortest representation).
+[[nodiscard]] std::string toJsonText(const nlohmann::json& document);
+
+// Write to a temporary file beside `path` and rename it over `path`, so a reader never sees
+// a half-written file. Throws std::runtime_error naming the path on failure.
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
+
+}  // namespace cedplan

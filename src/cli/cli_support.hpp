@@ -1,0 +1,36 @@
+#pragma once
+// CLI-side helpers: parsing option values that name network elements, writing outputs.
+// Everything here is at the I/O boundary: problems are thrown as UsageError (exit 2).
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cedplan/model/key_line_set.hpp"
+#include "cedplan/model/network.hpp"
+#include "cedplan/model/scenario.hpp"
+
+namespace cedplan::cli {
+
+enum ExitCode : int { kDone = 0, kNoValidConfiguration = 1, kBadInput = 2, kInternalError = 3 };
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// "3-4,1-3" -> key set; every id must be a line of the network ("" -> empty set).
+[[nodiscard]] KeyLineSet parseKeySet(const Network& network, const std::string& text);
+
+// "1=0.5,3=1.25" -> values for the named buses (into `values`, indexed by bus).
+void parseBusValues(const Network& network, const std::string& option, const std::string& text,
+                    std::vector<double>& values);
+
+// Load the network or throw the formatted diagnostics as UsageError-like InputError.
+[[nodiscard]] Network loadNetworkOrThrow(const std::string& path);
+
+// Print to stdout, or write atomically to `output` when it is set.
+void emit(const nlohmann::json& document, const std::optional<std::string>& output);
+
+}  // namespace cedplan::cli

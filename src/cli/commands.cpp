@@ -1,0 +1,155 @@
+#include "commands.hpp"
+
+#include <cmath>
+#include <iostream>
+
+#include "cedplan/analysis/cut_check.hpp"
+#include "cedplan/analysis/design.hpp"
+#include "cedplan/analysis/flow_bounds.hpp"
+#include "cedplan/analysis/key_line_search.hpp"
+#include "cedplan/io/network_loader.hpp"
+#include "cedplan/report/json_report.hpp"
+#include "cli_support.hpp"
+
+namespace cedplan::cli {
+
+namespace {
+
+BoundMethod boundMethod(const std::string& text) {
+  const auto method = parseBoundMethod(text);
+  if (!method) throw UsageError("--method: '" + text + "' is not one of faithful, tightened");
+  return *method;
+}
+
+PlacementPolicy placementPolicy(const std::string& text) {
+  if (text == "auto") return PlacementPolicy::Auto;
+  if (text == "asymmetric") return PlacementPolicy::Asymmetric;
+  if (text == "symmetric") return PlacementPolicy::Symmetric;
+  throw UsageError("--placement: '" + text + "' is not one of auto, asymmetric, symmetric");
+}
+
+SearchOptions searchOptions(const std::string& mode, const std::string& method, std::optional<double> time_limit,
+                            bool force) {
+  if (mode != "all")
+    throw UsageError("--mode: '" + mode + "' is not available; this version implements --mode all");
+  if (time_limit && !(*time_limit > 0.0 && std::isfinite(*time_limit)))
+    throw UsageError("--time-limit: must be a positive number of seconds");
+  SearchOptions options;
+  options.mode = SearchMode::All;
+  options.method = boundMethod(method);
+  options.time_limit_s = time_limit;
+  options.force = force;
+  return options;
+}
+
+// Cut check at one instant, with the instant recorded.
+nlohmann::json cutsAt(const Network& network, const Scenario& scenario, double at, const CutCheck& check) {
+  nlohmann::json doc = cutsReport(network, check);
+  doc["scenario"] = scenario.name;
+  doc["at"] = at;
+  return doc;
+}
+
+}  // namespace
+
+int runValidate(const ValidateOptions& options) {
+  int code = kDone;
+  for (const std::string& path : options.networks) {
+    const LoadResult result = readNetworkFile(path);
+    if (result.ok()) {
+      const Network& net = std::get<Network>(result.value);
+      std::cout << path << ": ok (" << net.numBuses() << " buses, " << net.numLines() << " lines, "
+                << net.scenarios().size() << " scenarios)\n";
+    } else {
+      for (const Diagnostic& d : std::get<std::vector<Diagnostic>>(result.value)) std::cerr << d.format() << "\n";
+      code = kBadInput;
+    }
+  }
+  return code;
+}
+
+int runBounds(const BoundsOptions& options) {
+  const Network network = loadNetwork(options.common.network);
+  const KeyLineSet key = parseKeySet(network, options.key);
+  const BoundMethod method = boundMethod(options.method);
+  emit(boundsReport(network, key, method, boundLineFlows(network, key, method)), options.common.output);
+  return kDone;
+}
+
+int runSearch(const SearchCommandOptions& options) {
+  const Network network = loadNetwork(options.common.network);
+  const SearchOptions search = searchOptions(options.mode, options.method, options.time_limit, options.force);
+  if (const auto refusal = searchRefusal(network, search)) throw UsageError(*refusal);
+  emit(searchReport(network, search, searchKeyLineSets(network, search)), options.common.output);
+  return kDone;
+}
+
+int runCuts(const CutsOptions& options) {
+  const Network network = loadNetwork(options.common.network);
+  const bool explicit_inputs = options.pref || options.pload;
+  if (options.scenario && explicit_inputs)
+    throw UsageError("cuts: give either --scenario NAME [--at T] or --pref/--pload, not both");
+  if (options.at && !options.scenario) throw UsageError("cuts: --at needs --scenario");
+  if (explicit_inputs) {
+    Injections inputs{std::vector<double>(network.numBuses(), 0.0), std::vector<double>(network.numBuses(), 0.0)};
+    if (options.pref) parseBusValues(network, "--pref", *options.pref, inputs.pref);
+    if (options.pload) parseBusValues(network, "--pload", *options.pload, inputs.pload);
+    emit(cutsReport(network, checkCuts(network, inputs)), options.common.output);
+    return kDone;
+  }
+  if (!options.scenario) throw UsageError("cuts: give --scenario NAME [--at T], or --pref/--pload");
+  const Scenario* scenario = network.findScenario(*options.scenario);
+  if (scenario == nullptr) throw UsageError("cuts: no scenario named '" + *options.scenario + "' in the network file");
+  if (options.at) {
+    if (!(*options.at >= 0.0 && *options.at <= scenario->duration))
+      throw UsageError("--at: must lie in [0, " + std::to_string(scenario->duration) + "] s");
+    const CutCheck check = checkCuts(network, inputsAt(*scenario, network.numBuses(), *options.at));
+    emit(cutsAt(network, *scenario, *options.at, check), options.common.output);
+    return kDone;
+  }
+  // No instant given: check every piece of the piecewise-constant inputs, report the worst.
+  std::vector<double> instants{0.0};
+  for (const ScenarioStep& step : scenario->steps) instants.push_back(step.at);
+  nlohmann::json worst;
+  nlohmann::json pieces = nlohmann::json::array();
+  double worst_loadability = INFINITY;
+  for (const double at : instants) {
+    const CutCheck check = checkCuts(network, inputsAt(*scenario, network.numBuses(), at));
+    pieces.push_back({{"at", at},
+                      {"loadability", jsonNumber(check.loadability, "loadability")},
+                      {"equilibrium_excluded", check.equilibrium_excluded}});
+    if (worst.is_null() || check.loadability < worst_loadability) {
+      worst = cutsAt(network, *scenario, at, check);
+      worst_loadability = check.loadability;
+    }
+  }
+  worst["pieces"] = std::move(pieces);
+  emit(worst, options.common.output);
+  return kDone;
+}
+
+int runDesign(const DesignCommandOptions& options) {
+  const Network network = loadNetwork(options.common.network);
+  DesignOptions design_options;
+  design_options.method = boundMethod(options.method);
+  design_options.placement = placementPolicy(options.placement);
+  design_options.gamma_margin = options.gamma_margin;
+  design_options.epsilon = options.epsilon;
+  for (const std::string& problem : designOptionProblems(design_options)) throw UsageError(problem);
+  if (options.key) {
+    design_options.key = parseKeySet(network, *options.key);
+  } else {
+    design_options.search = searchOptions("all", options.method, options.time_limit, options.force);
+    if (const auto refusal = searchRefusal(network, design_options.search))
+      throw UsageError(*refusal + " (or give the key lines with --key)");
+  }
+  const Design design = designConfiguration(network, design_options);
+  emit(designReport(network, design_options, design), options.common.output);
+  if (!design.valid) {
+    std::cerr << "cedplan design: no valid configuration: " << design.reason << "\n";
+    return kNoValidConfiguration;
+  }
+  return kDone;
+}
+
+}  // namespace cedplan::cli

@@ -1,0 +1,57 @@
+#pragma once
+// One function per subcommand: load, call the library once, emit JSON, return the exit code.
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace cedplan::cli {
+
+struct CommonOptions {
+  std::string network;                // NET.yaml
+  std::optional<std::string> output;  // -o FILE (stdout when absent)
+};
+
+struct ValidateOptions {
+  std::vector<std::string> networks;
+};
+
+struct BoundsOptions {
+  CommonOptions common;
+  std::string key;  // comma-separated line ids
+  std::string method = "faithful";
+};
+
+struct SearchCommandOptions {
+  CommonOptions common;
+  std::string mode = "all";
+  std::string method = "faithful";
+  std::optional<double> time_limit;
+  bool force = false;
+};
+
+struct CutsOptions {
+  CommonOptions common;
+  std::optional<std::string> scenario;
+  std::optional<double> at;
+  std::optional<std::string> pref;
+  std::optional<std::string> pload;
+};
+
+struct DesignCommandOptions {
+  CommonOptions common;
+  std::optional<std::string> key;
+  std::string placement = "auto";
+  std::string method = "faithful";
+  double gamma_margin = 1.1;
+  double epsilon = 0.2;
+  std::optional<double> time_limit;
+  bool force = false;
+};
+
+[[nodiscard]] int runValidate(const ValidateOptions& options);
+[[nodiscard]] int runBounds(const BoundsOptions& options);
+[[nodiscard]] int runSearch(const SearchCommandOptions& options);
+[[nodiscard]] int runCuts(const CutsOptions& options);
+[[nodiscard]] int runDesign(const DesignCommandOptions& options);
+
+}  // namespace cedplan::cli

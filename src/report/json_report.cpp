@@ -1,0 +1,186 @@
+#include "cedplan/report/json_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <system_error>
+#include <unistd.h>
+
+namespace cedplan {
+
+using nlohmann::json;
+
+json jsonNumber(double value, const char* what) {
+  if (std::isnan(value)) throw NumericalError(std::string("non-finite value (NaN) computed for ") + what);
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  return value;
+}
+
+json lineIdsJson(const Network& network, const KeyLineSet& set) {
+  json ids = json::array();
+  for (const LineIndex l : set.lines()) ids.push_back(network.line(l).id);
+  return ids;
+}
+
+namespace {
+
+json lineIdsJson(const Network& network, const std::vector<LineIndex>& lines) {
+  json ids = json::array();
+  for (const LineIndex l : lines) ids.push_back(network.line(l).id);
+  return ids;
+}
+
+json busIdsJson(const Network& network, const std::vector<BusIndex>& buses) {
+  json ids = json::array();
+  for (const BusIndex b : buses) ids.push_back(network.bus(b).id);
+  return ids;
+}
+
+json setsJson(const Network& network, const std::vector<KeyLineSet>& sets) {
+  json out = json::array();
+  for (const KeyLineSet& s : sets) out.push_back(lineIdsJson(network, s));
+  return out;
+}
+
+}  // namespace
+
+json boundsReport(const Network& network, const KeyLineSet& key, BoundMethod method, const FlowBounds& bounds) {
+  json doc;
+  doc["command"] = "bounds";
+  doc["network"] = network.name();
+  doc["method"] = toString(method);
+  doc["key_lines"] = lineIdsJson(network, key);
+  doc["status"] = bounds.status == BoundsStatus::Ok ? "ok" : "unbounded_cycle";
+  if (bounds.status == BoundsStatus::UnboundedCycle) doc["cycle"] = lineIdsJson(network, bounds.cycle);
+  doc["satisficing"] = bounds.satisficing;
+  json lines = json::array();
+  for (std::size_t i = 0; i < bounds.lines.size(); ++i) {
+    const LineIndex l{i};
+    const Line& line = network.line(l);
+    const LineFlowBounds& b = bounds.lines[i];
+    lines.push_back({{"id", line.id},
+                     {"from", network.bus(line.from).id},
+                     {"to", network.bus(line.to).id},
+                     {"key", key.contains(l)},
+                     {"ub_sourcing", jsonNumber(b.ub_sourcing, "ub_sourcing")},
+                     {"ub_sinking", jsonNumber(b.ub_sinking, "ub_sinking")},
+                     {"lb_sourcing", jsonNumber(b.lb_sourcing, "lb_sourcing")},
+                     {"lb_sinking", jsonNumber(b.lb_sinking, "lb_sinking")},
+                     {"ub", jsonNumber(b.ub, "ub")},
+                     {"lb", jsonNumber(b.lb, "lb")},
+                     {"pmax", jsonNumber(line.pmax, "pmax")},
+                     {"ok", b.ok}});
+  }
+  doc["lines"] = std::move(lines);
+  return doc;
+}
+
+json searchReport(const Network& network, const SearchOptions& options, const SearchResult& result) {
+  json doc;
+  doc["command"] = "search";
+  doc["network"] = network.name();
+  doc["mode"] = "all";
+  doc["method"] = toString(options.method);
+  doc["complete"] = result.complete;
+  doc["tested"] = result.tested;
+  doc["satisficing_count"] = result.satisficing.size();
+  doc["satisficing"] = setsJson(network, result.satisficing);
+  doc["irreducible"] = setsJson(network, result.irreducible);
+  doc["minimal"] = setsJson(network, result.minimal);
+  doc["minimum_size"] = result.minimum_size ? json(*result.minimum_size) : json(nullptr);
+  if (!result.note.empty()) doc["note"] = result.note;
+  return doc;
+}
+
+json cutsReport(const Network& network, const CutCheck& check) {
+  json doc;
+  doc["command"] = "cuts";
+  doc["network"] = network.name();
+  doc["delta_omega_com"] = jsonNumber(check.delta_omega_com, "delta_omega_com");
+  doc["equilibrium_excluded"] = check.equilibrium_excluded;
+  doc["loadability"] = jsonNumber(check.loadability, "loadability");
+  doc["max_excess"] = jsonNumber(check.max_excess, "max_excess");
+  if (check.critical_cut) {
+    const CriticalCut& cut = *check.critical_cut;
+    doc["critical_cut"] = {{"buses", busIdsJson(network, cut.buses)},
+                           {"lines", lineIdsJson(network, cut.lines)},
+                           {"imbalance", jsonNumber(cut.imbalance, "critical_cut.imbalance")},
+                           {"capacity", jsonNumber(cut.capacity, "critical_cut.capacity")}};
+  } else {
+    doc["critical_cut"] = nullptr;
+  }
+  json injections = json::object();
+  for (std::size_t b = 0; b < check.injections.size(); ++b)
+    injections[network.bus(BusIndex{b}).id] = jsonNumber(check.injections[b], "injection");
+  doc["injections"] = std::move(injections);
+  doc["exact"] = check.exact;
+  return doc;
+}
+
+json designReport(const Network& network, const DesignOptions& options, const Design& design) {
+  json doc;
+  doc["command"] = "design";
+  doc["network"] = network.name();
+  doc["valid"] = design.valid;
+  if (!design.reason.empty()) doc["reason"] = design.reason;
+  doc["method"] = toString(options.method);
+  doc["placement_policy"] = toString(options.placement);
+  doc["key_lines"] = lineIdsJson(network, design.key);
+  doc["key_source"] = design.key_source;
+  json ced = json::array();
+  for (const CedDesign& d : design.ced) {
+    ced.push_back({{"bus", network.bus(d.assignment.bus).id},
+                   {"line", network.line(d.assignment.line).id},
+                   {"placement", toString(d.assignment.placement)},
+                   {"partner", network.bus(d.assignment.partner).id},
+                   {"pmax", jsonNumber(network.line(d.assignment.line).pmax, "pmax")},
+                   {"tau_max", jsonNumber(d.tension.tau_max, "tau_max")},
+                   {"tau_min", jsonNumber(d.tension.tau_min, "tau_min")},
+                   {"gamma_max_required", jsonNumber(d.gamma_max_required, "gamma_max_required")},
+                   {"gamma_max", jsonNumber(d.gamma_max, "gamma_max")},
+                   {"epsilon", jsonNumber(d.epsilon, "epsilon")}});
+  }
+  doc["ced"] = std::move(ced);
+  json droop = json::array();
+  for (const BusIndex b : design.droop_buses) droop.push_back(network.bus(b).id);
+  doc["droop_buses"] = std::move(droop);
+  json checks = json::array();
+  for (const DesignCheck& c : design.checks) checks.push_back({{"name", c.name}, {"pass", c.pass}, {"detail", c.detail}});
+  doc["checks"] = std::move(checks);
+  doc["gamma_margin"] = jsonNumber(options.gamma_margin, "gamma_margin");
+  if (design.bounds.status == BoundsStatus::Ok)
+    doc["bounds"] = boundsReport(network, design.key, options.method, design.bounds)["lines"];
+  if (design.search) {
+    doc["search"] = {{"complete", design.search->complete},
+                     {"tested", design.search->tested},
+                     {"satisficing_count", design.search->satisficing.size()},
+                     {"minimal", setsJson(network, design.search->minimal)}};
+  }
+  return doc;
+}
+
+std::string toJsonText(const json& document) { return document.dump(2) + "\n"; }
+
+void writeFileAtomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path tmp = path.string() + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << text;
+    out.flush();
+    if (!out) {
+      std::error_code ignored;
+      std::filesystem::remove(tmp, ignored);
+      throw std::runtime_error("cannot write " + tmp.string());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
+  }
+}
+
+}  // namespace cedplan
