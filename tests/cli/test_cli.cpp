@@ -1,0 +1,223 @@
+// The cedplan binary as a user runs it: outputs, exit codes (SPEC §11) and error messages.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/json_schema.hpp"
+#include "support/run_cli.hpp"
+
+using cedplan::testing::CliResult;
+using cedplan::testing::runCli;
+using cedplan::testing::schemaViolations;
+using cedplan::testing::sourcePath;
+using nlohmann::json;
+
+namespace {
+
+const std::string kRadial = sourcePath("examples/six_bus_radial.yaml");
+
+json parsedOutput(const CliResult& r) {
+  INFO("stderr: " << r.err);
+  REQUIRE_NOTHROW(json::parse(r.out));
+  return json::parse(r.out);
+}
+
+const json& lineById(const json& lines, const std::string& id) {
+  for (const json& l : lines)
+    if (l["id"] == id) return l;
+  FAIL("no line " << id);
+  return lines[0];
+}
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cedplan-cli-" + std::to_string(::getpid()) + "-" + name)).string();
+}
+
+}  // namespace
+
+TEST_CASE("cedplan bounds prints Table 5.2 for the six-bus radial example", "[cli]") {
+  const CliResult r = runCli({"bounds", kRadial});
+  REQUIRE(r.exit_code == 0);
+  const json doc = parsedOutput(r);
+  CHECK(schemaViolations(doc, "bounds.schema.json").empty());
+  CHECK(doc["satisficing"] == false);
+  const json& l34 = lineById(doc["lines"], "3-4");
+  CHECK(l34["ub_sourcing"].get<double>() == Approx(3.0).epsilon(1e-12));
+  CHECK(l34["ub_sinking"].get<double>() == Approx(7.0).epsilon(1e-12));
+  CHECK(l34["lb_sourcing"].get<double>() == Approx(-3.0).epsilon(1e-12));
+  CHECK(l34["lb_sinking"].get<double>() == Approx(-7.0).epsilon(1e-12));
+  CHECK(l34["ok"] == false);
+  const json& l45 = lineById(doc["lines"], "4-5");
+  CHECK(l45["ub_sourcing"].get<double>() == Approx(5.0).epsilon(1e-12));
+  CHECK(l45["lb_sinking"].get<double>() == Approx(-13.0).epsilon(1e-12));
+  CHECK(l45["ok"] == true);
+}
+
+TEST_CASE("cedplan bounds --key 3-4 prints Table 5.3", "[cli]") {
+  const CliResult r = runCli({"bounds", kRadial, "--key", "3-4"});
+  REQUIRE(r.exit_code == 0);
+  const json doc = parsedOutput(r);
+  CHECK(doc["satisficing"] == true);
+  CHECK(doc["key_lines"] == json::array({"3-4"}));
+  const json& l13 = lineById(doc["lines"], "1-3");
+  CHECK(l13["ub_sinking"].get<double>() == Approx(7.0).epsilon(1e-12));
+  CHECK(l13["lb_sourcing"].get<double>() == Approx(-3.0).epsilon(1e-12));
+}
+
+TEST_CASE("cedplan search finds 16 satisficing sets and the unique minimal {3-4}", "[cli]") {
+  const CliResult r = runCli({"search", kRadial});
+  REQUIRE(r.exit_code == 0);
+  const json doc = parsedOutput(r);
+  CHECK(schemaViolations(doc, "search.schema.json").empty());
+  CHECK(doc["complete"] == true);
+  CHECK(doc["satisficing"].size() == 16);
+  CHECK(doc["minimal"] == json::array({json::array({"3-4"})}));
+  CHECK(doc["irreducible"] == json::array({json::array({"3-4"})}));
+  CHECK(doc["minimum_size"] == 1);
+}
+
+TEST_CASE("cedplan cuts finds the SPEC's cut {1,2,3}: 1.75 > 1.5", "[cli]") {
+  const std::vector<std::vector<std::string>> invocations{
+      {"cuts", kRadial, "--scenario", "load-shift-to-bus-4", "--at", "2"},
+      {"cuts", kRadial, "--scenario", "load-shift-to-bus-4"},  // worst piece
+      {"cuts", kRadial, "--pref", "1=1,2=1,5=1,6=1", "--pload", "3=0.25,4=2.75,5=0.5,6=0.5"}};
+  for (const auto& args : invocations) {
+    const CliResult r = runCli(args);
+    REQUIRE(r.exit_code == 0);
+    const json doc = parsedOutput(r);
+    CHECK(schemaViolations(doc, "cuts.schema.json").empty());
+    CHECK(doc["equilibrium_excluded"] == true);
+    CHECK(doc["delta_omega_com"].get<double>() == Approx(0.0).margin(1e-12));
+    CHECK(doc["exact"] == true);
+    CHECK(doc["critical_cut"]["buses"] == json::array({"1", "2", "3"}));
+    CHECK(doc["critical_cut"]["lines"] == json::array({"3-4"}));
+    CHECK(doc["critical_cut"]["imbalance"].get<double>() == Approx(1.75).epsilon(1e-9));
+    CHECK(doc["critical_cut"]["capacity"].get<double>() == Approx(1.5).epsilon(1e-12));
+    CHECK(doc["loadability"].get<double>() == Approx(1.5 / 1.75).epsilon(1e-9));
+  }
+}
+
+TEST_CASE("cedplan design: valid examples exit 0, the meshed one exits 1 with its reason", "[cli]") {
+  for (const char* name : {"six_bus_radial", "grid_tied3", "star6"}) {
+    const CliResult r = runCli({"design", sourcePath(std::string("examples/") + name + ".yaml")});
+    INFO(name << ": " << r.err);
+    REQUIRE(r.exit_code == 0);
+    const json doc = parsedOutput(r);
+    CHECK(schemaViolations(doc, "design.schema.json").empty());
+    CHECK(doc["valid"] == true);
+    for (const json& c : doc["checks"]) CHECK(c["pass"] == true);
+  }
+  const CliResult r = runCli({"design", sourcePath("examples/six_bus_meshed.yaml")});
+  CHECK(r.exit_code == 1);
+  CHECK_THAT(r.err, Catch::Contains("no valid configuration") && Catch::Contains("Definition 6.6"));
+  const json doc = parsedOutput(r);
+  CHECK(doc["valid"] == false);
+  CHECK(schemaViolations(doc, "design.schema.json").empty());
+}
+
+TEST_CASE("cedplan design -o writes the same document to a file", "[cli]") {
+  const std::string path = tempPath("design.json");
+  const CliResult to_file = runCli({"design", kRadial, "-o", path});
+  REQUIRE(to_file.exit_code == 0);
+  CHECK(to_file.out.empty());
+  std::ifstream in(path);
+  std::stringstream contents;
+  contents << in.rdbuf();
+  CHECK(contents.str() == runCli({"design", kRadial}).out);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("usage errors exit 2 with a message naming the problem", "[cli]") {
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {{"bounds", kRadial, "--key", "3-9"}, "no line with id '3-9'"},
+      {{"bounds", kRadial, "--method", "exact"}, "'exact' is not one of"},
+      {{"design", kRadial, "--gamma-margin", "0.5"}, "must be a finite number >= 1"},
+      {{"design", kRadial, "--epsilon", "1.5"}, "0 < epsilon < 1"},
+      {{"design", kRadial, "--placement", "left"}, "'left' is not one of"},
+      {{"cuts", kRadial}, "give --scenario"},
+      {{"cuts", kRadial, "--scenario", "nope"}, "no scenario named 'nope'"},
+      {{"cuts", kRadial, "--pref", "9=1"}, "no bus with id '9'"},
+      {{"cuts", kRadial, "--pref", "1=abc"}, "not a finite number"},
+      {{"search", kRadial, "--mode", "minimal"}, "--mode"},
+      {{"bounds", sourcePath("examples/does_not_exist.yaml")}, "does_not_exist.yaml"},
+      {{"frobnicate"}, ""},
+      {{}, ""},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = runCli(c.args);
+    INFO("args: " << (c.args.empty() ? "" : c.args[0]) << " stderr: " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Catch::Contains(c.message));
+  }
+}
+
+TEST_CASE("search refuses --mode all on a network where 2^L is hopeless unless forced", "[cli]") {
+  // A 40-bus path: 39 lines.
+  const std::string path = tempPath("path40.yaml");
+  {
+    std::ofstream out(path);
+    out << "cedplan: 1\nname: path\nbuses:\n";
+    for (int b = 1; b <= 40; ++b)
+      out << "  - {id: " << b << ", kind: inverter, R: 0.3, pg_min: 0, pg_max: 1, pl_max: 1}\n";
+    out << "lines:\n";
+    for (int b = 1; b < 40; ++b) out << "  - {from: " << b << ", to: " << b + 1 << ", B: 5, pmax: 4}\n";
+  }
+  const CliResult r = runCli({"search", path});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("--mode minimal") && Catch::Contains("--force"));
+  const CliResult d = runCli({"design", path});
+  CHECK(d.exit_code == 2);
+  CHECK_THAT(d.err, Catch::Contains("--key"));
+  const CliResult forced = runCli({"search", path, "--force", "--time-limit", "0.2"});
+  CHECK(forced.exit_code == 0);
+  CHECK(parsedOutput(forced)["complete"] == false);
+  std::filesystem::remove(path);
+}
+
+TEST_CASE("every file of the bad-input corpus exits 2 with file:line:column and the problem", "[cli][bad-input]") {
+  std::ifstream manifest(sourcePath("tests/data/bad/manifest.tsv"));
+  REQUIRE(manifest);
+  const std::regex format(R"(^[^\n]*:[0-9]+:[0-9]+: error: .+ \(key '[^']*'\): .+)");
+  std::string row;
+  int files = 0;
+  while (std::getline(manifest, row)) {
+    if (row.empty() || row[0] == '#') continue;
+    std::istringstream fields(row);
+    std::string file, line, substring;
+    std::getline(fields, file, '\t');
+    std::getline(fields, line, '\t');
+    std::getline(fields, substring);
+    const std::string path = sourcePath("tests/data/bad/" + file);
+    const CliResult r = runCli({"validate", path});
+    INFO(file << " -> " << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(std::regex_search(r.err, format));
+    CHECK_THAT(r.err, Catch::Contains(path + ":" + line + ":"));
+    CHECK_THAT(r.err, Catch::Contains(substring));
+    // The commands that do work report the same error the same way.
+    const CliResult design = runCli({"design", path});
+    CHECK(design.exit_code == 2);
+    CHECK(design.out.empty());
+    ++files;
+  }
+  CHECK(files >= 25);
+}
+
+TEST_CASE("validate accepts every example and reports each file", "[cli]") {
+  std::vector<std::string> args{"validate"};
+  for (const char* name : {"six_bus_radial", "six_bus_meshed", "star6", "grid_tied3"})
+    args.push_back(sourcePath(std::string("examples/") + name + ".yaml"));
+  const CliResult r = runCli(args);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.out, Catch::Contains("six_bus_radial.yaml: ok (6 buses, 5 lines, 1 scenarios)"));
+  CHECK_THAT(r.out, Catch::Contains("grid_tied3.yaml: ok (4 buses, 3 lines, 1 scenarios)"));
+}
