@@ -18,8 +18,12 @@ find_package(valijson CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Eigen3 3.4 CONFIG REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(SUNDIALS 6.4 CONFIG REQUIRED
+  COMPONENTS cvode nvecserial sunmatrixdense sunlinsoldense sunmatrixsparse sunlinsolklu)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
-# Dependencies run one way: model -> io -> analysis -> report -> cli.
+# Dependencies run one way: model -> io -> analysis -> simulation -> report -> cli.
 add_subdirectory(src)
 
 if(CEDPLAN_BUILD_TESTS)

@@ -14,6 +14,8 @@ packages=(
   libcli11-dev                   # command line
   libeigen3-dev                  # linear algebra
   libboost-graph-dev             # max-flow (Theorem 3.1 cut check)
+  libsundials-dev                # CVODE stiff integration (verification simulation)
+  coinor-libclp-dev              # linear programs (stress scenarios, LP bounds)
   catch2                         # tests (Catch2 v2)
 )
 

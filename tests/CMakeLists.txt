@@ -16,7 +16,7 @@ target_compile_definitions(cedplan_test_support PUBLIC
   CEDPLAN_BINARY="$<TARGET_FILE:cedplan>")
 
 # One test executable per source module; each Catch2 test case is its own ctest entry.
-foreach(module model io analysis report cli)
+foreach(module model io analysis simulation report cli)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(test_sources)
     add_executable(test_${module} ${test_sources})
