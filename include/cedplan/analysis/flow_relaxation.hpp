@@ -1,0 +1,55 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cedplan/model/ids.hpp"
+#include "cedplan/model/key_line_set.hpp"
+#include "cedplan/model/network.hpp"
+#include "cedplan/model/scenario.hpp"
+
+namespace cedplan {
+
+// Outcome of one linear program, named after what it means for the flow bound.
+enum class LpStatus {
+  Optimal,
+  Unbounded,   // the flow has no finite bound (e.g. an infinite bus with no key line between)
+  Infeasible,  // the range admits no balanced operating point: an input problem
+  Failed,      // the solver gave up; the message says how
+};
+
+[[nodiscard]] const char* toString(LpStatus status);
+
+// An extreme operating point of the flow relaxation.
+struct FlowExtreme {
+  LpStatus status = LpStatus::Failed;
+  std::string message;        // solver detail when not Optimal
+  double value = 0.0;         // optimal objective (the flow bound); +-inf when Unbounded
+  Injections point;           // a range point attaining it: P_Ref (= P_G) and P0_L per bus
+  std::vector<double> flows;  // relaxation flows per line (physical flows on a tree)
+};
+
+struct FlowRelaxationOptions {
+  bool capacity_rows = true;  // |P| <= B*V*V on every line (always physically true)
+};
+
+// The flow relaxation of SPEC §5: line flows subject to Kirchhoff's current law at every bus,
+// the range box (Definition 5.1) and |P| <= pmax on key lines. One CLP model, warm-started
+// across solves (only the objective changes).
+class FlowRelaxation {
+ public:
+  FlowRelaxation(const Network& network, const KeyLineSet& key, FlowRelaxationOptions options = {});
+  ~FlowRelaxation();
+  FlowRelaxation(const FlowRelaxation&) = delete;
+  FlowRelaxation& operator=(const FlowRelaxation&) = delete;
+
+  // Largest (sense = +1) or smallest (sense = -1) flow on `line` in its from -> to direction.
+  [[nodiscard]] FlowExtreme extremeFlow(LineIndex line, int sense);
+
+ private:
+  struct Model;
+  const Network& network_;
+  std::unique_ptr<Model> model_;
+};
+
+}  // namespace cedplan
