@@ -1,0 +1,52 @@
+#pragma once
+// The YAML tree as nlohmann::json for schema validation, with an index from every document
+// path back to its position in the file.
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "io/source_position.hpp"
+#include "io/yaml_tree.hpp"
+
+namespace cedplan::io::detail {
+
+class PathIndex {
+ public:
+  struct Entry {
+    const YamlNode* node = nullptr;
+    bool has_key = false;  // a mapping member (else a sequence item or the root)
+    Position key_position;
+  };
+  enum class Anchor {
+    Key,      // the key itself (unknown or forbidden keys)
+    Value,    // the value (wrong type, out of range)
+    Element,  // the element as a whole (missing keys, semantic problems)
+  };
+
+  void add(const DocumentPath& path, Entry entry) { entries_.emplace(path, entry); }
+  [[nodiscard]] const Entry* find(const DocumentPath& path) const;
+  // Position of `path`, or of its longest existing prefix as an element.
+  [[nodiscard]] Position position(const DocumentPath& path, Anchor anchor) const;
+  // User-facing key path: buses[2].R, scenarios[0].initial.pref.3
+  [[nodiscard]] std::string keyText(const DocumentPath& path) const;
+
+ private:
+  std::map<DocumentPath, Entry> entries_;
+};
+
+struct JsonDocument {
+  YamlNodePtr root;  // keeps the nodes referenced by `index` alive
+  nlohmann::json json;
+  PathIndex index;
+  std::vector<LocatedProblem> problems;         // non-finite numbers
+  std::vector<DocumentPath> non_finite_paths;   // their paths (placeholders in `json`)
+};
+
+// Converts the tree; .nan/.inf scalars become problems and string placeholders.
+[[nodiscard]] JsonDocument toJsonDocument(YamlNodePtr root);
+
+// True when `prefix` is a prefix of (or equal to) `path`.
+[[nodiscard]] bool startsWith(const DocumentPath& path, const DocumentPath& prefix);
+
+}  // namespace cedplan::io::detail

@@ -1,0 +1,131 @@
+#include "cedplan/io/network_loader.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <exception>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <system_error>
+#include <utility>
+
+#include "cedplan/model/validation.hpp"
+#include "io/document_json.hpp"
+#include "io/input_limits.hpp"
+#include "io/model_problem_location.hpp"
+#include "io/network_builder.hpp"
+#include "io/schema_validation.hpp"
+#include "io/text_checks.hpp"
+#include "io/yaml_tree.hpp"
+
+namespace cedplan {
+
+namespace {
+
+using io::detail::DocumentPath;
+using io::detail::LocatedProblem;
+
+// The stages of parseNetwork, each adding its problems; semantic checks run on the elements
+// the earlier stages left intact.
+std::variant<Network, std::vector<LocatedProblem>> runStages(std::string_view text) {
+  std::vector<LocatedProblem> problems;
+  if (auto problem = io::detail::checkText(text)) return std::vector{std::move(*problem)};
+
+  io::detail::YamlTree tree = io::detail::parseYamlTree(text);
+  problems = std::move(tree.problems);
+  if (!tree.root) return problems;
+
+  const io::detail::JsonDocument document = io::detail::toJsonDocument(std::move(tree.root));
+  std::vector<DocumentPath> error_paths = document.non_finite_paths;
+  problems.insert(problems.end(), document.problems.begin(), document.problems.end());
+
+  io::detail::SchemaReport schema = io::detail::validateAgainstSchema(document);
+  problems.insert(problems.end(), schema.problems.begin(), schema.problems.end());
+  error_paths.insert(error_paths.end(), schema.error_paths.begin(), schema.error_paths.end());
+
+  io::detail::BuiltNetwork built = io::detail::buildNetwork(document);
+  problems.insert(problems.end(), built.problems.begin(), built.problems.end());
+  error_paths.insert(error_paths.end(), built.problem_paths.begin(), built.problem_paths.end());
+
+  if (built.network) {
+    for (const ModelProblem& problem : checkNetwork(*built.network)) {
+      if (auto located = io::detail::locateModelProblem(problem, built, document.index, error_paths))
+        problems.push_back(std::move(*located));
+    }
+  }
+  if (problems.empty() && built.network) return std::move(*built.network);
+  if (problems.empty())
+    problems.push_back({{1, 1}, "the file does not describe a network", "", "the format of SPEC §10"});
+  return problems;
+}
+
+std::vector<Diagnostic> toDiagnostics(std::vector<LocatedProblem> problems, const std::string& file) {
+  std::stable_sort(problems.begin(), problems.end(), [](const LocatedProblem& a, const LocatedProblem& b) {
+    return std::pair(a.position.line, a.position.column) < std::pair(b.position.line, b.position.column);
+  });
+  std::vector<Diagnostic> diagnostics;
+  diagnostics.reserve(problems.size());
+  for (LocatedProblem& p : problems)
+    diagnostics.push_back({file, p.position.line, p.position.column, std::move(p.what), std::move(p.key),
+                           std::move(p.expected)});
+  return diagnostics;
+}
+
+LoadResult failure(const std::string& file, std::string what, std::string expected) {
+  return {std::vector<Diagnostic>{{file, 0, 0, std::move(what), "", std::move(expected)}}};
+}
+
+}  // namespace
+
+LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_name) {
+  try {
+    auto outcome = runStages(yaml_text);
+    if (auto* network = std::get_if<Network>(&outcome)) return {std::move(*network)};
+    return {toDiagnostics(std::move(std::get<std::vector<LocatedProblem>>(outcome)), display_name)};
+  } catch (const std::bad_alloc&) {
+    return failure(display_name, "out of memory while reading the file", "a smaller input");
+  } catch (const std::exception& e) {
+    return failure(display_name, std::string("internal error while reading the file: ") + e.what(),
+                   "a readable network file (please report this)");
+  } catch (...) {
+    return failure(display_name, "internal error while reading the file", "a readable network file (please report this)");
+  }
+}
+
+LoadResult readNetworkFile(const std::filesystem::path& path) {
+  const std::string file = path.string();
+  try {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) return failure(file, "cannot open the file: no such file", "a readable file");
+    if (std::filesystem::is_directory(status)) return failure(file, "cannot read the file: it is a directory", "a network file");
+    if (std::filesystem::is_regular_file(status)) {
+      const auto size = std::filesystem::file_size(path, ec);
+      if (!ec && size > io::detail::kMaxInputBytes)
+        return failure(file, "file too large (" + std::to_string(size) + " bytes)",
+                       "at most " + std::to_string(io::detail::kMaxInputBytes) + " bytes");
+    }
+    std::ifstream input(path, std::ios::binary);
+    if (!input) return failure(file, std::string("cannot open the file: ") + std::strerror(errno), "a readable file");
+    std::string text;
+    // Read at most one byte past the limit, so that a pipe or device cannot exhaust memory.
+    std::vector<char> buffer(1 << 16);
+    while (input && text.size() <= io::detail::kMaxInputBytes) {
+      input.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      text.append(buffer.data(), static_cast<std::size_t>(input.gcount()));
+    }
+    if (input.bad()) return failure(file, "cannot read the file: I/O error", "a readable file");
+    return parseNetwork(text, file);
+  } catch (const std::exception& e) {
+    return failure(file, std::string("cannot read the file: ") + e.what(), "a readable file");
+  }
+}
+
+Network loadNetwork(const std::filesystem::path& path) {
+  LoadResult result = readNetworkFile(path);
+  if (!result.ok()) throw InputError(std::get<std::vector<Diagnostic>>(std::move(result.value)));
+  return std::get<Network>(std::move(result.value));
+}
+
+}  // namespace cedplan

@@ -1,0 +1,78 @@
+#include "io/schema_validation.hpp"
+
+#include <valijson/adapters/nlohmann_json_adapter.hpp>
+#include <valijson/schema.hpp>
+#include <valijson/schema_parser.hpp>
+#include <valijson/validation_results.hpp>
+#include <valijson/validator.hpp>
+
+#include <algorithm>
+#include <exception>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "io/embedded_schema.hpp"
+#include "io/schema_message.hpp"
+
+namespace cedplan::io::detail {
+
+namespace {
+
+// valijson contexts look like {"<root>", "[buses]", "[0]", "[R]"}.
+DocumentPath toDocumentPath(const std::vector<std::string>& context) {
+  DocumentPath path;
+  for (const std::string& segment : context) {
+    if (segment == "<root>") continue;
+    if (segment.size() >= 2 && segment.front() == '[' && segment.back() == ']')
+      path.push_back(segment.substr(1, segment.size() - 2));
+    else
+      path.push_back(segment);
+  }
+  return path;
+}
+
+std::vector<RawSchemaError> runValijson(const nlohmann::json& document) {
+  const nlohmann::json schema_json = nlohmann::json::parse(networkSchemaText());
+  valijson::Schema schema;
+  valijson::SchemaParser parser;
+  const valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_json);
+  parser.populateSchema(schema_adapter, schema);
+
+  valijson::Validator validator;
+  valijson::ValidationResults results;
+  const valijson::adapters::NlohmannJsonAdapter target(document);
+  validator.validate(schema, target, &results);
+
+  std::vector<RawSchemaError> errors;
+  for (const auto& error : results) errors.push_back({toDocumentPath(error.context), error.description});
+  return errors;
+}
+
+}  // namespace
+
+SchemaReport validateAgainstSchema(const JsonDocument& document) {
+  SchemaReport report;
+  std::vector<RawSchemaError> raw;
+  try {
+    raw = runValijson(document.json);
+  } catch (const std::exception& e) {
+    report.problems.push_back({{0, 0}, std::string("internal error: the embedded schema failed: ") + e.what(), "",
+                               "a valid schemas/network.schema.json"});
+    report.error_paths.push_back({});
+    return report;
+  }
+  const nlohmann::ordered_json schema = nlohmann::ordered_json::parse(networkSchemaText());
+  const SchemaMessages messages(schema, document);
+  std::set<std::pair<DocumentPath, std::string>> seen;
+  for (const RawSchemaError& error : raw) {
+    for (SchemaProblem& problem : messages.rewrite(error, raw)) {
+      if (!seen.emplace(problem.path, problem.problem.what).second) continue;
+      report.error_paths.push_back(problem.path);
+      report.problems.push_back(std::move(problem.problem));
+    }
+  }
+  return report;
+}
+
+}  // namespace cedplan::io::detail

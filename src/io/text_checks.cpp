@@ -1,0 +1,75 @@
+#include "io/text_checks.hpp"
+
+#include <cstdint>
+#include <string>
+
+#include "io/input_limits.hpp"
+
+namespace cedplan::io::detail {
+
+namespace {
+
+// Length of the UTF-8 sequence starting at text[i], or 0 if it is not well-formed
+// (overlong forms, surrogates and code points above U+10FFFF are rejected).
+std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) { return static_cast<std::uint8_t>(text[k]); };
+  const std::uint8_t lead = byte(i);
+  if (lead < 0x80) return 1;
+  std::size_t length = 0;
+  std::uint32_t code = 0;
+  if ((lead & 0xE0) == 0xC0) {
+    length = 2;
+    code = lead & 0x1F;
+  } else if ((lead & 0xF0) == 0xE0) {
+    length = 3;
+    code = lead & 0x0F;
+  } else if ((lead & 0xF8) == 0xF0) {
+    length = 4;
+    code = lead & 0x07;
+  } else {
+    return 0;
+  }
+  if (i + length > text.size()) return 0;
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((byte(i + k) & 0xC0) != 0x80) return 0;
+    code = (code << 6) | (byte(i + k) & 0x3F);
+  }
+  constexpr std::uint32_t kMinimum[] = {0, 0, 0x80, 0x800, 0x10000};
+  if (code < kMinimum[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
+  return length;
+}
+
+bool isDisallowedControl(std::uint8_t c) { return (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F; }
+
+}  // namespace
+
+std::optional<LocatedProblem> checkText(std::string_view text) {
+  if (text.size() > kMaxInputBytes)
+    return LocatedProblem{{0, 0}, "file too large (" + std::to_string(text.size()) + " bytes)", "",
+                          "at most " + std::to_string(kMaxInputBytes) + " bytes"};
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+    return LocatedProblem{{0, 0}, "the file is empty", "", "a network description (SPEC §10) starting with 'cedplan: 1'"};
+
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<std::uint8_t>(text[i]);
+    if (isDisallowedControl(c))
+      return LocatedProblem{{line, column}, "binary data (control byte 0x" + std::string(1, "0123456789abcdef"[c >> 4]) +
+                                                std::string(1, "0123456789abcdef"[c & 0xF]) + ")",
+                            "", "a UTF-8 YAML text file"};
+    const std::size_t length = utf8SequenceLength(text, i);
+    if (length == 0)
+      return LocatedProblem{{line, column}, "invalid UTF-8 byte sequence", "", "a UTF-8 YAML text file"};
+    if (c == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+    i += length;
+  }
+  return std::nullopt;
+}
+
+}  // namespace cedplan::io::detail

@@ -1,0 +1,324 @@
+#include "io/yaml_tree.hpp"
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/exceptions.h>
+#include <yaml-cpp/mark.h>
+#include <yaml-cpp/parser.h>
+
+#include <exception>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+
+#include "io/input_limits.hpp"
+#include "io/yaml_scalar.hpp"
+
+namespace cedplan::io::detail {
+
+namespace {
+
+Position toPosition(const YAML::Mark& mark) {
+  if (mark.is_null()) return {};
+  return {mark.line + 1, mark.column + 1};  // yaml-cpp counts from 0
+}
+
+// A problem that stops reading the document (syntax, resource limits).
+struct FatalTreeError {
+  LocatedProblem problem;
+};
+
+// Builds a YamlNode tree from parser events.
+class TreeBuilder final : public YAML::EventHandler {
+ public:
+  TreeBuilder(std::string_view text, std::vector<LocatedProblem>& problems) : text_(text), problems_(problems) {}
+
+  [[nodiscard]] YamlNodePtr root() const { return root_; }
+  // Where the parser was, for syntax errors: the key path of the innermost open node.
+  [[nodiscard]] std::string currentPath() const {
+    std::string path;
+    for (const OpenNode& open : stack_) {
+      if (open.node->kind == YamlNode::Kind::Sequence) {
+        path += '[' + std::to_string(open.node->items.size()) + ']';
+      } else if (open.pending_key) {
+        if (!path.empty()) path += '.';
+        path += open.pending_key->key;
+      }
+    }
+    constexpr std::size_t kShown = 80;  // deep documents make long paths
+    return path.size() > kShown ? path.substr(0, kShown) + "..." : path;
+  }
+
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    auto node = newNode(YamlNode::Kind::Scalar, mark);
+    node->scalar_type = ScalarType::Null;
+    complete(std::move(node), anchor);
+  }
+
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    const auto it = anchors_.find(anchor);
+    if (it == anchors_.end())
+      throw FatalTreeError{{toPosition(mark), "self-referential alias", currentPath(),
+                            "an alias may only refer to a node that is already complete"}};
+    countNodes(it->second->expanded_size, mark);
+    attach(it->second, mark);
+  }
+
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& value) override {
+    if (tag == "!" && !isTerminatedQuote(mark))
+      throw FatalTreeError{{toPosition(mark), "unterminated quoted string", currentPath(),
+                            "a closing quote before the end of the file"}};
+    auto node = newNode(YamlNode::Kind::Scalar, mark);
+    node->text = value;
+    if (const auto error = resolveScalar(*node, tag)) {
+      problems_.push_back({toPosition(mark), *error, currentPath(),
+                           "plain or quoted scalars (tags !!str, !!int, !!float, !!bool, !!null)"});
+      node->scalar_type = ScalarType::String;
+    }
+    complete(std::move(node), anchor);
+  }
+
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                       YAML::EmitterStyle::value) override {
+    open(YamlNode::Kind::Sequence, mark, tag, anchor);
+  }
+  void OnSequenceEnd() override { close(); }
+
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                  YAML::EmitterStyle::value) override {
+    open(YamlNode::Kind::Mapping, mark, tag, anchor);
+  }
+  void OnMapEnd() override { close(); }
+
+ private:
+  struct PendingKey {
+    std::string key;
+    Position position;
+    bool usable = true;  // false for a non-scalar key (already reported)
+  };
+  struct OpenNode {
+    std::shared_ptr<YamlNode> node;
+    YAML::anchor_t anchor = 0;
+    std::optional<PendingKey> pending_key;             // mappings: key waiting for its value
+    std::unordered_map<std::string, Position> seen;    // mappings: keys so far
+  };
+
+  // yaml-cpp 0.7 accepts a quoted scalar that runs to the end of the file: check that the
+  // quote opened at `mark` is closed.
+  [[nodiscard]] bool isTerminatedQuote(const YAML::Mark& mark) const {
+    if (mark.pos < 0 || static_cast<std::size_t>(mark.pos) >= text_.size()) return true;
+    const char quote = text_[static_cast<std::size_t>(mark.pos)];
+    if (quote != '"' && quote != '\'') return true;  // block scalar or an explicit tag first
+    for (std::size_t i = static_cast<std::size_t>(mark.pos) + 1; i < text_.size(); ++i) {
+      if (quote == '"' && text_[i] == '\\') {
+        ++i;
+      } else if (text_[i] == quote) {
+        if (quote == '\'' && i + 1 < text_.size() && text_[i + 1] == '\'') {
+          ++i;  // '' is an escaped single quote
+        } else {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  std::shared_ptr<YamlNode> newNode(YamlNode::Kind kind, const YAML::Mark& mark) {
+    countNodes(1, mark);
+    auto node = std::make_shared<YamlNode>();
+    node->kind = kind;
+    node->position = toPosition(mark);
+    return node;
+  }
+
+  void countNodes(std::size_t count, const YAML::Mark& mark) {
+    expanded_nodes_ += count;
+    if (expanded_nodes_ > kMaxExpandedNodes)
+      throw FatalTreeError{{toPosition(mark), "document too large after alias expansion", currentPath(),
+                            "at most " + std::to_string(kMaxExpandedNodes) +
+                                " nodes with aliases expanded (nested aliases multiply)"}};
+  }
+
+  void open(YamlNode::Kind kind, const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor) {
+    if (stack_.size() >= kMaxNestingDepth)
+      throw FatalTreeError{{toPosition(mark), "nesting too deep", currentPath(),
+                            "at most " + std::to_string(kMaxNestingDepth) + " levels of lists and mappings"}};
+    const bool standard_tag = tag == "?" || tag == "!" || tag.empty() || tag == "tag:yaml.org,2002:seq" ||
+                              tag == "tag:yaml.org,2002:map";
+    if (!standard_tag)
+      problems_.push_back({toPosition(mark), "unsupported tag '" + tag + "'", currentPath(),
+                           "untagged lists and mappings"});
+    stack_.push_back({newNode(kind, mark), anchor, std::nullopt, {}});
+  }
+
+  void close() {
+    OpenNode done = std::move(stack_.back());
+    stack_.pop_back();
+    complete(std::move(done.node), done.anchor);
+  }
+
+  void complete(std::shared_ptr<YamlNode> node, YAML::anchor_t anchor) {
+    const Position position = node->position;
+    YamlNodePtr finished = std::move(node);
+    if (anchor != 0) anchors_[anchor] = finished;
+    attachAt(std::move(finished), position);
+  }
+
+  void attach(YamlNodePtr node, const YAML::Mark& mark) { attachAt(std::move(node), toPosition(mark)); }
+
+  void attachAt(YamlNodePtr node, Position position) {
+    if (stack_.empty()) {
+      if (!root_) root_ = std::move(node);
+      return;
+    }
+    OpenNode& parent = stack_.back();
+    parent.node->expanded_size += node->expanded_size;
+    if (parent.node->kind == YamlNode::Kind::Sequence) {
+      parent.node->items.push_back(std::move(node));
+      return;
+    }
+    if (!parent.pending_key) {
+      parent.pending_key = keyOf(*node, position);
+      return;
+    }
+    PendingKey key = std::move(*parent.pending_key);
+    parent.pending_key.reset();
+    if (!key.usable) return;
+    const auto [it, inserted] = parent.seen.emplace(key.key, key.position);
+    if (!inserted) {
+      problems_.push_back({key.position, "duplicate key '" + key.key + "'", currentPathWith(key.key),
+                           "each key once per mapping (first given at line " + std::to_string(it->second.line) +
+                               ", column " + std::to_string(it->second.column) + ")"});
+      return;
+    }
+    parent.node->members.push_back({std::move(key.key), key.position, std::move(node)});
+  }
+
+  std::string currentPathWith(const std::string& key) const {
+    const std::string base = currentPath();
+    return base.empty() ? key : base + '.' + key;
+  }
+
+  PendingKey keyOf(const YamlNode& node, Position position) {
+    if (node.kind != YamlNode::Kind::Scalar) {
+      problems_.push_back({position, "a list or mapping used as a mapping key", currentPath(),
+                           "keys are plain scalars such as 'pmax' or a bus id"});
+      return {"", position, false};
+    }
+    if (node.scalar_type == ScalarType::Int) return {std::to_string(node.int_value), position, true};
+    return {node.text, position, true};
+  }
+
+  std::string_view text_;
+  std::vector<LocatedProblem>& problems_;
+  std::vector<OpenNode> stack_;
+  std::map<YAML::anchor_t, YamlNodePtr> anchors_;
+  YamlNodePtr root_;
+  std::size_t expanded_nodes_ = 0;
+};
+
+// Detects a second document without building it.
+class DocumentProbe final : public YAML::EventHandler {
+ public:
+  struct Found {
+    YAML::Mark mark;
+  };
+  void OnDocumentStart(const YAML::Mark& mark) override { throw Found{mark}; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// yaml-cpp's messages are terse; say what usually causes them.
+std::string syntaxHint(const std::string& message) {
+  static constexpr std::pair<std::string_view, std::string_view> kHints[] = {
+      {"illegal map value", "well-formed YAML: a ':' is not allowed here (check this line's indentation)"},
+      {"illegal block entry", "well-formed YAML: a '- ' entry is not allowed here (an unclosed '{' or '[' above, or wrong indentation)"},
+      {"end of map flow not found", "a '}' closing the '{' mapping"},
+      {"end of sequence flow not found", "a ']' closing the '[' list"},
+      {"end of map not found", "a complete mapping (check the indentation)"},
+      {"end of sequence not found", "a complete list (check the indentation)"},
+      {"illegal tab when looking for indentation", "indentation with spaces only (YAML forbids tabs)"},
+      {"illegal EOF in scalar", "a closing quote"},
+      {"the referenced anchor is not defined", "an alias '*name' refers to an anchor '&name' defined before it"},
+      {"illegal flow end", "a ']' or '}' only where a list or mapping is open"},
+      {"unknown escape character", "a valid escape in double quotes (\\n, \\t, \\\\, \\\" ...) or single quotes"},
+  };
+  for (const auto& [prefix, hint] : kHints)
+    if (message.starts_with(prefix)) return std::string(hint);
+  return "well-formed YAML";
+}
+
+LocatedProblem syntaxProblem(const YAML::Exception& e, const std::string& path) {
+  return {toPosition(e.mark), "YAML syntax error: " + e.msg, path, syntaxHint(e.msg)};
+}
+
+}  // namespace
+
+YamlTree parseYamlTree(std::string_view text) {
+  YamlTree tree;
+  std::istringstream input{std::string(text)};
+  try {
+    YAML::Parser parser(input);
+    TreeBuilder builder(text, tree.problems);
+    bool has_document = false;
+    try {
+      has_document = parser.HandleNextDocument(builder);
+    } catch (const YAML::Exception& e) {
+      tree.problems.push_back(syntaxProblem(e, builder.currentPath()));
+      return tree;
+    } catch (const FatalTreeError& e) {
+      tree.problems.push_back(e.problem);
+      return tree;
+    }
+    if (!has_document || !builder.root()) {
+      tree.problems.push_back({{1, 1}, "the file holds no YAML document", "", "a network description (SPEC §10)"});
+      return tree;
+    }
+    tree.root = builder.root();
+    DocumentProbe probe;
+    try {
+      (void)parser.HandleNextDocument(probe);
+    } catch (const DocumentProbe::Found& found) {
+      tree.problems.push_back({toPosition(found.mark), "a second YAML document", "",
+                               "one document per file: remove the '---' and what follows"});
+    } catch (const YAML::Exception& e) {
+      tree.problems.push_back(syntaxProblem(e, ""));
+    }
+  } catch (const std::exception& e) {
+    tree.problems.push_back({{1, 1}, std::string("cannot read the YAML text: ") + e.what(), "", "well-formed YAML"});
+    tree.root = nullptr;
+  }
+  return tree;
+}
+
+std::string describeValue(const YamlNode& node) {
+  switch (node.kind) {
+    case YamlNode::Kind::Sequence: return "a list";
+    case YamlNode::Kind::Mapping: return "a mapping";
+    case YamlNode::Kind::Scalar: break;
+  }
+  constexpr std::size_t kShown = 40;
+  const std::string shown = node.text.size() > kShown ? node.text.substr(0, kShown) + "..." : node.text;
+  switch (node.scalar_type) {
+    case ScalarType::Null: return "nothing (null)";
+    case ScalarType::Bool: return "boolean " + shown;
+    case ScalarType::Int: return "integer " + shown;
+    case ScalarType::Float: return "number " + shown;
+    case ScalarType::String: return "string \"" + shown + "\"";
+  }
+  return shown;
+}
+
+}  // namespace cedplan::io::detail

@@ -1,0 +1,3 @@
+cedplan: 1
+buses: []
+lines: []

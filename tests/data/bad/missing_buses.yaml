@@ -1,0 +1,3 @@
+cedplan: 1
+name: no buses
+lines: []

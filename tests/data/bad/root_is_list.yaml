@@ -1,0 +1,2 @@
+- cedplan: 1
+- buses: []
