@@ -1,4 +1,5 @@
 #pragma once
+#include <memory>
 #include <vector>
 
 #include "cedplan/analysis/bound_method.hpp"
@@ -32,13 +33,40 @@ struct FlowBounds {
   std::vector<LineFlowBounds> lines;  // per line, empty when UnboundedCycle
 };
 
+struct HalfEdgeBuffers;  // private, src/analysis/half_edge_bounds.hpp
+
+// Reusable buffers for Procedure 5.1: callers that bound many key line sets (Procedure 5.2,
+// benchmarks) keep one workspace so that repeated calls allocate nothing. Not thread-safe:
+// one workspace per thread.
+class BoundsWorkspace {
+ public:
+  BoundsWorkspace();
+  ~BoundsWorkspace();
+  BoundsWorkspace(BoundsWorkspace&&) noexcept;
+  BoundsWorkspace& operator=(BoundsWorkspace&&) noexcept;
+  BoundsWorkspace(const BoundsWorkspace&) = delete;
+  BoundsWorkspace& operator=(const BoundsWorkspace&) = delete;
+
+  [[nodiscard]] HalfEdgeBuffers& buffers() { return *buffers_; }
+
+ private:
+  std::unique_ptr<HalfEdgeBuffers> buffers_;
+};
+
 // Procedure 5.1, eqs. (104)-(123): bounds on every line flow given the key line set.
+// Faithful fails (UnboundedCycle) exactly when the non-key lines contain a cycle; so does
+// tightened (a key line on a cycle caps it: see docs in src/analysis/half_edge_bounds.hpp).
 [[nodiscard]] FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key,
                                         BoundMethod method);
+[[nodiscard]] FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key,
+                                        BoundMethod method, BoundsWorkspace& workspace);
 
-// Theorem 5.1 test only (same computation, no per-line output kept).
+// Theorem 5.1 test only (same computation, no per-line output kept; faithful stops at the
+// first failing line).
 [[nodiscard]] bool isConstraintSatisficing(const Network& network, const KeyLineSet& key,
                                            BoundMethod method);
+[[nodiscard]] bool isConstraintSatisficing(const Network& network, const KeyLineSet& key,
+                                           BoundMethod method, BoundsWorkspace& workspace);
 
 // Directed bounds UB(tail -> other end) / LB(tail -> other end) of line l (SPEC §8).
 [[nodiscard]] double directedUpper(const Network& network, const FlowBounds& bounds, LineIndex l,

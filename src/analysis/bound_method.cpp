@@ -1,0 +1,19 @@
+#include "cedplan/analysis/bound_method.hpp"
+
+namespace cedplan {
+
+const char* toString(BoundMethod method) {
+  switch (method) {
+    case BoundMethod::Faithful: return "faithful";
+    case BoundMethod::Tightened: return "tightened";
+  }
+  return "faithful";
+}
+
+std::optional<BoundMethod> parseBoundMethod(std::string_view text) {
+  if (text == "faithful") return BoundMethod::Faithful;
+  if (text == "tightened") return BoundMethod::Tightened;
+  return std::nullopt;
+}
+
+}  // namespace cedplan

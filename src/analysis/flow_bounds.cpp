@@ -1,0 +1,101 @@
+#include "cedplan/analysis/flow_bounds.hpp"
+
+#include <algorithm>
+#include <limits>
+
+#include "analysis/half_edge_bounds.hpp"
+
+namespace cedplan {
+
+BoundsWorkspace::BoundsWorkspace() : buffers_(std::make_unique<HalfEdgeBuffers>()) {}
+BoundsWorkspace::~BoundsWorkspace() = default;
+BoundsWorkspace::BoundsWorkspace(BoundsWorkspace&&) noexcept = default;
+BoundsWorkspace& BoundsWorkspace::operator=(BoundsWorkspace&&) noexcept = default;
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// -x without producing -0.0 (a lower bound of "-0" would read oddly in the JSON output).
+double negated(double x) { return -x + 0.0; }
+
+bool atMostLimit(double upper, double pmax) { return upper <= pmax + kSatisficingTolerance; }
+
+bool withinLimit(double upper, double lower, double pmax) {
+  return atMostLimit(upper, pmax) && atMostLimit(-lower, pmax);
+}
+}  // namespace
+
+// Procedure 5.1, eqs. (104)-(115); Theorem 5.1 per line.
+FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, BoundMethod method,
+                          BoundsWorkspace& workspace) {
+  HalfEdgeBuffers& buffers = workspace.buffers();
+  FlowBounds result;
+  if (findKeyFreeCycle(network, key, buffers)) {
+    result.status = BoundsStatus::UnboundedCycle;
+    result.cycle = buffers.cycle;
+    result.satisficing = false;
+    return result;
+  }
+  HalfEdgeEvaluator evaluator(network, key, method, buffers);
+  evaluator.evaluateAll();
+  result.lines.resize(network.numLines());
+  result.satisficing = true;
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    const LineIndex line{l};
+    LineFlowBounds& b = result.lines[l];
+    b.ub_sourcing = evaluator.value(HalfEdgeKind::Sourcing, halfEdge(line, false));
+    b.ub_sinking = evaluator.value(HalfEdgeKind::Sinking, halfEdge(line, false));
+    b.lb_sourcing = negated(evaluator.value(HalfEdgeKind::Sourcing, halfEdge(line, true)));
+    b.lb_sinking = negated(evaluator.value(HalfEdgeKind::Sinking, halfEdge(line, true)));
+    b.ub = std::min(b.ub_sourcing, b.ub_sinking);
+    b.lb = std::max(b.lb_sourcing, b.lb_sinking);
+    b.ok = withinLimit(b.ub, b.lb, network.line(line).pmax);
+    result.satisficing = result.satisficing && b.ok;
+  }
+  return result;
+}
+
+FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, BoundMethod method) {
+  BoundsWorkspace workspace;
+  return boundLineFlows(network, key, method, workspace);
+}
+
+// Theorem 5.1: every line within its limit. Faithful evaluates half-edges on demand and stops
+// at the first failing line; the sinking value is only needed where sourcing does not suffice.
+bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, BoundMethod method,
+                             BoundsWorkspace& workspace) {
+  HalfEdgeBuffers& buffers = workspace.buffers();
+  if (findKeyFreeCycle(network, key, buffers)) return false;
+  HalfEdgeEvaluator evaluator(network, key, method, buffers);
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    const LineIndex line{l};
+    const double pmax = network.line(line).pmax;
+    const auto bounded_above = [&](bool reversed) {
+      return atMostLimit(evaluator.value(HalfEdgeKind::Sourcing, halfEdge(line, reversed)), pmax) ||
+             atMostLimit(evaluator.value(HalfEdgeKind::Sinking, halfEdge(line, reversed)), pmax);
+    };
+    // UB(k->m) <= pmax, and LB(k->m) >= -pmax, i.e. UB(m->k) <= pmax.
+    if (!bounded_above(false) || !bounded_above(true)) return false;
+  }
+  return true;
+}
+
+bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, BoundMethod method) {
+  BoundsWorkspace workspace;
+  return isConstraintSatisficing(network, key, method, workspace);
+}
+
+// SPEC §8: UB(a->b) = ub if the line runs a->b, else -lb; LB likewise.
+double directedUpper(const Network& network, const FlowBounds& bounds, LineIndex l, BusIndex tail) {
+  if (l.value() >= bounds.lines.size()) return kInf;
+  const LineFlowBounds& b = bounds.lines[l.value()];
+  return network.line(l).from == tail ? b.ub : negated(b.lb);
+}
+
+double directedLower(const Network& network, const FlowBounds& bounds, LineIndex l, BusIndex tail) {
+  if (l.value() >= bounds.lines.size()) return -kInf;
+  const LineFlowBounds& b = bounds.lines[l.value()];
+  return network.line(l).from == tail ? b.lb : negated(b.ub);
+}
+
+}  // namespace cedplan
