@@ -1,0 +1,128 @@
+#include "cedplan/analysis/key_line_search.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+#include <unordered_map>
+
+#include "cedplan/analysis/flow_bounds.hpp"
+
+namespace cedplan {
+
+namespace {
+// Read the clock once per this many Theorem 5.1 tests (a test costs microseconds).
+constexpr std::uint64_t kClockStride = 16;
+
+// Size first, then lexicographic by line indices: among equal sizes the set holding the
+// smallest line of the symmetric difference comes first.
+bool bySizeThenLines(const KeyLineSet& a, const KeyLineSet& b) {
+  const std::size_t size_a = a.size();
+  const std::size_t size_b = b.size();
+  if (size_a != size_b) return size_a < size_b;
+  const auto& wa = a.words();
+  const auto& wb = b.words();
+  for (std::size_t i = 0; i < std::min(wa.size(), wb.size()); ++i) {
+    const std::uint64_t diff = wa[i] ^ wb[i];
+    if (diff != 0) return (wa[i] & (diff & (~diff + 1))) != 0;
+  }
+  return false;
+}
+
+class Deadline {
+ public:
+  explicit Deadline(std::optional<double> limit_s)
+      : limit_(limit_s), start_(std::chrono::steady_clock::now()) {}
+  [[nodiscard]] bool passed(std::uint64_t tests_so_far) const {
+    if (!limit_ || tests_so_far % kClockStride != 0) return false;
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
+    return elapsed.count() > *limit_;
+  }
+
+ private:
+  std::optional<double> limit_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+std::string searchNote(BoundMethod method) {
+  if (method == BoundMethod::Faithful)
+    return "the faithful Theorem 5.1 test is not monotone: subsets of a non-satisficing set were "
+           "not explored (Lemma 5.2.B pruning), so satisficing sets below a failing set may be "
+           "missing";
+  return "the tightened Theorem 5.1 test is monotone, so the Lemma 5.2.B pruning loses no "
+         "satisficing set: every satisficing set is listed";
+}
+}  // namespace
+
+std::optional<std::string> searchRefusal(const Network& network, const SearchOptions& options) {
+  if (options.mode != SearchMode::All || options.force) return std::nullopt;
+  if (network.numLines() <= options.max_lines_for_all) return std::nullopt;
+  return "search --mode all enumerates up to 2^L key line sets and this network has L = " +
+         std::to_string(network.numLines()) + " lines (limit " + std::to_string(options.max_lines_for_all) +
+         "); use the scalable modes --mode minimal|irreducible (a later release), or --force "
+         "(with --time-limit) to run it anyway";
+}
+
+// Procedure 5.2 / Lemma 5.2: breadth-first from E, one set size per level; each satisficing
+// set is expanded once into its one-smaller subsets, each set is tested at most once.
+SearchResult searchKeyLineSets(const Network& network, const SearchOptions& options) {
+  SearchResult result;
+  BoundsWorkspace workspace;
+  const Deadline deadline(options.time_limit_s);
+  std::unordered_map<KeyLineSet, bool> verdicts;
+  bool stopped = false;
+  const auto test = [&](const KeyLineSet& set) -> std::optional<bool> {
+    if (deadline.passed(result.tested)) {
+      stopped = true;
+      return std::nullopt;
+    }
+    ++result.tested;
+    const bool ok = isConstraintSatisficing(network, set, options.method, workspace);
+    verdicts.emplace(set, ok);
+    if (ok) result.satisficing.push_back(set);
+    return ok;
+  };
+
+  std::vector<KeyLineSet> level;
+  std::vector<KeyLineSet> next_level;
+  const KeyLineSet everything = KeyLineSet::all(network.numLines());
+  if (const auto ok = test(everything); ok && *ok) level.push_back(everything);
+  while (!level.empty() && !stopped) {
+    for (const KeyLineSet& set : level) {
+      bool satisficing_subset = false;
+      for (const LineIndex l : set.lines()) {
+        KeyLineSet subset = set;
+        subset.erase(l);
+        std::optional<bool> ok;
+        if (const auto it = verdicts.find(subset); it != verdicts.end()) {
+          ok = it->second;
+        } else {
+          ok = test(subset);
+          if (ok && *ok) next_level.push_back(std::move(subset));
+        }
+        if (!ok) break;
+        satisficing_subset = satisficing_subset || *ok;
+      }
+      if (stopped) break;
+      if (!satisficing_subset) result.irreducible.push_back(set);
+    }
+    level.swap(next_level);
+    next_level.clear();
+  }
+
+  result.complete = !stopped;
+  std::sort(result.satisficing.begin(), result.satisficing.end(), bySizeThenLines);
+  std::sort(result.irreducible.begin(), result.irreducible.end(), bySizeThenLines);
+  if (!result.irreducible.empty()) {
+    result.minimum_size = result.irreducible.front().size();
+    for (const KeyLineSet& set : result.irreducible)
+      if (set.size() == *result.minimum_size) result.minimal.push_back(set);
+  }
+  result.note = searchNote(options.method);
+  if (stopped)
+    result.note += "; stopped by the time limit after " + std::to_string(result.tested) +
+                   " tests: the lists are partial, and only sets whose one-smaller subsets were "
+                   "all tested are classified irreducible";
+  return result;
+}
+
+}  // namespace cedplan
