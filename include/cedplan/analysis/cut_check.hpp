@@ -20,13 +20,21 @@ struct CutCheck {
   double delta_omega_com = 0.0;      // eq. (14); 0 with an infinite bus
   std::vector<double> injections;    // frequency-agreement injections a_k, sum 0
   bool equilibrium_excluded = false; // Theorem 3.1: some |Delta P_C| > capacity
-  double max_excess = 0.0;           // max over cuts of |Delta P_C| - capacity, floored at 0
+  double max_excess = 0.0;           // max over cuts of |Delta P_C| - capacity; 0 unless excluded
   double loadability = 0.0;          // lambda*: largest lambda with lambda*a routable (+inf if a = 0)
   std::optional<CriticalCut> critical_cut;  // the cut binding at lambda* (none if a = 0)
   bool exact = false;                // radial network: Theorem 3.1 is also sufficient
+  // Precondition status. false when the inputs are not one finite P_Ref and P0_L per bus (values
+  // at infinite buses are ignored), or the network has a non-finite or negative line capacity or
+  // (without an infinite bus) damping, or zero total damping. Then no verdict is given: the
+  // numbers above are NaN, injections and critical_cut are empty. Check it before using the rest.
+  bool finite_inputs = true;
 };
 
-// Theorem 3.1 via max-flow/min-cut (SPEC §4), with the loadability margin.
+// Theorem 3.1 via max-flow/min-cut (SPEC §4), with the loadability margin. Several infinite
+// buses are treated as one stiff grid node (the first carries the absorbed imbalance in
+// `injections`). Precondition: a network whose lines reference existing buses (checkNetwork);
+// no exceptions for such a network, see CutCheck::finite_inputs for inputs it cannot judge.
 [[nodiscard]] CutCheck checkCuts(const Network& network, const Injections& inputs);
 
 }  // namespace cedplan
