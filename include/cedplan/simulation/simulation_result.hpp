@@ -1,0 +1,103 @@
+#pragma once
+// Plain result data of one verification simulation (SPEC §9). Units: p.u., rad, rad/s, s.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cedplan/model/ids.hpp"
+#include "cedplan/simulation/equilibrium.hpp"
+
+namespace cedplan {
+
+enum class SimulationStatus {
+  Ok,
+  InvalidInput,          // options, control configuration or initial angles rejected (message)
+  NoInitialEquilibrium,  // the scenario's initial inputs have no (principal) steady state
+  IntegratorFailure,     // a CVODE call failed (message names the call, time and flag)
+  NonFinite,             // the state or its derivative became NaN / infinite
+};
+
+[[nodiscard]] const char* toString(SimulationStatus status);
+
+struct LineResult {
+  double max_abs_flow = 0.0;  // max over time of max(|P(from,to)|, |P(to,from)|)
+  double time_of_max = 0.0;
+  double final_flow = 0.0;    // P(from, to) at the end
+  double final_angle = 0.0;   // delta_from - delta_to at the end (not wrapped)
+  bool slipped = false;       // phase slip on this line (see simulation_tolerance)
+  double slip_time = 0.0;     // when the slip was detected
+};
+
+struct BusResult {
+  double final_delta_omega = 0.0;  // rad/s; 0 at an infinite bus
+  double final_pg = 0.0;           // power balance P0_L + D' dw + sum P (see DroopDynamics)
+  double final_angle = 0.0;        // rad, not wrapped; infinite bus 0
+};
+
+struct CedResult {
+  BusIndex bus;
+  LineIndex line;
+  double gamma_peak = 1.0;   // gamma(max |P| of its line seen from its end)
+  double pg_min_seen = 0.0;  // min / max of its P_G over the internal steps
+  double pg_max_seen = 0.0;
+};
+
+// Loss of synchronization: lines that slipped and the bus groups that separated
+// (connected components once the slipping lines are removed).
+struct PhaseSlip {
+  bool detected = false;
+  double first_time = 0.0;
+  std::vector<LineIndex> lines;
+  std::vector<std::vector<BusIndex>> groups;
+};
+
+// Centre-of-mass frequency sum_k D_k dw_k / sum_k D_k over non-infinite buses (eq. 14).
+struct ComFrequency {
+  double predicted = 0.0;      // (sum P_Ref - sum P0_L) / sum D of the final inputs; 0 with an infinite bus
+  double simulated = 0.0;      // at the end
+  double max_deviation = 0.0;  // max over the run of |simulated(t) - predicted(inputs at t)|
+};
+
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evals = 0;
+  long jacobian_evals = 0;
+  long nonlinear_iterations = 0;
+  long error_test_failures = 0;
+  long nonlinear_failures = 0;
+  int restarts = 0;          // CVodeReInit calls (one per scenario step time)
+  bool sparse = false;       // KLU on a CSR Jacobian (else dense LU)
+};
+
+// Uniform-in-time samples (at most SimulationOptions::max_samples), flattened row-major:
+// entry [i * width + j] of each block is sample i, element j.
+struct TimeSeries {
+  std::vector<double> time;
+  std::vector<double> delta_omega;  // width numBuses
+  std::vector<double> flow;         // P(from,to), width numLines
+  std::vector<double> pg;           // P_G per inverter, width = inverters.size()
+  std::vector<double> gamma;        // per CED entry, width = configuration size
+  std::vector<BusIndex> inverters;  // column order of `pg`
+};
+
+struct SimulationResult {
+  SimulationStatus status = SimulationStatus::Ok;
+  std::string message;
+  double end_time = 0.0;  // time reached (the duration unless a failure stopped the run)
+
+  bool synchronized = false;          // spread < kSynchronizedSpread and no phase slip, status ok
+  double final_frequency_spread = 0.0;  // max dw - min dw, infinite bus (dw = 0) included
+  double settling_time = 0.0;         // last time the spread was above kSettleBand (0 if never)
+  PhaseSlip slip;
+  ComFrequency com;
+
+  std::vector<LineResult> lines;  // in line order
+  std::vector<BusResult> buses;   // in bus order
+  std::vector<CedResult> ced;     // in configuration order
+  TimeSeries series;
+  IntegratorStats stats;
+  std::optional<Equilibrium> initial_equilibrium;  // when the run started from one
+};
+
+}  // namespace cedplan

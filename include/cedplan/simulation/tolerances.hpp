@@ -1,0 +1,45 @@
+#pragma once
+// Named tolerances and thresholds of the verification simulator, each with its reason.
+#include <cstddef>
+#include <numbers>
+
+namespace cedplan::simulation_tolerance {
+
+// Newton accepts an equilibrium when every bus's power mismatch is below this (p.u.):
+// six orders below the 1e-6 agreement the tests ask of simulated steady states.
+inline constexpr double kEquilibriumMismatch = 1e-11;
+
+// Newton iterations per solve; a quadratically converging solve from the DC start needs < 10.
+inline constexpr int kNewtonMaxIterations = 60;
+
+// Smallest step length of the backtracking line search before a Newton solve gives up.
+inline constexpr double kNewtonMinStepLength = 1.0 / 4096.0;
+
+// Smallest load fraction step of the continuation fallback before the solve reports failure.
+inline constexpr double kContinuationMinStep = 1.0 / 1024.0;
+
+// Principal region (Def. 3.8): every line angle strictly inside (-pi/2, pi/2).
+inline constexpr double kPrincipalAngle = std::numbers::pi / 2.0;
+
+// Final frequency spread (rad/s) below which the run counts as frequency-synchronized:
+// 1.6e-5 Hz, far below metering accuracy, far above the integration error at default tolerances.
+inline constexpr double kSynchronizedSpread = 1e-4;
+
+// Band for the settling time (rad/s, ~1.6e-4 Hz): the settling time is the last time the
+// frequency spread was above it.
+inline constexpr double kSettleBand = 1e-3;
+
+// Phase slip (loss of synchronization): a line angle that crosses +-pi, or stays outside the
+// principal region for this long (s) — no stable first-order transient lingers there that long.
+inline constexpr double kSlipAngle = std::numbers::pi;
+inline constexpr double kSlipDwellTime = 1.0;
+
+// Above this many states the Jacobian is a CSR matrix factored by KLU; below, a dense LU is
+// cheaper (a 60x60 dense LU is ~7e4 flops, comparable to KLU's bookkeeping on a sparse mesh).
+inline constexpr std::size_t kSparseJacobianStates = 60;
+
+// Golden-section iterations that locate a flow peak inside one internal step: 0.618^40 ~ 4e-9
+// of the step, so the peak value is exact to the interpolant's accuracy.
+inline constexpr int kPeakRefinementIterations = 40;
+
+}  // namespace cedplan::simulation_tolerance

@@ -1,0 +1,217 @@
+#include "cedplan/simulation/equilibrium.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "cedplan/simulation/droop_dynamics.hpp"
+#include "cedplan/simulation/tolerances.hpp"
+
+namespace cedplan {
+
+namespace tol = simulation_tolerance;
+
+const char* toString(EquilibriumStatus status) {
+  switch (status) {
+    case EquilibriumStatus::Converged: return "converged";
+    case EquilibriumStatus::NoConvergence: return "no_convergence";
+    case EquilibriumStatus::OutsidePrincipalRegion: return "outside_principal_region";
+  }
+  return "?";
+}
+
+namespace {
+
+// Unknowns: every state angle but the reference, plus the common frequency when there is no
+// infinite bus (then the reference state's angle is fixed at 0). Equations: the power mismatch
+// D_s (rate_s - omega) of every state.
+class EquilibriumEquations {
+ public:
+  explicit EquilibriumEquations(DroopDynamics& dynamics)
+      : dynamics_(dynamics),
+        n_(dynamics.numStates()),
+        free_frequency_(!dynamics.network().infiniteBus().has_value()),
+        state_(n_, 0.0),
+        rate_(n_, 0.0),
+        jac_values_(dynamics.jacobianPattern().column.size(), 0.0) {}
+
+  [[nodiscard]] std::size_t size() const { return n_; }
+
+  // Unknown vector x -> state angles and frequency.
+  void unpack(const Eigen::VectorXd& x, double& omega) {
+    if (free_frequency_) {
+      state_[0] = 0.0;
+      for (std::size_t s = 1; s < n_; ++s) state_[s] = x[static_cast<Eigen::Index>(s - 1)];
+      omega = x[static_cast<Eigen::Index>(n_ - 1)];
+    } else {
+      for (std::size_t s = 0; s < n_; ++s) state_[s] = x[static_cast<Eigen::Index>(s)];
+      omega = 0.0;
+    }
+  }
+
+  Eigen::VectorXd residual(const Eigen::VectorXd& x) {
+    double omega = 0.0;
+    unpack(x, omega);
+    dynamics_.derivative(state_, rate_);
+    Eigen::VectorXd r(static_cast<Eigen::Index>(n_));
+    for (std::size_t s = 0; s < n_; ++s)
+      r[static_cast<Eigen::Index>(s)] = dynamics_.dampingOf(s) * (rate_[s] - omega);
+    return r;
+  }
+
+  Eigen::MatrixXd jacobian(const Eigen::VectorXd& x) {
+    double omega = 0.0;
+    unpack(x, omega);
+    dynamics_.jacobianValues(state_, jac_values_);
+    const JacobianPattern& p = dynamics_.jacobianPattern();
+    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_), static_cast<Eigen::Index>(n_));
+    const std::size_t offset = free_frequency_ ? 1 : 0;
+    for (std::size_t row = 0; row < n_; ++row) {
+      const double d = dynamics_.dampingOf(row);
+      for (std::size_t k = p.row_start[row]; k < p.row_start[row + 1]; ++k) {
+        const std::size_t col = p.column[k];
+        if (free_frequency_ && col == 0) continue;  // reference angle is fixed
+        j(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(col - offset)) = d * jac_values_[k];
+      }
+      if (free_frequency_) j(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(n_ - 1)) = -d;
+    }
+    return j;
+  }
+
+  [[nodiscard]] const std::vector<double>& state() const { return state_; }
+
+ private:
+  DroopDynamics& dynamics_;
+  std::size_t n_;
+  bool free_frequency_;
+  std::vector<double> state_;
+  std::vector<double> rate_;
+  std::vector<double> jac_values_;
+};
+
+struct NewtonOutcome {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0.0;
+};
+
+// Damped Newton on the mismatch with a backtracking line search on its 2-norm.
+NewtonOutcome solveNewton(EquilibriumEquations& eq, Eigen::VectorXd& x) {
+  NewtonOutcome out;
+  Eigen::VectorXd r = eq.residual(x);
+  for (; out.iterations < tol::kNewtonMaxIterations; ++out.iterations) {
+    out.residual = r.lpNorm<Eigen::Infinity>();
+    if (!std::isfinite(out.residual)) return out;
+    if (out.residual < tol::kEquilibriumMismatch) {
+      out.converged = true;
+      return out;
+    }
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(eq.jacobian(x));
+    const Eigen::VectorXd dx = lu.solve(-r);
+    if (!dx.allFinite()) return out;
+    const double norm = r.norm();
+    double step = 1.0;
+    bool accepted = false;
+    while (step >= tol::kNewtonMinStepLength) {
+      const Eigen::VectorXd trial = x + step * dx;
+      const Eigen::VectorXd r_trial = eq.residual(trial);
+      if (r_trial.allFinite() && r_trial.norm() <= (1.0 - 1e-4 * step) * norm) {
+        x = trial;
+        r = r_trial;
+        accepted = true;
+        break;
+      }
+      step *= 0.5;
+    }
+    if (!accepted) return out;
+  }
+  out.residual = r.lpNorm<Eigen::Infinity>();
+  out.converged = out.residual < tol::kEquilibriumMismatch;
+  return out;
+}
+
+Injections scaled(const Injections& inputs, double factor) {
+  Injections s = inputs;
+  for (double& v : s.pref) v *= factor;
+  for (double& v : s.pload) v *= factor;
+  return s;
+}
+
+}  // namespace
+
+Equilibrium findEquilibrium(const Network& network, const ControlConfiguration& control,
+                            const Injections& inputs) {
+  Equilibrium result;
+  DroopDynamics dynamics(network, control);
+  EquilibriumEquations eq(dynamics);
+  const Eigen::Index n = static_cast<Eigen::Index>(eq.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+
+  // Flat start: the first full Newton step is the DC (linearized) solution.
+  dynamics.setInputs(inputs);
+  NewtonOutcome outcome = solveNewton(eq, x);
+  result.iterations = outcome.iterations;
+  if (!outcome.converged) {
+    // Continuation: follow the solution branch as the injections grow from 0 to their values.
+    x.setZero();
+    double fraction = 0.0;
+    double step = 0.25;
+    while (fraction < 1.0 && step >= tol::kContinuationMinStep) {
+      const double target = std::min(1.0, fraction + step);
+      Eigen::VectorXd trial = x;
+      dynamics.setInputs(scaled(inputs, target));
+      const NewtonOutcome stage = solveNewton(eq, trial);
+      result.iterations += stage.iterations;
+      if (stage.converged) {
+        x = trial;
+        fraction = target;
+        step = std::min(2.0 * step, 0.25);
+      } else {
+        step *= 0.5;
+      }
+    }
+    dynamics.setInputs(inputs);
+    outcome = solveNewton(eq, x);
+    result.iterations += outcome.iterations;
+  }
+  const Eigen::VectorXd r = eq.residual(x);
+  double omega = 0.0;
+  eq.unpack(x, omega);
+  result.residual = r.lpNorm<Eigen::Infinity>();
+  result.frequency = omega;
+  result.angles.assign(network.numBuses(), 0.0);
+  for (std::size_t s = 0; s < dynamics.numStates(); ++s) result.angles[dynamics.busOf(s).value()] = eq.state()[s];
+
+  std::ostringstream msg;
+  if (!outcome.converged || !std::isfinite(result.residual)) {
+    result.status = EquilibriumStatus::NoConvergence;
+    msg << "Newton did not converge after " << result.iterations
+        << " iterations (damped, with continuation); max power mismatch " << result.residual << " p.u.";
+    result.message = msg.str();
+    return result;
+  }
+  double worst = 0.0;
+  std::size_t worst_line = 0;
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    const double theta = std::abs(dynamics.lineAngle(LineIndex{l}, eq.state()));
+    if (theta > worst) {
+      worst = theta;
+      worst_line = l;
+    }
+  }
+  if (worst >= tol::kPrincipalAngle) {
+    result.status = EquilibriumStatus::OutsidePrincipalRegion;
+    msg << "the equilibrium found has |theta| = " << worst << " rad >= pi/2 on line "
+        << network.line(LineIndex{worst_line}).id << " (outside the principal region)";
+    result.message = msg.str();
+    return result;
+  }
+  result.status = EquilibriumStatus::Converged;
+  msg << "converged in " << result.iterations << " iterations, max power mismatch " << result.residual
+      << " p.u.";
+  result.message = msg.str();
+  return result;
+}
+
+}  // namespace cedplan

@@ -1,0 +1,264 @@
+#include "run_monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "cedplan/simulation/tolerances.hpp"
+
+namespace cedplan::detail {
+
+namespace tol = simulation_tolerance;
+
+RunMonitor::RunMonitor(const DroopDynamics& dynamics, const ControlConfiguration& control, double duration,
+                       std::size_t max_samples)
+    : dynamics_(dynamics),
+      control_(control),
+      has_infinite_bus_(dynamics.network().infiniteBus().has_value()),
+      lines_(dynamics.network().numLines()),
+      pg_min_(control.ced.size(), std::numeric_limits<double>::infinity()),
+      pg_max_(control.ced.size(), -std::numeric_limits<double>::infinity()),
+      max_samples_(max_samples),
+      scratch_y_(dynamics.numStates()),
+      scratch_rate_(dynamics.numStates()) {
+  for (std::size_t s = 0; s < dynamics.numStates(); ++s) total_damping_ += dynamics.dampingOf(s);
+  if (max_samples_ >= 2) sample_interval_ = duration / static_cast<double>(max_samples_ - 1);
+  for (std::size_t b = 0; b < dynamics.network().numBuses(); ++b)
+    if (dynamics.network().bus(BusIndex{b}).kind == BusKind::Inverter) series_.inverters.push_back(BusIndex{b});
+}
+
+double RunMonitor::peakMeasure(std::size_t line, std::span<const double> y) const {
+  const LineFlow f = dynamics_.flow(LineIndex{line}, y);
+  return std::max(std::abs(f.from_end), std::abs(f.to_end));
+}
+
+double RunMonitor::spread(std::span<const double> rate) const {
+  double lo = has_infinite_bus_ ? 0.0 : std::numeric_limits<double>::infinity();
+  double hi = has_infinite_bus_ ? 0.0 : -std::numeric_limits<double>::infinity();
+  for (const double w : rate) {
+    lo = std::min(lo, w);
+    hi = std::max(hi, w);
+  }
+  return rate.empty() && !has_infinite_bus_ ? 0.0 : hi - lo;
+}
+
+// Lemma 3.1, eq. (14): the centre-of-mass frequency the inputs in force imply.
+double RunMonitor::predictedCom() const {
+  if (has_infinite_bus_) return 0.0;
+  double imbalance = 0.0;
+  for (std::size_t s = 0; s < dynamics_.numStates(); ++s) {
+    const std::size_t b = dynamics_.busOf(s).value();
+    imbalance += dynamics_.inputs().pref[b] - dynamics_.inputs().pload[b];
+  }
+  return imbalance / total_damping_;
+}
+
+double RunMonitor::simulatedCom(std::span<const double> rate) const {
+  double weighted = 0.0;
+  for (std::size_t s = 0; s < rate.size(); ++s) weighted += dynamics_.dampingOf(s) * rate[s];
+  return total_damping_ > 0.0 ? weighted / total_damping_ : 0.0;
+}
+
+void RunMonitor::beginSegment(double t, std::span<const double> y) {
+  for (LineWatch& w : lines_) w.trend_valid = false;  // d/dt jumps with the inputs
+  std::vector<double> rate(dynamics_.numStates());
+  dynamics_.derivative(y, rate);
+  if (t == 0.0 && max_samples_ >= 2 && next_sample_ == 0) {
+    sample(0.0, y);
+    next_sample_ = 1;
+  }
+  observe(t, y, rate, true, nullptr);
+}
+
+void RunMonitor::step(double t, std::span<const double> y, const Interpolant& interpolant) {
+  // Samples inside (previous point, t], taken from the interpolant.
+  while (max_samples_ >= 2 && next_sample_ < max_samples_) {
+    const double ts = next_sample_ + 1 == max_samples_ ? (max_samples_ - 1) * sample_interval_
+                                                       : static_cast<double>(next_sample_) * sample_interval_;
+    if (ts > t * (1.0 + 1e-14)) break;
+    interpolant(std::min(ts, t), scratch_y_);
+    sample(ts, scratch_y_);
+    ++next_sample_;
+  }
+  std::vector<double> rate(dynamics_.numStates());
+  dynamics_.derivative(y, rate);
+  observe(t, y, rate, false, &interpolant);
+}
+
+void RunMonitor::refinePeak(std::size_t line, double t0, double t1, const Interpolant& interpolant) {
+  // Golden-section search for the maximum of max(|P|) on [t0, t1], where its slope changes sign.
+  const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
+  double a = t0, b = t1;
+  const auto value = [&](double t) {
+    interpolant(t, scratch_y_);
+    return peakMeasure(line, scratch_y_);
+  };
+  double c = b - ratio * (b - a), d = a + ratio * (b - a);
+  double fc = value(c), fd = value(d);
+  for (int i = 0; i < tol::kPeakRefinementIterations; ++i) {
+    if (fc > fd) {
+      b = d; d = c; fd = fc;
+      c = b - ratio * (b - a); fc = value(c);
+    } else {
+      a = c; c = d; fc = fd;
+      d = a + ratio * (b - a); fd = value(d);
+    }
+  }
+  const double t_peak = fc > fd ? c : d;
+  const double peak = std::max(fc, fd);
+  LineWatch& w = lines_[line];
+  if (peak > w.max_abs) {
+    w.max_abs = peak;
+    w.time_of_max = t_peak;
+  }
+}
+
+void RunMonitor::observe(double t, std::span<const double> y, std::span<const double> rate, bool segment_start,
+                         const Interpolant* interpolant) {
+  const Network& net = dynamics_.network();
+  for (std::size_t l = 0; l < lines_.size(); ++l) {
+    LineWatch& w = lines_[l];
+    const LineIndex line{l};
+    const LineFlow f = dynamics_.flow(line, y);
+    const LineFlow slope = dynamics_.flowSlope(line, y);
+    const std::size_t sf = dynamics_.stateOf(net.line(line).from);
+    const std::size_t st = dynamics_.stateOf(net.line(line).to);
+    const double theta_rate = (sf == DroopDynamics::kNoState ? 0.0 : rate[sf]) -
+                              (st == DroopDynamics::kNoState ? 0.0 : rate[st]);
+    const bool from_larger = std::abs(f.from_end) >= std::abs(f.to_end);
+    const double p = from_larger ? f.from_end : f.to_end;
+    const double trend = (p >= 0.0 ? 1.0 : -1.0) * (from_larger ? slope.from_end : slope.to_end) * theta_rate;
+    const double measure = std::abs(p);
+    if (measure > w.max_abs) {
+      w.max_abs = measure;
+      w.time_of_max = t;
+    }
+    if (!segment_start && w.trend_valid && w.trend > 0.0 && trend < 0.0 && interpolant != nullptr)
+      refinePeak(l, previous_t_, t, *interpolant);
+    w.trend = trend;
+    w.trend_valid = true;
+
+    // Phase slip: crossing +-pi, or a sustained stay outside the principal region.
+    const double theta = std::abs(dynamics_.lineAngle(line, y));
+    if (theta > tol::kPrincipalAngle) {
+      if (w.outside_since < 0.0) w.outside_since = t;
+    } else {
+      w.outside_since = -1.0;
+    }
+    if (!w.slipped && (theta >= tol::kSlipAngle ||
+                       (w.outside_since >= 0.0 && t - w.outside_since >= tol::kSlipDwellTime))) {
+      w.slipped = true;
+      w.slip_time = t;
+    }
+  }
+
+  for (std::size_t i = 0; i < control_.ced.size(); ++i) {
+    const BusIndex bus = control_.ced[i].bus;
+    const double pg = dynamics_.generation(bus, y, rate[dynamics_.stateOf(bus)]);
+    pg_min_[i] = std::min(pg_min_[i], pg);
+    pg_max_[i] = std::max(pg_max_[i], pg);
+  }
+
+  com_max_deviation_ = std::max(com_max_deviation_, std::abs(simulatedCom(rate) - predictedCom()));
+
+  // Settling time: where the spread last fell back below the band (linear between points).
+  const double s = spread(rate);
+  if (s > tol::kSettleBand) {
+    settling_time_ = t;
+  } else if (previous_spread_ > tol::kSettleBand && t > previous_t_) {
+    settling_time_ = previous_t_ + (previous_spread_ - tol::kSettleBand) / (previous_spread_ - s) * (t - previous_t_);
+  }
+  previous_spread_ = s;
+  previous_t_ = t;
+  last_t_ = t;
+  last_y_.assign(y.begin(), y.end());
+  last_rate_.assign(rate.begin(), rate.end());
+}
+
+void RunMonitor::sample(double t, std::span<const double> y) {
+  const Network& net = dynamics_.network();
+  dynamics_.derivative(y, scratch_rate_);
+  series_.time.push_back(t);
+  for (std::size_t b = 0; b < net.numBuses(); ++b) {
+    const std::size_t s = dynamics_.stateOf(BusIndex{b});
+    series_.delta_omega.push_back(s == DroopDynamics::kNoState ? 0.0 : scratch_rate_[s]);
+  }
+  for (std::size_t l = 0; l < net.numLines(); ++l) series_.flow.push_back(dynamics_.flow(LineIndex{l}, y).from_end);
+  for (const BusIndex bus : series_.inverters)
+    series_.pg.push_back(dynamics_.generation(bus, y, scratch_rate_[dynamics_.stateOf(bus)]));
+  for (std::size_t i = 0; i < control_.ced.size(); ++i) series_.gamma.push_back(dynamics_.gain(i, y));
+}
+
+void RunMonitor::finish(SimulationResult& result) const {
+  const Network& net = dynamics_.network();
+  const std::span<const double> y = last_y_;
+  result.end_time = last_t_;
+
+  result.lines.resize(net.numLines());
+  for (std::size_t l = 0; l < net.numLines(); ++l) {
+    LineResult& out = result.lines[l];
+    out.max_abs_flow = lines_[l].max_abs;
+    out.time_of_max = lines_[l].time_of_max;
+    out.final_flow = dynamics_.flow(LineIndex{l}, y).from_end;
+    out.final_angle = dynamics_.lineAngle(LineIndex{l}, y);
+    out.slipped = lines_[l].slipped;
+    out.slip_time = lines_[l].slip_time;
+  }
+  result.buses.resize(net.numBuses());
+  for (std::size_t b = 0; b < net.numBuses(); ++b) {
+    const std::size_t s = dynamics_.stateOf(BusIndex{b});
+    BusResult& out = result.buses[b];
+    out.final_delta_omega = s == DroopDynamics::kNoState ? 0.0 : last_rate_[s];
+    out.final_angle = dynamics_.angle(BusIndex{b}, y);
+    out.final_pg = dynamics_.generation(BusIndex{b}, y, out.final_delta_omega);
+  }
+  result.ced.clear();
+  for (std::size_t i = 0; i < control_.ced.size(); ++i) {
+    const CedControl& c = control_.ced[i];
+    // gamma is nondecreasing in |P|, so its peak is gamma at the line's peak flow.
+    result.ced.push_back({c.bus, c.line,
+                          boundedGain(lines_[c.line.value()].max_abs, net.line(c.line).pmax, c.gamma_max, c.epsilon),
+                          pg_min_[i], pg_max_[i]});
+  }
+
+  // Phase slip and the groups that separated (union-find over the lines that held).
+  std::vector<std::size_t> parent(net.numBuses());
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](std::size_t b) {
+    while (parent[b] != b) b = parent[b] = parent[parent[b]];
+    return b;
+  };
+  result.slip = {};
+  for (std::size_t l = 0; l < net.numLines(); ++l) {
+    const Line& line = net.line(LineIndex{l});
+    if (lines_[l].slipped) {
+      if (!result.slip.detected || lines_[l].slip_time < result.slip.first_time) result.slip.first_time = lines_[l].slip_time;
+      result.slip.detected = true;
+      result.slip.lines.push_back(LineIndex{l});
+    } else {
+      parent[root(line.from.value())] = root(line.to.value());
+    }
+  }
+  if (result.slip.detected) {
+    std::vector<std::size_t> group_of_root(net.numBuses(), DroopDynamics::kNoState);
+    for (std::size_t b = 0; b < net.numBuses(); ++b) {
+      std::size_t& g = group_of_root[root(b)];
+      if (g == DroopDynamics::kNoState) {
+        g = result.slip.groups.size();
+        result.slip.groups.emplace_back();
+      }
+      result.slip.groups[g].push_back(BusIndex{b});
+    }
+  }
+
+  result.final_frequency_spread = spread(last_rate_);
+  result.settling_time = result.final_frequency_spread > tol::kSettleBand ? last_t_ : settling_time_;
+  result.com.predicted = predictedCom();
+  result.com.simulated = simulatedCom(last_rate_);
+  result.com.max_deviation = com_max_deviation_;
+  result.series = series_;
+  result.synchronized = result.status == SimulationStatus::Ok && !result.slip.detected &&
+                        result.final_frequency_spread < tol::kSynchronizedSpread;
+}
+
+}  // namespace cedplan::detail

@@ -1,0 +1,193 @@
+#include "cedplan/simulation/simulator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "cedplan/analysis/cut_check.hpp"
+#include "cedplan/simulation/droop_dynamics.hpp"
+#include "cedplan/simulation/equilibrium.hpp"
+#include "cvode_integrator.hpp"
+#include "run_monitor.hpp"
+
+namespace cedplan {
+
+const char* toString(SimulationStatus status) {
+  switch (status) {
+    case SimulationStatus::Ok: return "ok";
+    case SimulationStatus::InvalidInput: return "invalid_input";
+    case SimulationStatus::NoInitialEquilibrium: return "no_initial_equilibrium";
+    case SimulationStatus::IntegratorFailure: return "integrator_failure";
+    case SimulationStatus::NonFinite: return "non_finite";
+  }
+  return "?";
+}
+
+std::vector<std::string> simulationOptionProblems(const SimulationOptions& options) {
+  std::vector<std::string> problems;
+  const auto positive = [&](const char* key, double value) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+      std::ostringstream msg;
+      msg << "sim." << key << " = " << value << ". Violated constraint: 0 < sim." << key << " < inf";
+      problems.push_back(msg.str());
+    }
+  };
+  positive("rtol", options.rtol);
+  positive("atol", options.atol);
+  if (options.max_samples == 1)
+    problems.push_back("sim.max_samples = 1. Violated constraint: sim.max_samples = 0 or >= 2");
+  if (options.max_steps <= 0)
+    problems.push_back("sim.max_steps = " + std::to_string(options.max_steps) +
+                       ". Violated constraint: sim.max_steps > 0");
+  return problems;
+}
+
+namespace {
+
+std::string joined(const std::vector<std::string>& problems) {
+  std::string out;
+  for (const std::string& p : problems) out += (out.empty() ? "" : "; ") + p;
+  return out;
+}
+
+// Times where the inputs change, strictly inside (0, duration), sorted and unique.
+std::vector<double> segmentBoundaries(const Scenario& scenario) {
+  std::vector<double> times;
+  for (const ScenarioStep& step : scenario.steps)
+    if (step.at > 0.0 && step.at < scenario.duration) times.push_back(step.at);
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end()), times.end());
+  times.push_back(scenario.duration);
+  return times;
+}
+
+std::string scenarioProblems(const Network& network, const Scenario& scenario) {
+  if (!(scenario.duration > 0.0) || !std::isfinite(scenario.duration))
+    return "scenario " + scenario.name + ": duration = " + std::to_string(scenario.duration) +
+           ". Violated constraint: 0 < duration < inf";
+  const auto bad = [&](const InputChange& c) {
+    const auto out = [&](const auto& entry) {
+      return entry.first.value() >= network.numBuses() || !std::isfinite(entry.second);
+    };
+    return std::any_of(c.pref.begin(), c.pref.end(), out) || std::any_of(c.pload.begin(), c.pload.end(), out);
+  };
+  if (bad(scenario.initial) ||
+      std::any_of(scenario.steps.begin(), scenario.steps.end(), [&](const ScenarioStep& s) {
+        return bad(s.change) || !std::isfinite(s.at);
+      }))
+    return "scenario " + scenario.name + ": an input names a bus out of range or is not finite";
+  return {};
+}
+
+// Why the initial inputs have no equilibrium, with the Theorem 3.1 verdict for plain droop.
+std::string noEquilibriumMessage(const Network& network, const ControlConfiguration& control,
+                                 const Injections& inputs, const Equilibrium& eq) {
+  std::ostringstream msg;
+  msg << "no steady state of the initial inputs: " << eq.message;
+  if (control.ced.empty()) {
+    const CutCheck cuts = checkCuts(network, inputs);
+    if (cuts.finite_inputs && cuts.equilibrium_excluded && cuts.critical_cut) {
+      msg << "; Theorem 3.1 excludes an equilibrium: cut imbalance " << cuts.critical_cut->imbalance
+          << " > capacity " << cuts.critical_cut->capacity;
+    }
+  }
+  return msg.str();
+}
+
+SimulationResult run(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
+                     std::vector<double> initial_state, const SimulationOptions& options,
+                     SimulationResult result) {
+  DroopDynamics dynamics(network, control);
+  detail::RunMonitor monitor(dynamics, control, scenario.duration, options.max_samples);
+  std::vector<double> y = std::move(initial_state);
+  try {
+    detail::CvodeIntegrator integrator(dynamics, options.rtol, options.atol, options.max_steps);
+    const detail::Interpolant interpolant = [&](double t, std::span<double> out) { integrator.interpolate(t, out); };
+    double t = 0.0;
+    long steps = 0;
+    try {
+      for (const double t_end : segmentBoundaries(scenario)) {
+        dynamics.setInputs(inputsAt(scenario, network.numBuses(), t));
+        integrator.start(t, y, t_end);
+        monitor.beginSegment(t, y);
+        while (t < t_end) {
+          if (++steps > options.max_steps) {
+            std::ostringstream msg;
+            msg << "stopped at t = " << t << ": more than sim.max_steps = " << options.max_steps
+                << " internal steps";
+            throw detail::CvodeFailure(msg.str(), false);
+          }
+          t = integrator.step();
+          monitor.step(t, integrator.state(), interpolant);
+        }
+        const std::span<const double> s = integrator.state();
+        y.assign(s.begin(), s.end());
+      }
+    } catch (const detail::CvodeFailure&) {
+      result.stats = integrator.stats();
+      throw;
+    }
+    result.stats = integrator.stats();
+    result.status = SimulationStatus::Ok;
+  } catch (const detail::CvodeFailure& failure) {
+    result.status = failure.nonFinite() ? SimulationStatus::NonFinite : SimulationStatus::IntegratorFailure;
+    result.message = failure.what();
+  }
+  monitor.finish(result);
+  return result;
+}
+
+SimulationResult invalid(std::string message) {
+  SimulationResult result;
+  result.status = SimulationStatus::InvalidInput;
+  result.message = std::move(message);
+  return result;
+}
+
+// Checks shared by both entry points; empty when the run can start.
+std::string inputProblems(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
+                          const SimulationOptions& options) {
+  std::vector<std::string> problems = simulationOptionProblems(options);
+  const std::vector<std::string> control_problems = controlProblems(network, control);
+  problems.insert(problems.end(), control_problems.begin(), control_problems.end());
+  if (const std::string s = scenarioProblems(network, scenario); !s.empty()) problems.push_back(s);
+  return joined(problems);
+}
+
+}  // namespace
+
+SimulationResult simulate(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
+                          const SimulationOptions& options) {
+  if (const std::string problems = inputProblems(network, control, scenario, options); !problems.empty())
+    return invalid(problems);
+  const Injections initial = inputsAt(scenario, network.numBuses(), 0.0);
+  SimulationResult result;
+  result.initial_equilibrium = findEquilibrium(network, control, initial);
+  if (!result.initial_equilibrium->converged()) {
+    result.status = SimulationStatus::NoInitialEquilibrium;
+    result.message = noEquilibriumMessage(network, control, initial, *result.initial_equilibrium);
+    return result;
+  }
+  const DroopDynamics dynamics(network, control);
+  std::vector<double> state(dynamics.numStates());
+  for (std::size_t s = 0; s < state.size(); ++s)
+    state[s] = result.initial_equilibrium->angles[dynamics.busOf(s).value()];
+  return run(network, control, scenario, std::move(state), options, std::move(result));
+}
+
+SimulationResult simulateFrom(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
+                              std::span<const double> initial_angles, const SimulationOptions& options) {
+  std::string problems = inputProblems(network, control, scenario, options);
+  if (initial_angles.size() != network.numBuses() ||
+      !std::all_of(initial_angles.begin(), initial_angles.end(), [](double a) { return std::isfinite(a); }))
+    problems += std::string(problems.empty() ? "" : "; ") + "initial_angles: size " +
+                std::to_string(initial_angles.size()) + ". Violated constraint: one finite angle per bus (" +
+                std::to_string(network.numBuses()) + ")";
+  if (!problems.empty()) return invalid(problems);
+  const DroopDynamics dynamics(network, control);
+  std::vector<double> state(dynamics.numStates());
+  for (std::size_t s = 0; s < state.size(); ++s) state[s] = initial_angles[dynamics.busOf(s).value()];
+  return run(network, control, scenario, std::move(state), options, SimulationResult{});
+}
+
+}  // namespace cedplan
