@@ -100,6 +100,11 @@ std::optional<double> asFloat(std::string_view s) {
 
 void setString(YamlNode& node) { node.scalar_type = ScalarType::String; }
 
+// "!!float" rather than "tag:yaml.org,2002:float" in messages.
+std::string shortTag(const std::string& tag) {
+  return std::string_view(tag).starts_with(kCoreTagPrefix) ? "!!" + tag.substr(kCoreTagPrefix.size()) : tag;
+}
+
 }  // namespace
 
 std::optional<std::string> resolveScalar(YamlNode& node, const std::string& tag) {
@@ -112,7 +117,7 @@ std::optional<std::string> resolveScalar(YamlNode& node, const std::string& tag)
   const std::string_view core = std::string_view(tag).starts_with(kCoreTagPrefix)
                                     ? std::string_view(tag).substr(kCoreTagPrefix.size())
                                     : std::string_view();
-  if (!plain && core.empty()) return "unsupported tag '" + tag + "'";
+  if (!plain && core.empty()) return "unsupported tag '" + shortTag(tag) + "'";
 
   if ((plain || core == "null") && isNull(text)) {
     node.scalar_type = ScalarType::Null;
@@ -149,7 +154,7 @@ std::optional<std::string> resolveScalar(YamlNode& node, const std::string& tag)
     setString(node);
     return std::nullopt;
   }
-  return "value '" + std::string(text) + "' does not match its tag '" + tag + "'";
+  return "value '" + std::string(text) + "' does not match its tag '" + shortTag(tag) + "'";
 }
 
 }  // namespace cedplan::io::detail
