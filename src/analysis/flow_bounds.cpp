@@ -30,13 +30,14 @@ FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, BoundMe
                           BoundsWorkspace& workspace) {
   HalfEdgeBuffers& buffers = workspace.buffers();
   FlowBounds result;
-  if (findKeyFreeCycle(network, key, buffers)) {
+  prepareHalfEdges(network, key, buffers);
+  if (findKeyFreeCycle(buffers)) {
     result.status = BoundsStatus::UnboundedCycle;
     result.cycle = buffers.cycle;
     result.satisficing = false;
     return result;
   }
-  HalfEdgeEvaluator evaluator(network, key, method, buffers);
+  HalfEdgeEvaluator evaluator(method, buffers);
   evaluator.evaluateAll();
   result.lines.resize(network.numLines());
   result.satisficing = true;
@@ -65,8 +66,9 @@ FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, BoundMe
 bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, BoundMethod method,
                              BoundsWorkspace& workspace) {
   HalfEdgeBuffers& buffers = workspace.buffers();
-  if (findKeyFreeCycle(network, key, buffers)) return false;
-  HalfEdgeEvaluator evaluator(network, key, method, buffers);
+  prepareHalfEdges(network, key, buffers);
+  if (findKeyFreeCycle(buffers)) return false;
+  HalfEdgeEvaluator evaluator(method, buffers);
   for (std::size_t l = 0; l < network.numLines(); ++l) {
     const LineIndex line{l};
     const double pmax = network.line(line).pmax;

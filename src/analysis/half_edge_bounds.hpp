@@ -40,6 +40,13 @@ inline constexpr double kRefinementTolerance = 1e-12;
 // cycle admits no balanced operating point, and the values reached are still valid bounds.
 inline constexpr std::size_t kRefinementUpdatesPerHalfEdge = 64;
 
+// Buses of larger degree get all their half-edges evaluated at once, from prefix and suffix
+// sums of the bus's dependencies (O(deg) instead of O(deg^2); no subtraction, so no
+// inf - inf and no cancellation). Below it, the direct sum is cheaper. Used where that adds
+// no dependency cycle: faithful always (non-key lines form a forest), tightened on radial
+// networks; tightened on meshes keeps the direct sums (O(deg^2) at a hub).
+inline constexpr std::size_t kHubDegree = 16;
+
 enum class HalfEdgeKind : std::size_t { Sourcing = 0, Sinking = 1 };
 
 [[nodiscard]] inline std::size_t halfEdge(LineIndex l, bool reversed) {
@@ -48,41 +55,58 @@ enum class HalfEdgeKind : std::size_t { Sourcing = 0, Sinking = 1 };
 [[nodiscard]] inline LineIndex lineOf(std::size_t half_edge) { return LineIndex{half_edge / 2}; }
 
 struct HalfEdgeFrame {
-  std::size_t half_edge = 0;
-  std::size_t next = 0;  // next incidence of the pivot bus to read
+  std::uint32_t half_edge = 0;
+  std::uint32_t next = 0;  // next incidence of the pivot bus to read
   double sum = 0.0;
+  bool hub = false;        // evaluates all half-edges of its pivot (see kHubDegree)
 };
 
 struct BusFrame {
-  BusIndex bus;
-  std::size_t parent_line = 0;  // line index, or kNoLine at a DFS root
-  std::size_t next = 0;
+  std::uint32_t bus = 0;
+  std::uint32_t parent_line = 0;  // line index, or kNoLine at a DFS root
+  std::uint32_t next = 0;
+};
+
+// Compact copy of what the recursion reads, rebuilt by prepareHalfEdges() in two sequential
+// passes over the lines, so that the DFS touches small arrays instead of Bus/Line records.
+struct HalfEdgeTopology {
+  std::vector<std::uint32_t> offset;        // incidences of bus b: [offset[b], offset[b+1])
+  std::vector<std::uint32_t> in_half_edge;  // per incidence: the half-edge into the bus (line order)
+  std::vector<std::uint32_t> tail;          // per half-edge: its tail bus
+  std::vector<double> source_base;          // per bus: pg_max
+  std::vector<double> sink_base;            // per bus: pl_max - pg_min
+  std::vector<double> key_cap;              // per line: pmax if key line, else +inf
+  bool radial = false;                      // L + 1 = N (networks are connected)
 };
 
 // Every buffer Procedure 5.1 needs, sized on first use and reused afterwards.
 struct HalfEdgeBuffers {
+  HalfEdgeTopology topology;
   std::array<std::vector<double>, 2> value;         // [kind][half-edge]
-  std::array<std::vector<std::uint8_t>, 2> state;   // HalfEdgeState per [kind][half-edge]
+  std::array<std::vector<std::uint8_t>, 2> state;   // DFS state per [kind][half-edge]
   std::array<std::vector<std::uint8_t>, 2> provisional;  // read a +inf placeholder
   std::vector<HalfEdgeFrame> stack;
-  std::vector<std::size_t> queue;                   // refinement ring buffer
+  std::vector<double> suffix;                       // hub evaluation scratch
+  std::vector<std::uint32_t> queue;                 // refinement ring buffer
   std::vector<std::uint8_t> queued;
   std::vector<std::uint8_t> bus_state;              // key-free cycle search
-  std::vector<std::size_t> bus_position;            // position on the bus DFS stack
+  std::vector<std::uint32_t> bus_position;          // position on the bus DFS stack
   std::vector<BusFrame> bus_stack;
   std::vector<LineIndex> cycle;                     // the key-free cycle found, in order
 };
 
-// True (and buffers.cycle filled, lines in order around the cycle) when the lines not in
-// `key` contain a cycle (Lemma 5.1 then does not apply).
-[[nodiscard]] bool findKeyFreeCycle(const Network& network, const KeyLineSet& key,
-                                    HalfEdgeBuffers& buffers);
+// Fills buffers.topology for this network and key line set (networks up to 2^31 lines).
+void prepareHalfEdges(const Network& network, const KeyLineSet& key, HalfEdgeBuffers& buffers);
 
-// Evaluates src/snk on half-edges. Precondition: findKeyFreeCycle() returned false.
+// True (and buffers.cycle filled, lines in order around the cycle) when the lines not in
+// the key line set contain a cycle (Lemma 5.1 then does not apply). After prepareHalfEdges().
+[[nodiscard]] bool findKeyFreeCycle(HalfEdgeBuffers& buffers);
+
+// Evaluates src/snk on half-edges. Preconditions: prepareHalfEdges() ran and
+// findKeyFreeCycle() returned false.
 class HalfEdgeEvaluator {
  public:
-  HalfEdgeEvaluator(const Network& network, const KeyLineSet& key, BoundMethod method,
-                    HalfEdgeBuffers& buffers);
+  HalfEdgeEvaluator(BoundMethod method, HalfEdgeBuffers& buffers);
 
   // src (Sourcing) or snk (Sinking) of a half-edge. Faithful evaluates lazily (memoized);
   // tightened evaluates everything on first use.
@@ -92,19 +116,18 @@ class HalfEdgeEvaluator {
   [[nodiscard]] bool converged() const { return converged_; }
 
  private:
-  [[nodiscard]] bool isKey(LineIndex l) const;
-  [[nodiscard]] BusIndex pivot(HalfEdgeKind kind, std::size_t half_edge) const;
-  [[nodiscard]] std::size_t dependency(HalfEdgeKind kind, LineIndex l, BusIndex pivot) const;
-  [[nodiscard]] double base(HalfEdgeKind kind, std::size_t half_edge) const;
-  [[nodiscard]] double capped(std::size_t half_edge, double recursive) const;
-  [[nodiscard]] double recompute(HalfEdgeKind kind, std::size_t half_edge) const;
-  void evaluateFrom(HalfEdgeKind kind, std::size_t root);
+  [[nodiscard]] bool isKey(std::uint32_t half_edge) const;
+  [[nodiscard]] std::uint32_t pivot(HalfEdgeKind kind, std::uint32_t half_edge) const;
+  [[nodiscard]] double base(HalfEdgeKind kind, std::uint32_t half_edge) const;
+  [[nodiscard]] double recompute(HalfEdgeKind kind, std::uint32_t half_edge) const;
+  [[nodiscard]] HalfEdgeFrame frameFor(HalfEdgeKind kind, std::uint32_t half_edge) const;
+  void evaluateHub(HalfEdgeKind kind, std::uint32_t bus);
+  void evaluateFrom(HalfEdgeKind kind, std::uint32_t root);
   void refine(HalfEdgeKind kind);
 
-  const Network& network_;
-  const KeyLineSet& key_;
   BoundMethod method_;
   HalfEdgeBuffers& buffers_;
+  const HalfEdgeTopology& topology_;
   bool all_evaluated_ = false;
   bool converged_ = true;
 };

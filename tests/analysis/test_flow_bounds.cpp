@@ -384,3 +384,158 @@ TEST_CASE("Procedure 5.1 on 10,000 lines with key lines is fast", "[bounds][scal
     }
   }
 }
+
+namespace {
+// The four half-edge values of every line, read back from the output: src/snk[2l] run
+// from -> to, [2l+1] to -> from.
+struct HalfEdgeValues {
+  std::vector<double> src, snk;
+};
+
+HalfEdgeValues readBack(const FlowBounds& fb) {
+  HalfEdgeValues v{std::vector<double>(2 * fb.lines.size()), std::vector<double>(2 * fb.lines.size())};
+  for (std::size_t l = 0; l < fb.lines.size(); ++l) {
+    v.src[2 * l] = fb.lines[l].ub_sourcing;
+    v.src[2 * l + 1] = -fb.lines[l].lb_sourcing;
+    v.snk[2 * l] = fb.lines[l].ub_sinking;
+    v.snk[2 * l + 1] = -fb.lines[l].lb_sinking;
+  }
+  return v;
+}
+
+std::size_t halfEdgeFrom(const Network& net, LineIndex l, BusIndex tail) {
+  return 2 * l.value() + (net.line(l).from == tail ? 0 : 1);
+}
+
+// SPEC §5 recursion evaluated once on given values (the test's own, naive O(sum deg^2) code).
+bool isFixpoint(const Network& net, const KeyLineSet& key, BoundMethod method, const HalfEdgeValues& v) {
+  const auto close = [](double a, double b) {
+    if (std::isinf(a) || std::isinf(b)) return a == b;
+    return std::abs(a - b) <= 1e-9 * (1.0 + std::abs(b));
+  };
+  for (std::size_t l = 0; l < net.numLines(); ++l) {
+    const Line& line = net.line(LineIndex{l});
+    for (const bool reversed : {false, true}) {
+      const BusIndex a = reversed ? line.to : line.from;
+      const BusIndex b = reversed ? line.from : line.to;
+      double src = net.bus(a).pg_max;
+      for (const Incidence& inc : net.incident(a))
+        if (inc.line.value() != l) src += v.src[halfEdgeFrom(net, inc.line, inc.neighbor)];
+      double snk = net.bus(b).pl_max - net.bus(b).pg_min;
+      for (const Incidence& inc : net.incident(b))
+        if (inc.line.value() != l) snk += v.snk[halfEdgeFrom(net, inc.line, b)];
+      if (key.contains(LineIndex{l})) {
+        src = method == BoundMethod::Faithful ? line.pmax : std::min(line.pmax, src);
+        snk = method == BoundMethod::Faithful ? line.pmax : std::min(line.pmax, snk);
+      }
+      const std::size_t h = 2 * l + (reversed ? 1 : 0);
+      if (!close(v.src[h], src) || !close(v.snk[h], snk)) return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
+TEST_CASE("tightened on a triangle: the recursion runs around the key line's cycle", "[bounds]") {
+  // Buses 1..3: pg in [0, 1], pl_max 1; lines 1->2 (key), 2->3, 3->1, all pmax 5 (B 10).
+  // src(1->2) = min(5, 1 + src(3->1)), src(3->1) = 1 + src(2->3), src(2->3) = 1 + src(1->2):
+  // x = min(5, 3 + x) has greatest fixpoint 5, so src(2->3) = 6, src(3->1) = 7; likewise
+  // snk. Rows: 1-2 (5, 5, -5, -5), 2-3 (6, 7, -7, -6), 3-1 (7, 6, -6, -7): equal to faithful.
+  std::vector<Bus> buses(3);
+  for (std::size_t b = 0; b < 3; ++b) {
+    buses[b].id = std::to_string(b + 1);
+    buses[b].droop_gain = 0.3;
+    buses[b].pg_max = 1.0;
+    buses[b].pl_max = 1.0;
+  }
+  const auto make_line = [](std::size_t from, std::size_t to) {
+    Line line;
+    line.id = std::to_string(from + 1) + "-" + std::to_string(to + 1);
+    line.from = BusIndex{from};
+    line.to = BusIndex{to};
+    line.susceptance = 10.0;
+    line.pmax = 5.0;
+    return line;
+  };
+  const Network net("triangle", std::move(buses), {make_line(0, 1), make_line(1, 2), make_line(2, 0)});
+  const KeyLineSet key = keys(net, {"1-2"});
+  for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened}) {
+    const FlowBounds fb = boundLineFlows(net, key, method);
+    REQUIRE(fb.status == BoundsStatus::Ok);
+    CHECK_FALSE(fb.satisficing);
+    checkRow(net, fb, key, {"1-2", true, 5.0, 5.0, -5.0, -5.0, 5.0, -5.0, 5.0, true});
+    checkRow(net, fb, key, {"2-3", false, 6.0, 7.0, -7.0, -6.0, 6.0, -6.0, 5.0, false});
+    checkRow(net, fb, key, {"3-1", false, 7.0, 6.0, -6.0, -7.0, 6.0, -6.0, 5.0, false});
+  }
+}
+
+TEST_CASE("both methods return a fixpoint of their recursion", "[bounds][property]") {
+  std::mt19937_64 rng(23);
+  for (std::uint64_t seed = 0; seed < 80; ++seed) {
+    const std::size_t extra = seed % 3 == 0 ? 0 : 1 + seed % 9;
+    const Network net = randomNetwork({4 + seed % 14, extra, 0.25, seed % 4 == 1}, 3100 + seed);
+    const KeyLineSet key = breakAllCycles(net, randomKeySet(net.numLines(), 0.4, rng));
+    for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened}) {
+      const FlowBounds fb = boundLineFlows(net, key, method);
+      REQUIRE(fb.status == BoundsStatus::Ok);
+      INFO("seed " << seed << " method " << toString(method));
+      CHECK(isFixpoint(net, key, method, readBack(fb)));
+    }
+  }
+}
+
+TEST_CASE("hub buses of high degree: same recursion, linear cost", "[bounds][scale]") {
+  // Hub bus 0 with 40 spokes (above the prefix/suffix threshold), each spoke bus k has a
+  // pendant bus: pg in [-1, 1], pl_max 1 everywhere. E_Key = {}: the spoke line 0->k has
+  // src(0->k) = 1 + 39 * src(k->0) = 1 + 39 * (1 + 1) = 79.
+  std::mt19937_64 rng(41);
+  constexpr std::size_t kSpokes = 40;
+  for (const int variant : {0, 1, 2}) {
+    const bool grid_hub = variant == 1;
+    const bool meshed = variant == 2;  // rim lines k -> k+1 close cycles through the hub
+    std::vector<Bus> buses(1 + 2 * kSpokes);
+    for (std::size_t b = 0; b < buses.size(); ++b) {
+      buses[b].id = std::to_string(b);
+      buses[b].droop_gain = 0.3;
+      buses[b].pg_min = -1.0;
+      buses[b].pg_max = 1.0;
+      buses[b].pl_max = 1.0;
+    }
+    if (grid_hub) {
+      buses[0].kind = BusKind::Infinite;
+      buses[0].pg_min = -kInf;
+      buses[0].pg_max = kInf;
+      buses[0].pl_max = 0.0;
+    }
+    std::vector<Line> lines;
+    const auto add = [&](std::size_t from, std::size_t to) {
+      Line line;
+      line.id = std::to_string(from) + "-" + std::to_string(to);
+      line.from = BusIndex{from};
+      line.to = BusIndex{to};
+      line.susceptance = 500.0;
+      line.pmax = 1.5;
+      lines.push_back(line);
+    };
+    for (std::size_t k = 1; k <= kSpokes; ++k) add(0, k);
+    for (std::size_t k = 1; k <= kSpokes; ++k) add(k + kSpokes, k);
+    if (meshed)
+      for (std::size_t k = 1; k < kSpokes; ++k) add(k, k + 1);
+    const Network net("hub", std::move(buses), std::move(lines));
+    if (!meshed) {
+      const FlowBounds fb = boundLineFlows(net, KeyLineSet(net.numLines()), BoundMethod::Faithful);
+      REQUIRE(fb.status == BoundsStatus::Ok);
+      CHECK(fb.lines[0].ub_sourcing == (grid_hub ? kInf : 79.0));
+      CHECK(fb.lines[0].lb_sourcing == -2.0);
+    }
+    for (int trial = 0; trial < 10; ++trial) {
+      const KeyLineSet key = breakAllCycles(net, randomKeySet(net.numLines(), 0.3, rng));
+      for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened}) {
+        const FlowBounds b = boundLineFlows(net, key, method);
+        INFO("variant " << variant << " method " << toString(method));
+        REQUIRE(b.status == BoundsStatus::Ok);
+        CHECK(isFixpoint(net, key, method, readBack(b)));
+      }
+    }
+  }
+}
