@@ -1,0 +1,56 @@
+#pragma once
+// Helpers shared by the simulation tests: scenarios from input vectors, CED configurations of
+// the SPEC examples.
+#include <string>
+
+#include "cedplan/model/network.hpp"
+#include "cedplan/model/scenario.hpp"
+#include "cedplan/simulation/control.hpp"
+#include "cedplan/simulation/simulator.hpp"
+
+namespace cedplan::testing {
+
+// Every bus's P_Ref and P0_L as one InputChange.
+inline InputChange allInputs(const Injections& inputs) {
+  InputChange change;
+  for (std::size_t b = 0; b < inputs.pref.size(); ++b) {
+    change.pref.emplace_back(BusIndex{b}, inputs.pref[b]);
+    change.pload.emplace_back(BusIndex{b}, inputs.pload[b]);
+  }
+  return change;
+}
+
+// Inputs `before` until `at`, then `after`, until `duration`.
+inline Scenario stepScenario(const Injections& before, double at, const Injections& after, double duration) {
+  Scenario s;
+  s.name = "step";
+  s.duration = duration;
+  s.initial = allInputs(before);
+  s.steps.push_back({at, allInputs(after)});
+  return s;
+}
+
+inline Scenario constantScenario(const Injections& inputs, double duration) {
+  Scenario s;
+  s.name = "constant";
+  s.duration = duration;
+  s.initial = allInputs(inputs);
+  return s;
+}
+
+// A CED inverter at `bus` on `line` (ids as in the example files).
+inline CedControl cedAt(const Network& network, const char* bus, const char* line, double gamma_max,
+                        double epsilon) {
+  return {*network.findBus(bus), *network.findLine(line), gamma_max, epsilon};
+}
+
+// Tight tolerances for the oracle comparisons.
+inline SimulationOptions accurateOptions(std::size_t samples = 0) {
+  SimulationOptions o;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  o.max_samples = samples;
+  return o;
+}
+
+}  // namespace cedplan::testing

@@ -1,0 +1,90 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "cedplan/simulation/droop_dynamics.hpp"
+#include "cedplan/simulation/equilibrium.hpp"
+#include "cedplan/simulation/simulator.hpp"
+#include "simulation_fixtures.hpp"
+#include "support/example_networks.hpp"
+#include "support/generators.hpp"
+
+using namespace cedplan;
+using namespace cedplan::testing;
+
+namespace {
+
+// The final simulated state equals the Newton equilibrium of the final inputs to 1e-6: angles
+// relative to the equilibrium's reference bus (the infinite bus, else the first bus) and every
+// bus's frequency offset.
+void checkSteadyState(const Network& net, const ControlConfiguration& control, const Scenario& scenario) {
+  const SimulationResult r = simulate(net, control, scenario, accurateOptions());
+  REQUIRE(r.status == SimulationStatus::Ok);
+  CHECK(r.synchronized);
+  const Equilibrium eq =
+      findEquilibrium(net, control, inputsAt(scenario, net.numBuses(), scenario.duration));
+  REQUIRE(eq.converged());
+  const bool grid = net.infiniteBus().has_value();
+  const double reference = grid ? 0.0 : r.buses[0].final_angle;
+  for (std::size_t b = 0; b < net.numBuses(); ++b) {
+    INFO("bus " << net.bus(BusIndex{b}).id);
+    CHECK(r.buses[b].final_angle - reference == Approx(eq.angles[b]).margin(1e-6));
+    const double expected_omega = net.bus(BusIndex{b}).kind == BusKind::Infinite ? 0.0 : eq.frequency;
+    CHECK(r.buses[b].final_delta_omega == Approx(expected_omega).margin(1e-6));
+  }
+}
+
+Injections scaledRandom(const Network& net, std::mt19937_64& rng, double scale) {
+  Injections in = randomInjections(net, rng);
+  for (double& v : in.pref) v *= scale;
+  for (double& v : in.pload) v *= scale;
+  return in;
+}
+
+Network withConductance(const Network& net, double g_over_b) {
+  std::vector<Line> lines = net.lines();
+  for (Line& l : lines) l.conductance = g_over_b * l.susceptance;
+  return Network(net.name(), net.buses(), lines);
+}
+
+}  // namespace
+
+TEST_CASE("Simulated steady state equals the Newton equilibrium: six-bus radial, droop and CED", "[steady]") {
+  const Network net = sixBusRadial();
+  // From the scenario's initial inputs to a shifted, unbalanced load (Delta omega_COM != 0).
+  const Injections before = inputsAt(net.scenarios()[0], net.numBuses(), 0.0);
+  Injections after = before;
+  after.pload[2] = 1.0;  // tie 3-4 then carries 1.15 of its capacity 1.5: slowest decay ~0.2/s
+  after.pload[3] = 2.0;
+  after.pload[4] = 0.8;
+  checkSteadyState(net, {}, stepScenario(before, 1.0, after, 80.0));
+  // The SPEC scenario under asymmetric CED at bus 3 (the 3-4 constraint active).
+  checkSteadyState(net, {{cedAt(net, "3", "3-4", 9.9, 0.2)}}, net.scenarios()[0]);
+}
+
+TEST_CASE("Simulated steady state equals the Newton equilibrium: grid-tied3 under CED", "[steady]") {
+  const Network net = gridTied3();
+  checkSteadyState(net, {{cedAt(net, "2", "2-4", 1.1 * 19.0 / 3.5, 0.2)}}, net.scenarios()[0]);
+}
+
+TEST_CASE("Simulated steady state equals the Newton equilibrium: random mesh, lossless and lossy", "[steady]") {
+  const Network net = randomNetwork({12, 6, 0.25, false}, 21);
+  std::mt19937_64 rng(7);
+  const Injections before = scaledRandom(net, rng, 0.3);
+  const Injections after = scaledRandom(net, rng, 0.3);
+  checkSteadyState(net, {}, stepScenario(before, 1.0, after, 60.0));
+  checkSteadyState(withConductance(net, 0.1), {}, stepScenario(before, 1.0, after, 60.0));
+}
+
+TEST_CASE("Sparse (KLU) path: a 90-bus mesh reaches its Newton equilibrium", "[steady]") {
+  const Network net = randomNetwork({90, 30, 0.2, true}, 22);
+  REQUIRE(net.numBuses() - 1 > 60);  // above kSparseJacobianStates
+  std::mt19937_64 rng(8);
+  const Injections before = scaledRandom(net, rng, 0.2);
+  const Injections after = scaledRandom(net, rng, 0.2);
+  const Scenario scenario = stepScenario(before, 1.0, after, 800.0);  // slowest mode decays at ~0.03/s
+  const SimulationResult r = simulate(net, {}, scenario, accurateOptions());
+  REQUIRE(r.status == SimulationStatus::Ok);
+  CHECK(r.stats.sparse);
+  checkSteadyState(net, {}, scenario);
+}
