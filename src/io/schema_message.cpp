@@ -104,11 +104,17 @@ bool SchemaMessages::underNonFinite(const DocumentPath& path) const {
   return false;
 }
 
-bool SchemaMessages::hasErrorBelow(const DocumentPath& path, const std::vector<RawSchemaError>& all) const {
+SchemaMessages::SchemaMessages(const nlohmann::ordered_json& schema, const JsonDocument& document,
+                               const std::vector<RawSchemaError>& all)
+    : walker_(schema), document_(document) {
+  for (const RawSchemaError& error : all) error_paths_.insert(error.path);
+}
+
+bool SchemaMessages::hasErrorBelow(const DocumentPath& path) const {
   if (underNonFinite(path)) return true;
-  for (const RawSchemaError& other : all)
-    if (startsWith(other.path, path)) return true;
-  return false;
+  // Paths extending `path` sort right after it.
+  const auto it = error_paths_.lower_bound(path);
+  return it != error_paths_.end() && startsWith(*it, path);
 }
 
 SchemaProblem SchemaMessages::located(DocumentPath path, PathIndex::Anchor anchor, std::string what,
@@ -118,8 +124,7 @@ SchemaProblem SchemaMessages::located(DocumentPath path, PathIndex::Anchor ancho
   return {std::move(path), std::move(problem)};
 }
 
-std::vector<SchemaProblem> SchemaMessages::rewrite(const RawSchemaError& error,
-                                                   const std::vector<RawSchemaError>& all) const {
+std::vector<SchemaProblem> SchemaMessages::rewrite(const RawSchemaError& error) const {
   const std::string& text = error.description;
   const DocumentPath& path = error.path;
   if (underNonFinite(path)) return {};  // already reported as "not a finite number"
@@ -130,7 +135,15 @@ std::vector<SchemaProblem> SchemaMessages::rewrite(const RawSchemaError& error,
     // (a key this kind of element must not have).
     DocumentPath key_path = path;
     key_path.push_back(quotedName(text));
-    if (valueAt(key_path) == nullptr || hasErrorBelow(key_path, all)) return {};
+    if (valueAt(key_path) == nullptr) return {};
+    const nlohmann::ordered_json* subschema = walker_.at(path);
+    const std::string kind = busKindAt(path);
+    if (subschema != nullptr && !kind.empty()) {
+      const std::vector<std::string> forbidden = walker_.forbiddenFor(*subschema, kind);
+      if (std::find(forbidden.begin(), forbidden.end(), key_path.back()) != forbidden.end())
+        return {forbiddenKey(path, key_path.back())};
+    }
+    if (hasErrorBelow(key_path)) return {};
     return {forbiddenKey(path, key_path.back())};
   }
   if (startsWithText(text, "Missing required property")) return {missingKey(path, quotedName(text))};

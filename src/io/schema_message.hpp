@@ -4,6 +4,7 @@
 //   wrong type -> expected a number, got string "abc"
 //   missing required key 'pmax' -> what pmax is
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -25,19 +26,18 @@ struct SchemaProblem {
 
 class SchemaMessages {
  public:
-  SchemaMessages(const nlohmann::ordered_json& schema, const JsonDocument& document)
-      : walker_(schema), document_(document) {}
+  SchemaMessages(const nlohmann::ordered_json& schema, const JsonDocument& document,
+                 const std::vector<RawSchemaError>& all);
 
-  // Zero or more problems for one valijson error; `all` lets summary errors be dropped
+  // Zero or more problems for one valijson error; summary errors are dropped
   // when a more specific one exists.
-  [[nodiscard]] std::vector<SchemaProblem> rewrite(const RawSchemaError& error,
-                                                   const std::vector<RawSchemaError>& all) const;
+  [[nodiscard]] std::vector<SchemaProblem> rewrite(const RawSchemaError& error) const;
 
  private:
   [[nodiscard]] const nlohmann::json* valueAt(const DocumentPath& path) const;
   [[nodiscard]] std::string busKindAt(const DocumentPath& path) const;  // "" unless a bus with a kind
   [[nodiscard]] bool underNonFinite(const DocumentPath& path) const;
-  [[nodiscard]] bool hasErrorBelow(const DocumentPath& path, const std::vector<RawSchemaError>& all) const;
+  [[nodiscard]] bool hasErrorBelow(const DocumentPath& path) const;
   [[nodiscard]] SchemaProblem located(DocumentPath path, PathIndex::Anchor anchor, std::string what,
                                       std::string expected) const;
 
@@ -52,6 +52,7 @@ class SchemaMessages {
 
   SchemaWalker walker_;
   const JsonDocument& document_;
+  std::set<DocumentPath> error_paths_;  // of all valijson errors, for prefix queries
 };
 
 }  // namespace cedplan::io::detail

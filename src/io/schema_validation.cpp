@@ -63,10 +63,10 @@ SchemaReport validateAgainstSchema(const JsonDocument& document) {
     return report;
   }
   const nlohmann::ordered_json schema = nlohmann::ordered_json::parse(networkSchemaText());
-  const SchemaMessages messages(schema, document);
+  const SchemaMessages messages(schema, document, raw);
   std::set<std::pair<DocumentPath, std::string>> seen;
   for (const RawSchemaError& error : raw) {
-    for (SchemaProblem& problem : messages.rewrite(error, raw)) {
+    for (SchemaProblem& problem : messages.rewrite(error)) {
       if (!seen.emplace(problem.path, problem.problem.what).second) continue;
       report.error_paths.push_back(problem.path);
       report.problems.push_back(std::move(problem.problem));

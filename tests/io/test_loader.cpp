@@ -232,3 +232,12 @@ TEST_CASE("parseNetwork never throws on arbitrary bytes", "[io][loader]") {
     CHECK_NOTHROW((void)cedplan::parseNetwork(text, "fuzz.yaml"));
   }
 }
+
+TEST_CASE("an infinite bus is told that pg_min is not its key, even when the value is -.inf", "[io][loader]") {
+  const std::vector<Diagnostic> diagnostics = parseFail(R"(cedplan: 1
+buses: [{id: 1, kind: infinite, pg_min: -.inf}]
+lines: []
+)");
+  CHECK(anyContains(diagnostics, "key 'pg_min' is not allowed at a bus of kind 'infinite'"));
+  CHECK(anyContains(diagnostics, "is not a finite number"));
+}
