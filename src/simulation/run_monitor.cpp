@@ -20,7 +20,8 @@ RunMonitor::RunMonitor(const DroopDynamics& dynamics, const ControlConfiguration
       pg_max_(control.ced.size(), -std::numeric_limits<double>::infinity()),
       max_samples_(max_samples),
       scratch_y_(dynamics.numStates()),
-      scratch_rate_(dynamics.numStates()) {
+      scratch_rate_(dynamics.numStates()),
+      step_rate_(dynamics.numStates()) {
   for (std::size_t s = 0; s < dynamics.numStates(); ++s) total_damping_ += dynamics.dampingOf(s);
   if (max_samples_ >= 2) sample_interval_ = duration / static_cast<double>(max_samples_ - 1);
   for (std::size_t b = 0; b < dynamics.network().numBuses(); ++b)
@@ -61,7 +62,7 @@ double RunMonitor::simulatedCom(std::span<const double> rate) const {
 
 void RunMonitor::beginSegment(double t, std::span<const double> y) {
   for (LineWatch& w : lines_) w.trend_valid = false;  // d/dt jumps with the inputs
-  std::vector<double> rate(dynamics_.numStates());
+  std::vector<double>& rate = step_rate_;
   dynamics_.derivative(y, rate);
   if (t == 0.0 && max_samples_ >= 2 && next_sample_ == 0) {
     sample(0.0, y);
@@ -80,7 +81,7 @@ void RunMonitor::step(double t, std::span<const double> y, const Interpolant& in
     sample(ts, scratch_y_);
     ++next_sample_;
   }
-  std::vector<double> rate(dynamics_.numStates());
+  std::vector<double>& rate = step_rate_;
   dynamics_.derivative(y, rate);
   observe(t, y, rate, false, &interpolant);
 }

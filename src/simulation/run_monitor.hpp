@@ -67,7 +67,7 @@ class RunMonitor {
   double last_t_ = 0.0;
   std::vector<double> last_y_, last_rate_;
   // Scratch.
-  mutable std::vector<double> scratch_y_, scratch_rate_;
+  std::vector<double> scratch_y_, scratch_rate_, step_rate_;
 };
 
 }  // namespace cedplan::detail
