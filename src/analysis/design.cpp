@@ -104,9 +104,10 @@ void addChecks(const Network& network, const DesignOptions& options, Design& des
   std::vector<CedAssignment> sigma;
   for (const CedDesign& d : design.ced) sigma.push_back(d.assignment);
   const std::vector<std::string> violations = placementViolations(network, design.key, sigma);
-  addCheck(design, "definition_6_6", violations.empty() && undeployable.empty(),
-           violations.empty() ? std::to_string(sigma.size()) + " CED inverter(s), each enforcing one key line"
-                              : violations.front());
+  const bool placed = violations.empty() && undeployable.empty();
+  addCheck(design, "definition_6_6", placed,
+           placed ? std::to_string(sigma.size()) + " CED inverter(s), each enforcing one key line"
+                  : (undeployable.empty() ? violations.front() : undeployable.front()));
   // Definition 6.7: recompute the required bound from the tension bounds.
   std::string gamma_problem;
   for (const CedDesign& d : design.ced) {
@@ -157,15 +158,20 @@ Design designConfiguration(const Network& network, const DesignOptions& options)
     design.search = searchKeyLineSets(network, search_options);
     design.key_source = "search";
     const auto chosen = chooseKeySet(network, *design.search, options);
-    if (!chosen) {
-      design.key = KeyLineSet(network.numLines());
-      design.reason = design.search->satisficing.empty()
-                          ? "no constraint-satisficing key line set was found"
-                          : "no constraint-satisficing key line set admits a Definition 6.6 placement";
-      if (!design.search->complete) design.reason += " (the search stopped at its time limit)";
-    } else {
+    if (chosen) {
       design.key = *chosen;
+    } else if (design.search->satisficing.empty()) {
+      design.key = KeyLineSet(network.numLines());
+      design.reason = "no constraint-satisficing key line set was found";
+    } else {
+      // Report on the smallest satisficing set: it passes Theorem 5.1 but cannot be deployed.
+      design.key = *std::min_element(design.search->satisficing.begin(), design.search->satisficing.end(),
+                                     [](const KeyLineSet& a, const KeyLineSet& b) { return a.size() < b.size(); });
+      design.reason = "no constraint-satisficing key line set admits a Definition 6.6 placement (" +
+                      std::to_string(design.search->satisficing.size()) + " satisficing sets found; the smallest, {" +
+                      joinLineIds(network, design.key.lines()) + "}, is shown)";
     }
+    if (!chosen && !design.search->complete) design.reason += " (the search stopped at its time limit)";
   }
 
   design.bounds = boundLineFlows(network, design.key, options.method);

@@ -101,7 +101,11 @@ TEST_CASE("meshed: the only cycle runs through network buses, so no configuratio
   CHECK_THAT(d.reason, Catch::Contains("admits a Definition 6.6 placement"));
   REQUIRE(d.search.has_value());
   CHECK_FALSE(d.search->satisficing.empty());
-  CHECK_FALSE(check(d, "theorem_5_1").pass);  // the fallback empty key set leaves the cycle unbounded
+  // The smallest satisficing set is reported: it passes Theorem 5.1 but has a line between two
+  // network buses (every satisficing set must break the cycle 4-5-6 of network buses).
+  CHECK(check(d, "theorem_5_1").pass);
+  CHECK_FALSE(check(d, "key_lines_deployable").pass);
+  CHECK_THAT(check(d, "key_lines_deployable").detail, Catch::Contains("is a network bus"));
 }
 
 TEST_CASE("a given key line at a network bus is reported undeployable", "[design]") {

@@ -161,13 +161,13 @@ TEST_CASE("usage errors exit 2 with a message naming the problem", "[cli]") {
 }
 
 TEST_CASE("search refuses --mode all on a network where 2^L is hopeless unless forced", "[cli]") {
-  // A 40-bus path: 39 lines.
+  // A 40-bus path: 39 lines, loads so light that every one of the 2^39 key sets is satisficing.
   const std::string path = tempPath("path40.yaml");
   {
     std::ofstream out(path);
     out << "cedplan: 1\nname: path\nbuses:\n";
     for (int b = 1; b <= 40; ++b)
-      out << "  - {id: " << b << ", kind: inverter, R: 0.3, pg_min: 0, pg_max: 1, pl_max: 1}\n";
+      out << "  - {id: " << b << ", kind: inverter, R: 0.3, pg_min: 0, pg_max: 0.01, pl_max: 0.01}\n";
     out << "lines:\n";
     for (int b = 1; b < 40; ++b) out << "  - {from: " << b << ", to: " << b + 1 << ", B: 5, pmax: 4}\n";
   }
@@ -177,7 +177,7 @@ TEST_CASE("search refuses --mode all on a network where 2^L is hopeless unless f
   const CliResult d = runCli({"design", path});
   CHECK(d.exit_code == 2);
   CHECK_THAT(d.err, Catch::Contains("--key"));
-  const CliResult forced = runCli({"search", path, "--force", "--time-limit", "0.2"});
+  const CliResult forced = runCli({"search", path, "--method", "tightened", "--force", "--time-limit", "0.2"});
   CHECK(forced.exit_code == 0);
   CHECK(parsedOutput(forced)["complete"] == false);
   std::filesystem::remove(path);
