@@ -18,6 +18,7 @@ RunMonitor::RunMonitor(const DroopDynamics& dynamics, const ControlConfiguration
       lines_(dynamics.network().numLines()),
       pg_min_(control.ced.size(), std::numeric_limits<double>::infinity()),
       pg_max_(control.ced.size(), -std::numeric_limits<double>::infinity()),
+      duration_(duration),
       max_samples_(max_samples),
       scratch_y_(dynamics.numStates()),
       scratch_rate_(dynamics.numStates()),
@@ -74,8 +75,7 @@ void RunMonitor::beginSegment(double t, std::span<const double> y) {
 void RunMonitor::step(double t, std::span<const double> y, const Interpolant& interpolant) {
   // Samples inside (previous point, t], taken from the interpolant.
   while (max_samples_ >= 2 && next_sample_ < max_samples_) {
-    const double ts = next_sample_ + 1 == max_samples_ ? (max_samples_ - 1) * sample_interval_
-                                                       : static_cast<double>(next_sample_) * sample_interval_;
+    const double ts = next_sample_ + 1 == max_samples_ ? duration_ : static_cast<double>(next_sample_) * sample_interval_;
     if (ts > t * (1.0 + 1e-14)) break;
     interpolant(std::min(ts, t), scratch_y_);
     sample(ts, scratch_y_);
@@ -219,7 +219,9 @@ void RunMonitor::finish(SimulationResult& result) const {
     // gamma is nondecreasing in |P|, so its peak is gamma at the line's peak flow.
     result.ced.push_back({c.bus, c.line,
                           boundedGain(lines_[c.line.value()].max_abs, net.line(c.line).pmax, c.gamma_max, c.epsilon),
-                          pg_min_[i], pg_max_[i]});
+                          pg_min_[i], pg_max_[i],
+                          pg_min_[i] >= net.bus(c.bus).pg_min - tol::kRatingSlack &&
+                              pg_max_[i] <= net.bus(c.bus).pg_max + tol::kRatingSlack});
   }
 
   // Phase slip and the groups that separated (union-find over the lines that held).

@@ -59,6 +59,7 @@ class RunMonitor {
   double previous_spread_ = 0.0;
   double settling_time_ = 0.0;
   // Samples.
+  double duration_;
   std::size_t max_samples_;
   double sample_interval_ = 0.0;
   std::size_t next_sample_ = 0;

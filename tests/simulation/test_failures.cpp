@@ -59,4 +59,7 @@ TEST_CASE("Exhausting the step budget is an integrator failure naming the time",
   CHECK(r.status == SimulationStatus::IntegratorFailure);
   CHECK(r.message.find("sim.max_steps = 20") != std::string::npos);
   CHECK(r.end_time < 35.0);
+  // CVODE's counters restart at every CVodeReInit; the reported total is still the step count.
+  CHECK(r.stats.steps == 20);
+  CHECK(r.stats.restarts >= 1);
 }

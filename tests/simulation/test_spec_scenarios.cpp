@@ -54,6 +54,10 @@ TEST_CASE("Six-bus radial load-shift-to-bus-4: CED at bus 3 synchronizes and hol
   REQUIRE(r.ced.size() == 1);
   CHECK(r.ced[0].gamma_peak > 1.0);
   CHECK(r.ced[0].gamma_peak <= 9.9);
+  // At the post-step equilibrium bus 3 absorbs 1.5037 p.u. (eq. 138 ramp; closed form in
+  // test_equilibrium): beyond its pg_min = -1, so the report must flag the rating.
+  CHECK(r.ced[0].pg_min_seen == Approx(-1.5037).margin(1e-4));
+  CHECK_FALSE(r.ced[0].within_rating);
 }
 
 TEST_CASE("Grid-tied3 table-6.6: CED at bus 2 on 2-4 synchronizes at zero frequency", "[scenario]") {
@@ -69,6 +73,7 @@ TEST_CASE("Grid-tied3 table-6.6: CED at bus 2 on 2-4 synchronizes at zero freque
   // The CED inverter supplies what the tie may not: its P_G exceeds pg_max = 2 (SPEC §9 rating).
   REQUIRE(r.ced.size() == 1);
   CHECK(r.ced[0].pg_max_seen > 2.0);
+  CHECK_FALSE(r.ced[0].within_rating);
 }
 
 TEST_CASE("Grid-tied3 table-6.6: plain droop loses synchronization after the last step", "[scenario]") {

@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -31,6 +32,16 @@ void checkSteadyState(const Network& net, const ControlConfiguration& control, c
     CHECK(r.buses[b].final_angle - reference == Approx(eq.angles[b]).margin(1e-6));
     const double expected_omega = net.bus(BusIndex{b}).kind == BusKind::Infinite ? 0.0 : eq.frequency;
     CHECK(r.buses[b].final_delta_omega == Approx(expected_omega).margin(1e-6));
+  }
+  // A plain droop inverter's power from the power balance obeys the droop law, eq. (4).
+  const Injections final_inputs = inputsAt(scenario, net.numBuses(), scenario.duration);
+  for (std::size_t b = 0; b < net.numBuses(); ++b) {
+    const Bus& bus = net.bus(BusIndex{b});
+    const bool ced = std::any_of(control.ced.begin(), control.ced.end(), [&](const CedControl& c) { return c.bus.value() == b; });
+    if (bus.kind != BusKind::Inverter || ced) continue;
+    INFO("bus " << bus.id);
+    CHECK(r.buses[b].final_pg ==
+          Approx(final_inputs.pref[b] - r.buses[b].final_delta_omega / bus.droop_gain).margin(1e-9));
   }
 }
 

@@ -41,6 +41,8 @@ struct CedResult {
   double gamma_peak = 1.0;   // gamma(max |P| of its line seen from its end)
   double pg_min_seen = 0.0;  // min / max of its P_G over the internal steps
   double pg_max_seen = 0.0;
+  bool within_rating = true;  // [pg_min_seen, pg_max_seen] inside the bus's [pg_min, pg_max]
+                              // (Lemma 6.2's assumption; false = inverter under-sized)
 };
 
 // Loss of synchronization: lines that slipped and the bus groups that separated

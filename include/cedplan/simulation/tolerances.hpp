@@ -34,6 +34,10 @@ inline constexpr double kSettleBand = 1e-3;
 inline constexpr double kSlipAngle = std::numbers::pi;
 inline constexpr double kSlipDwellTime = 1.0;
 
+// Slack (p.u.) when checking a CED inverter's P_G against its [pg_min, pg_max]: above the
+// integration error of P_G at default tolerances, far below any rating decision.
+inline constexpr double kRatingSlack = 1e-6;
+
 // Above this many states the Jacobian is a CSR matrix factored by KLU; below, a dense LU is
 // cheaper (a 60x60 dense LU is ~7e4 flops, comparable to KLU's bookkeeping on a sparse mesh).
 inline constexpr std::size_t kSparseJacobianStates = 60;
