@@ -64,7 +64,7 @@ void parseBusValues(const Network& network, const std::string& option, const std
 
 Network loadNetworkOrThrow(const std::string& path) { return loadNetwork(path); }
 
-void emit(const nlohmann::json& document, const std::optional<std::string>& output) {
+void emit(const nlohmann::ordered_json& document, const std::optional<std::string>& output) {
   const std::string text = toJsonText(document);
   if (output) {
     writeFileAtomically(*output, text);

@@ -31,6 +31,6 @@ void parseBusValues(const Network& network, const std::string& option, const std
 [[nodiscard]] Network loadNetworkOrThrow(const std::string& path);
 
 // Print to stdout, or write atomically to `output` when it is set.
-void emit(const nlohmann::json& document, const std::optional<std::string>& output);
+void emit(const nlohmann::ordered_json& document, const std::optional<std::string>& output);
 
 }  // namespace cedplan::cli

@@ -43,8 +43,8 @@ SearchOptions searchOptions(const std::string& mode, const std::string& method, 
 }
 
 // Cut check at one instant, with the instant recorded.
-nlohmann::json cutsAt(const Network& network, const Scenario& scenario, double at, const CutCheck& check) {
-  nlohmann::json doc = cutsReport(network, check);
+nlohmann::ordered_json cutsAt(const Network& network, const Scenario& scenario, double at, const CutCheck& check) {
+  nlohmann::ordered_json doc = cutsReport(network, check);
   doc["scenario"] = scenario.name;
   doc["at"] = at;
   return doc;
@@ -110,8 +110,8 @@ int runCuts(const CutsOptions& options) {
   // No instant given: check every piece of the piecewise-constant inputs, report the worst.
   std::vector<double> instants{0.0};
   for (const ScenarioStep& step : scenario->steps) instants.push_back(step.at);
-  nlohmann::json worst;
-  nlohmann::json pieces = nlohmann::json::array();
+  nlohmann::ordered_json worst;
+  nlohmann::ordered_json pieces = nlohmann::ordered_json::array();
   double worst_loadability = INFINITY;
   for (const double at : instants) {
     const CutCheck check = checkCuts(network, inputsAt(*scenario, network.numBuses(), at));

@@ -8,7 +8,7 @@
 
 namespace cedplan {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 json jsonNumber(double value, const char* what) {
   if (std::isnan(value)) throw NumericalError(std::string("non-finite value (NaN) computed for ") + what);

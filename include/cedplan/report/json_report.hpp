@@ -22,20 +22,20 @@ class NumericalError : public std::runtime_error {
 };
 
 // A finite number as itself, +-inf as "inf"/"-inf"; NaN throws NumericalError naming `what`.
-[[nodiscard]] nlohmann::json jsonNumber(double value, const char* what);
+[[nodiscard]] nlohmann::ordered_json jsonNumber(double value, const char* what);
 
-[[nodiscard]] nlohmann::json lineIdsJson(const Network& network, const KeyLineSet& set);
+[[nodiscard]] nlohmann::ordered_json lineIdsJson(const Network& network, const KeyLineSet& set);
 
-[[nodiscard]] nlohmann::json boundsReport(const Network& network, const KeyLineSet& key,
+[[nodiscard]] nlohmann::ordered_json boundsReport(const Network& network, const KeyLineSet& key,
                                           BoundMethod method, const FlowBounds& bounds);
-[[nodiscard]] nlohmann::json searchReport(const Network& network, const SearchOptions& options,
+[[nodiscard]] nlohmann::ordered_json searchReport(const Network& network, const SearchOptions& options,
                                           const SearchResult& result);
-[[nodiscard]] nlohmann::json cutsReport(const Network& network, const CutCheck& check);
-[[nodiscard]] nlohmann::json designReport(const Network& network, const DesignOptions& options,
+[[nodiscard]] nlohmann::ordered_json cutsReport(const Network& network, const CutCheck& check);
+[[nodiscard]] nlohmann::ordered_json designReport(const Network& network, const DesignOptions& options,
                                           const Design& design);
 
 // Pretty-printed with a final newline; numbers round-trip (shortest representation).
-[[nodiscard]] std::string toJsonText(const nlohmann::json& document);
+[[nodiscard]] std::string toJsonText(const nlohmann::ordered_json& document);
 
 // Write to a temporary file beside `path` and rename it over `path`, so a reader never sees
 // a half-written file. Throws std::runtime_error naming the path on failure.
