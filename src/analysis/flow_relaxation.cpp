@@ -56,6 +56,10 @@ FlowRelaxation::FlowRelaxation(const Network& network, const KeyLineSet& key, Fl
     const Bus& bus = network.bus(BusIndex{static_cast<std::size_t>(b)});
     col_lb[b] = clpBound(bus.pg_min - bus.pl_max);
     col_ub[b] = clpBound(bus.pg_max);
+    if (bus.kind == BusKind::Infinite && options.grid_limit) {
+      col_lb[b] = -*options.grid_limit;
+      col_ub[b] = *options.grid_limit;
+    }
   }
   CoinPackedMatrix matrix(true, 0, 0);  // column ordered
   matrix.setDimensions(num_buses, 0);
@@ -70,7 +74,7 @@ FlowRelaxation::FlowRelaxation(const Network& network, const KeyLineSet& key, Fl
     const int rows[2] = {static_cast<int>(ln.from.value()), static_cast<int>(ln.to.value())};
     const double values[2] = {-1.0, 1.0};
     matrix.appendCol(2, rows, values);
-    double limit = options.capacity_rows ? network.capacity(line) : kInf;
+    double limit = options.capacity_rows ? options.capacity_scale * network.capacity(line) : kInf;
     if (key.contains(line)) limit = std::min(limit, ln.pmax);
     col_lb[num_buses + l] = clpBound(-limit);
     col_ub[num_buses + l] = clpBound(limit);

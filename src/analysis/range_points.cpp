@@ -7,17 +7,21 @@ namespace cedplan {
 
 namespace {
 
-// Move every bus toward the side of its box that reduces the imbalance, by the same fraction
-// of its available slack; nothing to do with an infinite bus, which absorbs any imbalance.
-// Returns false when the box cannot balance (then the range itself admits no balanced point).
+constexpr double kStressCapacityScale = 2.0;
+
+// Move every bus toward the side of its box that reduces the imbalance beyond what the grid
+// may absorb, by the same fraction of its available slack. Returns false when the box cannot
+// balance (then the range itself admits no balanced point).
 bool rebalance(const Network& network, Injections& x) {
-  if (network.infiniteBus()) return true;
-  double imbalance = 0.0;
-  for (std::size_t b = 0; b < network.numBuses(); ++b) imbalance += x.pref[b] - x.pload[b];
-  if (imbalance == 0.0) return true;
+  const double allowed = gridLimit(network);
+  double total = 0.0;
+  for (std::size_t b = 0; b < network.numBuses(); ++b) total += x.pref[b] - x.pload[b];
+  if (std::abs(total) <= allowed) return true;
+  const double imbalance = total > 0 ? total - allowed : total + allowed;
   double slack = 0.0;
   for (std::size_t b = 0; b < network.numBuses(); ++b) {
     const Bus& bus = network.bus(BusIndex{b});
+    if (bus.kind == BusKind::Infinite) continue;
     slack += imbalance > 0 ? (x.pref[b] - bus.pg_min) + (bus.pl_max - x.pload[b])
                            : (bus.pg_max - x.pref[b]) + x.pload[b];
   }
@@ -25,6 +29,7 @@ bool rebalance(const Network& network, Injections& x) {
   const double f = std::abs(imbalance) / slack;
   for (std::size_t b = 0; b < network.numBuses(); ++b) {
     const Bus& bus = network.bus(BusIndex{b});
+    if (bus.kind == BusKind::Infinite) continue;
     if (imbalance > 0) {
       x.pref[b] -= f * (x.pref[b] - bus.pg_min);
       x.pload[b] += f * (bus.pl_max - x.pload[b]);
@@ -42,6 +47,14 @@ Injections zeroInputs(const Network& network) {
 
 }  // namespace
 
+double gridLimit(const Network& network) {
+  const auto grid = network.infiniteBus();
+  if (!grid) return 0.0;
+  double limit = 0.0;
+  for (const Incidence& inc : network.incident(*grid)) limit += network.line(inc.line).pmax;
+  return limit;
+}
+
 Injections midRangePoint(const Network& network) {
   Injections x = zeroInputs(network);
   for (std::size_t b = 0; b < network.numBuses(); ++b) {
@@ -56,7 +69,12 @@ Injections midRangePoint(const Network& network) {
 
 StressPoints lineStressPoints(const Network& network) {
   StressPoints out;
-  FlowRelaxation relaxation(network, KeyLineSet(network.numLines()));
+  // Rows at 2C keep circulations bounded on meshes while letting the point of the range that
+  // demands more than a line can carry (a real stress for plain droop) be found; with rows at C
+  // such points would sit exactly at the capacity, a marginal case for every verdict.
+  FlowRelaxation relaxation(network, KeyLineSet(network.numLines()),
+                            {.capacity_rows = true, .capacity_scale = kStressCapacityScale,
+                             .grid_limit = gridLimit(network)});
   for (std::size_t l = 0; l < network.numLines(); ++l) {
     const LineIndex line{l};
     for (const int sense : {+1, -1}) {

@@ -7,7 +7,11 @@
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/flow_bounds.hpp"
 #include "cedplan/analysis/key_line_search.hpp"
+#include "cedplan/io/configuration_loader.hpp"
 #include "cedplan/io/network_loader.hpp"
+#include "cedplan/report/simulation_report.hpp"
+#include "cedplan/simulation/simulator.hpp"
+#include "cedplan/simulation/verification.hpp"
 #include "cedplan/report/json_report.hpp"
 #include "cli_support.hpp"
 
@@ -128,8 +132,7 @@ int runCuts(const CutsOptions& options) {
   return kDone;
 }
 
-int runDesign(const DesignCommandOptions& options) {
-  const Network network = loadNetwork(options.common.network);
+DesignOptions designOptions(const Network& network, const DesignCommandOptions& options) {
   DesignOptions design_options;
   design_options.method = boundMethod(options.method);
   design_options.placement = placementPolicy(options.placement);
@@ -143,10 +146,69 @@ int runDesign(const DesignCommandOptions& options) {
     if (const auto refusal = searchRefusal(network, design_options.search))
       throw UsageError(*refusal + " (or give the key lines with --key)");
   }
+  return design_options;
+}
+
+SimulationOptions simulationOptions(const SimulationCommonOptions& options) {
+  SimulationOptions sim;
+  sim.rtol = options.rtol;
+  sim.atol = options.atol;
+  if (options.series) {
+    if (options.series_samples < 2) throw UsageError("--series-samples: must be at least 2");
+    sim.max_samples = options.series_samples;
+  }
+  for (const std::string& problem : simulationOptionProblems(sim)) throw UsageError(problem);
+  return sim;
+}
+
+int runDesign(const DesignCommandOptions& options) {
+  const Network network = loadNetwork(options.common.network);
+  const DesignOptions design_options = designOptions(network, options);
   const Design design = designConfiguration(network, design_options);
   emit(designReport(network, design_options, design), options.common.output);
   if (!design.valid) {
     std::cerr << "cedplan design: no valid configuration: " << design.reason << "\n";
+    return kNoValidConfiguration;
+  }
+  return kDone;
+}
+
+int runSimulate(const SimulateCommandOptions& options) {
+  const Network network = loadNetwork(options.common.network);
+  if (options.config.has_value() == options.droop_only)
+    throw UsageError("simulate: give exactly one of --config CFG.json and --droop-only");
+  const Scenario* scenario = network.findScenario(options.scenario);
+  if (scenario == nullptr) throw UsageError("simulate: no scenario named '" + options.scenario + "' in the network file");
+  const SimulationOptions sim = simulationOptions(options.simulation);
+  const ControlConfiguration control =
+      options.config ? loadConfiguration(*options.config, network) : ControlConfiguration{};
+  const SimulationResult result = simulate(network, control, *scenario, sim);
+  emit(simulationReport(network, control, *scenario, result, options.config ? "ced" : "droop", options.simulation.series),
+       options.common.output);
+  return kDone;
+}
+
+int runRun(const RunCommandOptions& options) {
+  const Network network = loadNetwork(options.design.common.network);
+  const DesignOptions design_options = designOptions(network, options.design);
+  VerificationOptions verification_options;
+  verification_options.simulation = simulationOptions(options.simulation);
+  verification_options.samples = options.samples;
+  verification_options.seed = options.seed;
+  verification_options.stress = !options.no_stress;
+  verification_options.duration = options.duration;
+  for (const std::string& problem : verificationOptionProblems(verification_options)) throw UsageError(problem);
+
+  const Design design = designConfiguration(network, design_options);
+  const ControlConfiguration control = controlFromDesign(design);
+  const Verification verification = verifyConfiguration(network, control, verification_options);
+  const RunSummary summary = summarizeRun(network, design, control, verification);
+  emit(runReport(network, design_options, design, control, verification, summary, options.simulation.series),
+       options.design.common.output);
+  if (!summary.valid) {
+    std::cerr << "cedplan run: no valid configuration: " << summary.reasons.front()
+              << (summary.reasons.size() > 1 ? " (and " + std::to_string(summary.reasons.size() - 1) + " more)" : "")
+              << "\n";
     return kNoValidConfiguration;
   }
   return kDone;

@@ -1,5 +1,6 @@
 #pragma once
 // One function per subcommand: load, call the library once, emit JSON, return the exit code.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -48,10 +49,36 @@ struct DesignCommandOptions {
   bool force = false;
 };
 
+struct SimulationCommonOptions {
+  double rtol = 1e-8;
+  double atol = 1e-10;
+  bool series = false;
+  std::size_t series_samples = 500;
+};
+
+struct SimulateCommandOptions {
+  CommonOptions common;
+  std::optional<std::string> config;  // CFG.json from `cedplan design -o`
+  bool droop_only = false;
+  std::string scenario;
+  SimulationCommonOptions simulation;
+};
+
+struct RunCommandOptions {
+  DesignCommandOptions design;
+  SimulationCommonOptions simulation;
+  std::size_t samples = 50;
+  std::uint64_t seed = 1;
+  bool no_stress = false;
+  std::optional<double> duration;
+};
+
 [[nodiscard]] int runValidate(const ValidateOptions& options);
 [[nodiscard]] int runBounds(const BoundsOptions& options);
 [[nodiscard]] int runSearch(const SearchCommandOptions& options);
 [[nodiscard]] int runCuts(const CutsOptions& options);
 [[nodiscard]] int runDesign(const DesignCommandOptions& options);
+[[nodiscard]] int runSimulate(const SimulateCommandOptions& options);
+[[nodiscard]] int runRun(const RunCommandOptions& options);
 
 }  // namespace cedplan::cli

@@ -18,6 +18,24 @@ void addNetworkAndOutput(CLI::App& cmd, CommonOptions& common) {
   cmd.add_option("-o,--output", common.output, "Write the JSON here (atomically) instead of stdout");
 }
 
+void addDesignOptions(CLI::App& cmd, DesignCommandOptions& design) {
+  addNetworkAndOutput(cmd, design.common);
+  cmd.add_option("--key", design.key, "Key lines (default: the minimal deployable set from the search)");
+  cmd.add_option("--placement", design.placement, "auto | asymmetric | symmetric")->capture_default_str();
+  cmd.add_option("--method", design.method, "faithful | tightened")->capture_default_str();
+  cmd.add_option("--gamma-margin", design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
+  cmd.add_option("--epsilon", design.epsilon, "Ramp width of eq. (138), 0 < eps < 1")->capture_default_str();
+  cmd.add_option("--time-limit", design.time_limit, "Time limit for the key line search, s");
+  cmd.add_flag("--force", design.force, "Search all subsets even on large networks");
+}
+
+void addSimulationOptions(CLI::App& cmd, SimulationCommonOptions& sim) {
+  cmd.add_option("--rtol", sim.rtol, "CVODE relative tolerance")->capture_default_str();
+  cmd.add_option("--atol", sim.atol, "CVODE absolute tolerance, rad")->capture_default_str();
+  cmd.add_flag("--series", sim.series, "Include downsampled time series (t, dw, P_line, P_G, gamma)");
+  cmd.add_option("--series-samples", sim.series_samples, "Samples per series")->capture_default_str();
+}
+
 int dispatch(int argc, char** argv) {
   CLI::App app{"cedplan: constraint-enforcing droop (CED) design for inverter-based microgrids"};
   app.require_subcommand(1);
@@ -51,14 +69,24 @@ int dispatch(int argc, char** argv) {
 
   DesignCommandOptions design;
   auto* design_cmd = app.add_subcommand("design", "Key lines, CED placement and gamma_max: a validated configuration");
-  addNetworkAndOutput(*design_cmd, design.common);
-  design_cmd->add_option("--key", design.key, "Key lines (default: the minimal deployable set from the search)");
-  design_cmd->add_option("--placement", design.placement, "auto | asymmetric | symmetric")->capture_default_str();
-  design_cmd->add_option("--method", design.method, "faithful | tightened")->capture_default_str();
-  design_cmd->add_option("--gamma-margin", design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
-  design_cmd->add_option("--epsilon", design.epsilon, "Ramp width of eq. (138), 0 < eps < 1")->capture_default_str();
-  design_cmd->add_option("--time-limit", design.time_limit, "Time limit for the key line search, s");
-  design_cmd->add_flag("--force", design.force, "Search all subsets even on large networks");
+  addDesignOptions(*design_cmd, design);
+
+  SimulateCommandOptions simulate;
+  auto* simulate_cmd = app.add_subcommand("simulate", "Verification simulation of one scenario (CVODE)");
+  addNetworkAndOutput(*simulate_cmd, simulate.common);
+  simulate_cmd->add_option("--config", simulate.config, "Configuration from `cedplan design -o CFG.json`");
+  simulate_cmd->add_flag("--droop-only", simulate.droop_only, "Plain droop everywhere (no CED)");
+  simulate_cmd->add_option("--scenario", simulate.scenario, "Scenario of the network file")->required();
+  addSimulationOptions(*simulate_cmd, simulate.simulation);
+
+  RunCommandOptions run;
+  auto* run_cmd = app.add_subcommand("run", "Main job: design, then verify every scenario under CED and plain droop");
+  addDesignOptions(*run_cmd, run.design);
+  addSimulationOptions(*run_cmd, run.simulation);
+  run_cmd->add_option("--samples", run.samples, "Random points of the range to verify")->capture_default_str();
+  run_cmd->add_option("--seed", run.seed, "Seed of the random points")->capture_default_str();
+  run_cmd->add_flag("--no-stress", run.no_stress, "Skip the per-line stress extremes");
+  run_cmd->add_option("--duration", run.duration, "Length of generated scenarios, s (default: from the slowest mode)");
 
   try {
     app.parse(argc, argv);
@@ -72,6 +100,8 @@ int dispatch(int argc, char** argv) {
   if (search_cmd->parsed()) return runSearch(search);
   if (cuts_cmd->parsed()) return runCuts(cuts);
   if (design_cmd->parsed()) return runDesign(design);
+  if (simulate_cmd->parsed()) return runSimulate(simulate);
+  if (run_cmd->parsed()) return runRun(run);
   return kBadInput;
 }
 

@@ -148,12 +148,27 @@ Equilibrium findEquilibrium(const Network& network, const ControlConfiguration& 
   const Eigen::Index n = static_cast<Eigen::Index>(eq.size());
   Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
 
+  // Largest |theta| over the lines at x, and where.
+  const auto worstAngle = [&](const Eigen::VectorXd& at) {
+    (void)eq.residual(at);  // unpacks `at` into the state
+    std::pair<double, std::size_t> worst{0.0, 0};
+    for (std::size_t l = 0; l < network.numLines(); ++l) {
+      const double theta = std::abs(dynamics.lineAngle(LineIndex{l}, eq.state()));
+      if (theta > worst.first) worst = {theta, l};
+    }
+    return worst;
+  };
+  const auto principal = [&](const NewtonOutcome& o, const Eigen::VectorXd& at) {
+    return o.converged && worstAngle(at).first < tol::kPrincipalAngle;
+  };
+
   // Flat start: the first full Newton step is the DC (linearized) solution.
   dynamics.setInputs(inputs);
   NewtonOutcome outcome = solveNewton(eq, x);
   result.iterations = outcome.iterations;
-  if (!outcome.converged) {
-    // Continuation: follow the solution branch as the injections grow from 0 to their values.
+  if (!principal(outcome, x)) {
+    // Continuation: follow the principal solution branch as the injections grow from 0 to their
+    // values (the DC start can land on another branch when a CED gain bends the flow curve).
     x.setZero();
     double fraction = 0.0;
     double step = 0.25;
@@ -163,7 +178,7 @@ Equilibrium findEquilibrium(const Network& network, const ControlConfiguration& 
       dynamics.setInputs(scaled(inputs, target));
       const NewtonOutcome stage = solveNewton(eq, trial);
       result.iterations += stage.iterations;
-      if (stage.converged) {
+      if (principal(stage, trial)) {
         x = trial;
         fraction = target;
         step = std::min(2.0 * step, 0.25);
@@ -191,15 +206,7 @@ Equilibrium findEquilibrium(const Network& network, const ControlConfiguration& 
     result.message = msg.str();
     return result;
   }
-  double worst = 0.0;
-  std::size_t worst_line = 0;
-  for (std::size_t l = 0; l < network.numLines(); ++l) {
-    const double theta = std::abs(dynamics.lineAngle(LineIndex{l}, eq.state()));
-    if (theta > worst) {
-      worst = theta;
-      worst_line = l;
-    }
-  }
+  const auto [worst, worst_line] = worstAngle(x);
   if (worst >= tol::kPrincipalAngle) {
     result.status = EquilibriumStatus::OutsidePrincipalRegion;
     msg << "the equilibrium found has |theta| = " << worst << " rad >= pi/2 on line "

@@ -30,6 +30,12 @@ void requireInBoxAndBalanced(const Network& net, const Injections& x, double tol
   if (!net.infiniteBus()) CHECK(std::abs(imbalance) <= tol);
 }
 
+FlowRelaxationOptions withoutCapacityRows() {
+  FlowRelaxationOptions options;
+  options.capacity_rows = false;
+  return options;
+}
+
 std::vector<double> netInjections(const Injections& x) {
   std::vector<double> s(x.pref.size());
   for (std::size_t b = 0; b < s.size(); ++b) s[b] = x.pref[b] - x.pload[b];
@@ -40,7 +46,7 @@ std::vector<double> netInjections(const Injections& x) {
 
 TEST_CASE("LP extremes on the six-bus radial tree equal Table 5.2 without capacity rows", "[lp]") {
   const Network net = cedplan::testing::sixBusRadial();
-  FlowRelaxation lp(net, KeyLineSet(net.numLines()), {.capacity_rows = false});
+  FlowRelaxation lp(net, KeyLineSet(net.numLines()), withoutCapacityRows());
   // Table 5.2: ub/lb per line.
   const std::vector<std::pair<const char*, std::pair<double, double>>> table{
       {"1-3", {1.0, -1.0}}, {"2-3", {1.0, -1.0}}, {"3-4", {3.0, -3.0}}, {"4-5", {1.0, -1.0}}, {"4-6", {1.0, -1.0}}};
@@ -64,7 +70,7 @@ TEST_CASE("LP equals Procedure 5.1 on key-free random trees; its points reproduc
     const KeyLineSet none(net.numLines());
     const FlowBounds bounds = boundLineFlows(net, none, BoundMethod::Faithful);
     REQUIRE(bounds.status == BoundsStatus::Ok);
-    FlowRelaxation lp(net, none, {.capacity_rows = false});
+    FlowRelaxation lp(net, none, withoutCapacityRows());
     for (std::size_t l = 0; l < net.numLines(); ++l) {
       for (const int sense : {+1, -1}) {
         const FlowExtreme e = lp.extremeFlow(LineIndex{l}, sense);
@@ -88,7 +94,7 @@ TEST_CASE("LP equals Procedure 5.1 on key-free random trees; its points reproduc
 
 TEST_CASE("capacity rows cap every relaxed flow at B*V*V", "[lp]") {
   const Network net = cedplan::testing::sixBusMeshed();  // key-free cycle: unbounded without rows
-  FlowRelaxation with_rows(net, KeyLineSet(net.numLines()), {.capacity_rows = true});
+  FlowRelaxation with_rows(net, KeyLineSet(net.numLines()), FlowRelaxationOptions{});
   for (std::size_t l = 0; l < net.numLines(); ++l) {
     const FlowExtreme hi = with_rows.extremeFlow(LineIndex{l}, +1);
     REQUIRE(hi.status == LpStatus::Optimal);
@@ -103,7 +109,7 @@ TEST_CASE("stress points hit each line's extreme; random points are balanced, in
   REQUIRE(stress.points.size() == 2 * net.numLines());
   CHECK(stress.points[4].name == "max-flow 3-4");
   const std::vector<double> flows = cedplan::testing::treeFlows(net, netInjections(stress.points[4].inputs));
-  CHECK(flows[lineId(net, "3-4").value()] == Approx(1.5).epsilon(1e-9));  // min(3, C = 1.5): capacity row
+  CHECK(flows[lineId(net, "3-4").value()] == Approx(3.0).epsilon(1e-9));  // Table 5.2's ub = 3 < 2C = 3
   for (const RangePoint& p : stress.points) requireInBoxAndBalanced(net, p.inputs, 1e-9);
 
   const auto a = randomRangePoints(net, 50, 7);

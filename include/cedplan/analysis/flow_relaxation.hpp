@@ -1,5 +1,6 @@
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,10 @@ struct FlowExtreme {
 };
 
 struct FlowRelaxationOptions {
-  bool capacity_rows = true;  // |P| <= B*V*V on every line (always physically true)
+  bool capacity_rows = true;   // |P| <= B*V*V on every line (always physically true)
+  double capacity_scale = 1.0; // rows read |P| <= scale*B*V*V; > 1 only to find range points
+                               // whose demand exceeds what a line can carry (stress scenarios)
+  std::optional<double> grid_limit;  // |injection of the infinite bus| <= this (none: unbounded)
 };
 
 // The flow relaxation of SPEC §5: line flows subject to Kirchhoff's current law at every bus,

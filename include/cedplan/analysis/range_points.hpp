@@ -1,8 +1,9 @@
 #pragma once
 // Operating points of the expected operating range (Definition 5.1) used to exercise a design:
-// the per-line flow extremes and seeded random points. Every point is balanced
-// (sum P_Ref = sum P0_L unless an infinite bus absorbs the difference), so plain droop settles
-// at Delta omega = 0 with P_G = P_Ref inside the range.
+// the per-line flow extremes and seeded random points. Every point is balanced: sum P_Ref =
+// sum P0_L, or with an infinite bus the grid's share |sum P0_L - sum P_Ref| is at most
+// gridLimit() — the grid can deliver that much without a line at it exceeding its pmax. Plain
+// droop then settles at Delta omega = 0 with P_G = P_Ref inside the range.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,11 +20,14 @@ struct RangePoint {
   Injections inputs;
 };
 
+// Sum of pmax over the lines at the infinite bus (0 without one).
+[[nodiscard]] double gridLimit(const Network& network);
+
 // The point in the middle of every bus's box, rebalanced.
 [[nodiscard]] Injections midRangePoint(const Network& network);
 
 // For each line, the range points maximizing and minimizing its flow subject to Kirchhoff's
-// current law, the box and |P| <= C (an LP each, warm-started). Lines whose extreme is
+// current law, the box and |P| <= 2C (an LP each, warm-started). Lines whose extreme is
 // unbounded (infinite bus) are skipped; LP failures are returned in `problems`.
 struct StressPoints {
   std::vector<RangePoint> points;

@@ -1,0 +1,24 @@
+#pragma once
+#include <filesystem>
+#include <variant>
+#include <vector>
+
+#include "cedplan/io/diagnostic.hpp"
+#include "cedplan/model/network.hpp"
+#include "cedplan/simulation/control.hpp"
+
+namespace cedplan {
+
+// A deployed configuration read back from `cedplan design -o CFG.json` (or the `configuration`
+// of a `cedplan run` report), resolved against the network it was designed for.
+struct ConfigurationLoad {
+  std::variant<ControlConfiguration, std::vector<Diagnostic>> value;
+  [[nodiscard]] bool ok() const { return value.index() == 0; }
+};
+
+[[nodiscard]] ConfigurationLoad readConfigurationFile(const std::filesystem::path& path, const Network& network);
+
+// Throws InputError with every problem found.
+[[nodiscard]] ControlConfiguration loadConfiguration(const std::filesystem::path& path, const Network& network);
+
+}  // namespace cedplan

@@ -1,0 +1,74 @@
+#pragma once
+// The main job's verification (SPEC §9): every scenario of the file, the per-line stress
+// extremes and seeded random points of the range, each simulated under the designed CED
+// configuration and under plain droop, with Theorem 3.1's prediction for the droop run.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cedplan/analysis/cut_check.hpp"
+#include "cedplan/model/network.hpp"
+#include "cedplan/simulation/control.hpp"
+#include "cedplan/simulation/simulation_result.hpp"
+#include "cedplan/simulation/simulator.hpp"
+
+namespace cedplan {
+
+struct VerificationOptions {
+  SimulationOptions simulation;
+  bool stress = true;                 // per-line flow extremes of the range (2 per line)
+  std::size_t samples = 50;           // seeded random balanced points of the range
+  std::uint64_t seed = 1;
+  double step_time = 1.0;             // generated scenarios step from mid-range at this time, s
+  std::optional<double> duration;     // generated scenarios' length; default from the slowest mode
+  double flow_tolerance = 1e-3;       // relative excess of max |P| over pmax counted as a violation
+};
+
+[[nodiscard]] std::vector<std::string> verificationOptionProblems(const VerificationOptions& options);
+
+enum class ScenarioOrigin { File, Stress, Sample };
+[[nodiscard]] const char* toString(ScenarioOrigin origin);
+
+// Theorem 3.1 over the pieces of a piecewise-constant scenario.
+struct DroopPrediction {
+  bool equilibrium_excluded = false;  // in some piece
+  double loadability = 0.0;           // least over the pieces
+  double at = 0.0;                    // start of the least-loadable piece
+  std::optional<CriticalCut> critical_cut;
+  bool exact = false;                 // radial: excluded <=> plain droop cannot synchronize
+};
+
+struct ScenarioVerification {
+  Scenario scenario;
+  ScenarioOrigin origin = ScenarioOrigin::File;
+  SimulationResult ced;
+  SimulationResult droop;
+  DroopPrediction prediction;
+  std::vector<LineIndex> ced_violations;  // lines whose max |P| exceeded pmax (beyond tolerance)
+  std::vector<std::size_t> under_rated;   // CED entries whose final P_G left [pg_min, pg_max]
+  [[nodiscard]] bool cedHolds() const;    // ok, synchronized, no violation
+};
+
+struct Verification {
+  std::vector<ScenarioVerification> scenarios;
+  std::vector<std::string> problems;      // e.g. stress LPs that failed
+  double generated_duration = 0.0;
+  std::size_t ced_failures = 0;           // scenarios where cedHolds() is false
+  std::size_t rating_failures = 0;        // scenarios with an under-rated CED inverter
+  std::size_t droop_losses = 0;           // scenarios where plain droop did not synchronize
+  std::size_t prediction_mismatches = 0;  // radial: droop outcome differs from Theorem 3.1
+};
+
+// Runs every scenario under `control` and under plain droop. Never throws for valid input.
+[[nodiscard]] Verification verifyConfiguration(const Network& network, const ControlConfiguration& control,
+                                               const VerificationOptions& options);
+
+// Theorem 3.1 at every piece of the scenario.
+[[nodiscard]] DroopPrediction predictDroop(const Network& network, const Scenario& scenario);
+
+// Slowest nonzero decay rate of the linearized plain-droop dynamics at the steady state of
+// `inputs` (Theorem 3.2), 1/s; empty when there is no steady state.
+[[nodiscard]] std::optional<double> slowestDecayRate(const Network& network, const Injections& inputs);
+
+}  // namespace cedplan

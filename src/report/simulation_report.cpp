@@ -1,0 +1,258 @@
+#include "cedplan/report/simulation_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "cedplan/report/json_report.hpp"
+
+namespace cedplan {
+
+using json = nlohmann::ordered_json;
+
+namespace {
+
+json busIds(const Network& network, const std::vector<BusIndex>& buses) {
+  json ids = json::array();
+  for (const BusIndex b : buses) ids.push_back(network.bus(b).id);
+  return ids;
+}
+
+json lineIds(const Network& network, const std::vector<LineIndex>& lines) {
+  json ids = json::array();
+  for (const LineIndex l : lines) ids.push_back(network.line(l).id);
+  return ids;
+}
+
+bool isLossy(const Network& network) {
+  return std::any_of(network.lines().begin(), network.lines().end(),
+                     [](const Line& l) { return l.conductance > 0.0; });
+}
+
+// Rows of a flattened series block as arrays.
+json seriesRows(const std::vector<double>& block, std::size_t width, const char* what) {
+  json rows = json::array();
+  for (std::size_t i = 0; width > 0 && i + width <= block.size(); i += width) {
+    json row = json::array();
+    for (std::size_t j = 0; j < width; ++j) row.push_back(jsonNumber(block[i + j], what));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+json seriesJson(const Network& network, const ControlConfiguration& control, const TimeSeries& s) {
+  json out;
+  json time = json::array();
+  for (const double t : s.time) time.push_back(jsonNumber(t, "series.t"));
+  out["t"] = std::move(time);
+  json bus_ids = json::array();
+  for (const Bus& b : network.buses()) bus_ids.push_back(b.id);
+  out["buses"] = std::move(bus_ids);
+  out["delta_omega"] = seriesRows(s.delta_omega, network.numBuses(), "series.delta_omega");
+  json line_ids = json::array();
+  for (const Line& l : network.lines()) line_ids.push_back(l.id);
+  out["lines"] = std::move(line_ids);
+  out["p_line"] = seriesRows(s.flow, network.numLines(), "series.p_line");
+  out["inverters"] = busIds(network, s.inverters);
+  out["p_g"] = seriesRows(s.pg, s.inverters.size(), "series.p_g");
+  json ced = json::array();
+  for (const CedControl& c : control.ced) ced.push_back(network.bus(c.bus).id + "@" + network.line(c.line).id);
+  out["ced"] = std::move(ced);
+  out["gamma"] = seriesRows(s.gamma, control.ced.size(), "series.gamma");
+  return out;
+}
+
+constexpr double kFlowViolationTolerance = 1e-3;  // SPEC §9 / issue: violations beyond 0.1 %
+
+}  // namespace
+
+json simulationReport(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
+                      const SimulationResult& r, const std::string& control_label, bool series) {
+  json doc;
+  doc["command"] = "simulate";
+  doc["network"] = network.name();
+  doc["scenario"] = scenario.name;
+  doc["control"] = control_label;
+  doc["status"] = toString(r.status);
+  if (!r.message.empty()) doc["message"] = r.message;
+  if (isLossy(network))
+    doc["lossy_note"] = "some lines have a conductance G > 0: the guarantees of Theorems 3.1, 5.1 and 6.1 are for "
+                        "lossless networks and do not formally apply to this run";
+  doc["end_time"] = jsonNumber(r.end_time, "end_time");
+  doc["synchronized"] = r.synchronized;
+  doc["final_frequency_spread"] = jsonNumber(r.final_frequency_spread, "final_frequency_spread");
+  doc["settling_time"] = jsonNumber(r.settling_time, "settling_time");
+  json groups = json::array();
+  for (const auto& g : r.slip.groups) groups.push_back(busIds(network, g));
+  doc["phase_slip"] = {{"detected", r.slip.detected},
+                       {"time", jsonNumber(r.slip.first_time, "phase_slip.time")},
+                       {"lines", lineIds(network, r.slip.lines)},
+                       {"groups", std::move(groups)}};
+  doc["delta_omega_com"] = {{"predicted", jsonNumber(r.com.predicted, "delta_omega_com.predicted")},
+                            {"simulated", jsonNumber(r.com.simulated, "delta_omega_com.simulated")},
+                            {"max_deviation", jsonNumber(r.com.max_deviation, "delta_omega_com.max_deviation")}};
+
+  json lines = json::array();
+  for (std::size_t l = 0; l < r.lines.size(); ++l) {
+    const Line& line = network.line(LineIndex{l});
+    const LineResult& lr = r.lines[l];
+    lines.push_back({{"id", line.id},
+                     {"max_abs_flow", jsonNumber(lr.max_abs_flow, "max_abs_flow")},
+                     {"time_of_max", jsonNumber(lr.time_of_max, "time_of_max")},
+                     {"pmax", line.pmax},
+                     {"violated", lr.max_abs_flow > line.pmax * (1.0 + kFlowViolationTolerance)},
+                     {"final_flow", jsonNumber(lr.final_flow, "final_flow")}});
+  }
+  doc["lines"] = std::move(lines);
+
+  // Theorem 6.2: a plain droop inverter ends at P_Ref - dw/R; P_F uses the predicted dw_COM.
+  const Injections final_inputs = inputsAt(scenario, network.numBuses(), scenario.duration);
+  std::vector<bool> is_ced(network.numBuses(), false);
+  for (const CedControl& c : control.ced) is_ced[c.bus.value()] = true;
+  json buses = json::array();
+  for (std::size_t b = 0; b < r.buses.size(); ++b) {
+    const Bus& bus = network.bus(BusIndex{b});
+    const BusResult& br = r.buses[b];
+    json row = {{"id", bus.id},
+                {"kind", is_ced[b] ? "ced" : toString(bus.kind)},
+                {"final_delta_omega", jsonNumber(br.final_delta_omega, "final_delta_omega")},
+                {"final_pg", jsonNumber(br.final_pg, "final_pg")}};
+    if (bus.kind == BusKind::Inverter && !is_ced[b]) {
+      row["expected_pg"] = jsonNumber(final_inputs.pref[b] - br.final_delta_omega / bus.droop_gain, "expected_pg");
+      row["p_f"] = jsonNumber(final_inputs.pref[b] - r.com.predicted / bus.droop_gain, "p_f");
+    } else {
+      row["expected_pg"] = nullptr;
+    }
+    buses.push_back(std::move(row));
+  }
+  doc["buses"] = std::move(buses);
+
+  json ced = json::array();
+  for (std::size_t i = 0; i < r.ced.size() && i < control.ced.size(); ++i) {
+    const CedResult& c = r.ced[i];
+    const Bus& bus = network.bus(c.bus);
+    const double final_pg = r.buses.empty() ? 0.0 : r.buses[c.bus.value()].final_pg;
+    const double supply_short = std::max(0.0, final_pg - bus.pg_max);
+    const double sink_short = std::max(0.0, bus.pg_min - final_pg);
+    json row = {{"bus", bus.id},
+                {"line", network.line(c.line).id},
+                {"gamma_max", jsonNumber(control.ced[i].gamma_max, "gamma_max")},
+                {"epsilon", jsonNumber(control.ced[i].epsilon, "epsilon")},
+                {"gamma_peak", jsonNumber(c.gamma_peak, "gamma_peak")},
+                {"final_pg", jsonNumber(final_pg, "final_pg")},
+                {"pg_min_seen", jsonNumber(c.pg_min_seen, "pg_min_seen")},
+                {"pg_max_seen", jsonNumber(c.pg_max_seen, "pg_max_seen")},
+                {"within_rating", supply_short <= 1e-6 && sink_short <= 1e-6},
+                {"transient_within_rating", c.within_rating}};
+    if (supply_short > 1e-6 || sink_short > 1e-6)
+      row["note"] = "under-sized: its steady output " + std::to_string(final_pg) + " p.u. leaves [" +
+                    std::to_string(bus.pg_min) + ", " + std::to_string(bus.pg_max) + "] by " +
+                    std::to_string(std::max(supply_short, sink_short)) + " p.u. (Lemma 6.2 assumes it stays inside)";
+    ced.push_back(std::move(row));
+  }
+  doc["ced"] = std::move(ced);
+  doc["integrator"] = {{"steps", r.stats.steps},
+                       {"rhs_evals", r.stats.rhs_evals},
+                       {"jacobian_evals", r.stats.jacobian_evals},
+                       {"error_test_failures", r.stats.error_test_failures},
+                       {"nonlinear_failures", r.stats.nonlinear_failures},
+                       {"restarts", r.stats.restarts},
+                       {"jacobian", r.stats.sparse ? "sparse (KLU)" : "dense"}};
+  if (series) doc["series"] = seriesJson(network, control, r.series);
+  return doc;
+}
+
+RunSummary summarizeRun(const Network& network, const Design& design, const ControlConfiguration& control,
+                        const Verification& v) {
+  RunSummary s;
+  if (!design.valid) s.reasons.push_back("design: " + design.reason);
+  for (const ScenarioVerification& sv : v.scenarios) {
+    if (sv.ced.status != SimulationStatus::Ok) {
+      s.reasons.push_back("scenario '" + sv.scenario.name + "' under CED: " + toString(sv.ced.status) + ": " +
+                          sv.ced.message);
+    } else if (!sv.ced.synchronized) {
+      s.reasons.push_back("scenario '" + sv.scenario.name + "' under CED did not synchronize");
+    }
+    for (const LineIndex l : sv.ced_violations)
+      s.reasons.push_back("scenario '" + sv.scenario.name + "' under CED: line " + network.line(l).id +
+                          " exceeded pmax (max |P| = " + std::to_string(sv.ced.lines[l.value()].max_abs_flow) + ")");
+    for (const std::size_t i : sv.under_rated)
+      s.reasons.push_back("scenario '" + sv.scenario.name + "': CED inverter at bus " +
+                          network.bus(control.ced[i].bus).id + " is under-sized (final P_G = " +
+                          std::to_string(sv.ced.buses[control.ced[i].bus.value()].final_pg) + ")");
+  }
+  for (const std::string& p : v.problems) s.reasons.push_back(p);
+  s.valid = s.reasons.empty();
+  return s;
+}
+
+json runReport(const Network& network, const DesignOptions& design_options, const Design& design,
+               const ControlConfiguration& control, const Verification& v, const RunSummary& summary, bool series) {
+  // The figures that matter: worst line loading under CED, droop losses, Theorem 3.1 agreement.
+  double worst_ratio = 0.0;
+  std::string worst_line, worst_scenario;
+  for (const ScenarioVerification& sv : v.scenarios)
+    for (std::size_t l = 0; l < sv.ced.lines.size(); ++l) {
+      const double ratio = sv.ced.lines[l].max_abs_flow / network.line(LineIndex{l}).pmax;
+      if (ratio > worst_ratio) {
+        worst_ratio = ratio;
+        worst_line = network.line(LineIndex{l}).id;
+        worst_scenario = sv.scenario.name;
+      }
+    }
+  json doc;
+  doc["command"] = "run";
+  doc["network"] = network.name();
+  json reasons = json::array();
+  for (const std::string& r : summary.reasons) reasons.push_back(r);
+  doc["verdict"] = {
+      {"valid", summary.valid},
+      {"reasons", std::move(reasons)},
+      {"scenarios", v.scenarios.size()},
+      {"ced_failures", v.ced_failures},
+      {"rating_failures", v.rating_failures},
+      {"droop_losses", v.droop_losses},
+      {"theorem_3_1_mismatches", v.prediction_mismatches},
+      {"worst_line_loading", {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
+  doc["design"] = designReport(network, design_options, design);
+  json configuration = json::array();
+  for (const CedControl& c : control.ced)
+    configuration.push_back({{"bus", network.bus(c.bus).id},
+                             {"line", network.line(c.line).id},
+                             {"gamma_max", jsonNumber(c.gamma_max, "gamma_max")},
+                             {"epsilon", jsonNumber(c.epsilon, "epsilon")}});
+  doc["configuration"] = std::move(configuration);
+  doc["generated_duration"] = jsonNumber(v.generated_duration, "generated_duration");
+  json problems = json::array();
+  for (const std::string& p : v.problems) problems.push_back(p);
+  doc["problems"] = std::move(problems);
+  json scenarios = json::array();
+  for (const ScenarioVerification& sv : v.scenarios) {
+    json p = {{"equilibrium_excluded", sv.prediction.equilibrium_excluded},
+              {"loadability", jsonNumber(sv.prediction.loadability, "loadability")},
+              {"at", sv.prediction.at},
+              {"exact", sv.prediction.exact}};
+    if (sv.prediction.critical_cut)
+      p["critical_cut"] = {{"buses", busIds(network, sv.prediction.critical_cut->buses)},
+                           {"lines", lineIds(network, sv.prediction.critical_cut->lines)},
+                           {"imbalance", jsonNumber(sv.prediction.critical_cut->imbalance, "imbalance")},
+                           {"capacity", jsonNumber(sv.prediction.critical_cut->capacity, "capacity")}};
+    const bool consistent = !sv.prediction.equilibrium_excluded || !sv.droop.synchronized;
+    p["droop_outcome_consistent"] = sv.prediction.exact ? (sv.prediction.equilibrium_excluded != sv.droop.synchronized)
+                                                        : consistent;
+    json entry = {{"name", sv.scenario.name}, {"origin", toString(sv.origin)}, {"theorem_3_1", std::move(p)}};
+    json ced = simulationReport(network, control, sv.scenario, sv.ced, "ced", series);
+    json droop = simulationReport(network, ControlConfiguration{}, sv.scenario, sv.droop, "droop", series);
+    for (json* d : {&ced, &droop}) {
+      d->erase("command");
+      d->erase("network");
+      d->erase("scenario");
+    }
+    entry["ced"] = std::move(ced);
+    entry["droop"] = std::move(droop);
+    scenarios.push_back(std::move(entry));
+  }
+  doc["scenarios"] = std::move(scenarios);
+  return doc;
+}
+
+}  // namespace cedplan

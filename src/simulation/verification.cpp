@@ -1,0 +1,177 @@
+#include "cedplan/simulation/verification.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "cedplan/analysis/range_points.hpp"
+#include "cedplan/simulation/droop_dynamics.hpp"
+#include "cedplan/simulation/equilibrium.hpp"
+
+namespace cedplan {
+
+namespace {
+
+// Generated scenarios run this many slowest time constants past their step (e^-12 ~ 6e-6 of the
+// initial deviation: well below the synchronization band), within these limits.
+constexpr double kSettleTimeConstants = 12.0;
+constexpr double kMinGeneratedDuration = 20.0;  // s
+constexpr double kMaxGeneratedDuration = 600.0; // s
+// Dense eigen-decomposition for the decay-rate estimate up to this many states.
+constexpr std::size_t kMaxStatesForDecayRate = 400;
+// A final P_G this far outside [pg_min, pg_max] counts as under-rated (p.u.).
+constexpr double kRatingTolerance = 1e-6;
+
+std::vector<double> stateOf(const DroopDynamics& dynamics, const std::vector<double>& bus_angles) {
+  std::vector<double> state(dynamics.numStates());
+  for (std::size_t s = 0; s < state.size(); ++s) state[s] = bus_angles[dynamics.busOf(s).value()];
+  return state;
+}
+
+double generatedDuration(const Network& network, const VerificationOptions& options) {
+  if (options.duration) return *options.duration;
+  const auto rate = slowestDecayRate(network, midRangePoint(network));
+  const double settle = rate ? kSettleTimeConstants / *rate : kMinGeneratedDuration;
+  return options.step_time + std::clamp(settle, kMinGeneratedDuration, kMaxGeneratedDuration);
+}
+
+std::vector<LineIndex> violations(const Network& network, const SimulationResult& run, double tolerance) {
+  std::vector<LineIndex> out;
+  for (std::size_t l = 0; l < run.lines.size(); ++l)
+    if (run.lines[l].max_abs_flow > network.line(LineIndex{l}).pmax * (1.0 + tolerance)) out.push_back(LineIndex{l});
+  return out;
+}
+
+std::vector<std::size_t> underRated(const Network& network, const ControlConfiguration& control,
+                                    const SimulationResult& run) {
+  std::vector<std::size_t> out;
+  if (run.status != SimulationStatus::Ok) return out;
+  for (std::size_t i = 0; i < control.ced.size(); ++i) {
+    const Bus& bus = network.bus(control.ced[i].bus);
+    const double pg = run.buses[control.ced[i].bus.value()].final_pg;
+    if (pg > bus.pg_max + kRatingTolerance || pg < bus.pg_min - kRatingTolerance) out.push_back(i);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> verificationOptionProblems(const VerificationOptions& options) {
+  std::vector<std::string> problems = simulationOptionProblems(options.simulation);
+  if (!(options.step_time > 0.0 && std::isfinite(options.step_time)))
+    problems.push_back("step time must be a positive number of seconds");
+  if (options.duration && !(*options.duration > options.step_time && std::isfinite(*options.duration)))
+    problems.push_back("duration must be a finite number of seconds after the step time");
+  if (!(options.flow_tolerance >= 0.0 && options.flow_tolerance < 1.0))
+    problems.push_back("flow tolerance must lie in [0, 1)");
+  return problems;
+}
+
+const char* toString(ScenarioOrigin origin) {
+  switch (origin) {
+    case ScenarioOrigin::File: return "file";
+    case ScenarioOrigin::Stress: return "stress";
+    case ScenarioOrigin::Sample: return "sample";
+  }
+  return "?";
+}
+
+bool ScenarioVerification::cedHolds() const {
+  return ced.status == SimulationStatus::Ok && ced.synchronized && ced_violations.empty();
+}
+
+// Theorem 3.1 (SPEC §4) at each piece of the scenario
+DroopPrediction predictDroop(const Network& network, const Scenario& scenario) {
+  DroopPrediction prediction;
+  prediction.exact = network.isRadial();
+  prediction.loadability = INFINITY;
+  std::vector<double> starts{0.0};
+  for (const ScenarioStep& step : scenario.steps) starts.push_back(step.at);
+  for (const double at : starts) {
+    const CutCheck check = checkCuts(network, inputsAt(scenario, network.numBuses(), at));
+    prediction.equilibrium_excluded = prediction.equilibrium_excluded || check.equilibrium_excluded;
+    if (check.loadability < prediction.loadability) {
+      prediction.loadability = check.loadability;
+      prediction.at = at;
+      prediction.critical_cut = check.critical_cut;
+    }
+  }
+  return prediction;
+}
+
+// Theorem 3.2: the slowest nonzero eigenvalue of -D^-1 L_W at the steady state
+std::optional<double> slowestDecayRate(const Network& network, const Injections& inputs) {
+  const ControlConfiguration droop;
+  const Equilibrium eq = findEquilibrium(network, droop, inputs);
+  if (!eq.converged()) return std::nullopt;
+  DroopDynamics dynamics(network, droop);
+  dynamics.setInputs(inputs);
+  const std::size_t n = dynamics.numStates();
+  if (n == 0 || n > kMaxStatesForDecayRate) return std::nullopt;
+  const std::vector<double> state = stateOf(dynamics, eq.angles);
+  const JacobianPattern& pattern = dynamics.jacobianPattern();
+  std::vector<double> values(pattern.column.size());
+  dynamics.jacobianValues(state, values);
+  // J = -D^-1 L is similar to the symmetric -D^-1/2 L D^-1/2 = D^1/2 J D^-1/2.
+  Eigen::MatrixXd sym = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (std::size_t r = 0; r < n; ++r)
+    for (std::size_t p = pattern.row_start[r]; p < pattern.row_start[r + 1]; ++p) {
+      const std::size_t c = pattern.column[p];
+      sym(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
+          values[p] * std::sqrt(dynamics.dampingOf(r) / dynamics.dampingOf(c));
+    }
+  sym = 0.5 * (sym + sym.transpose());
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(sym, Eigen::EigenvaluesOnly);
+  if (solver.info() != Eigen::Success) return std::nullopt;
+  const Eigen::VectorXd rates = -solver.eigenvalues();
+  const double scale = rates.cwiseAbs().maxCoeff();
+  std::optional<double> slowest;
+  for (const double r : rates)
+    if (r > 1e-9 * scale && (!slowest || r < *slowest)) slowest = r;
+  return slowest;
+}
+
+Verification verifyConfiguration(const Network& network, const ControlConfiguration& control,
+                                 const VerificationOptions& options) {
+  Verification out;
+  std::vector<std::pair<Scenario, ScenarioOrigin>> scenarios;
+  for (const Scenario& s : network.scenarios()) scenarios.emplace_back(s, ScenarioOrigin::File);
+  const bool generate = options.stress || options.samples > 0;
+  out.generated_duration = generate ? generatedDuration(network, options) : 0.0;
+  const Injections mid = midRangePoint(network);
+  if (options.stress) {
+    StressPoints stress = lineStressPoints(network);
+    out.problems = std::move(stress.problems);
+    for (const RangePoint& p : stress.points)
+      scenarios.emplace_back(stepScenario(p.name, mid, p.inputs, options.step_time, out.generated_duration),
+                             ScenarioOrigin::Stress);
+  }
+  for (const RangePoint& p : randomRangePoints(network, options.samples, options.seed))
+    scenarios.emplace_back(stepScenario(p.name, mid, p.inputs, options.step_time, out.generated_duration),
+                           ScenarioOrigin::Sample);
+  if (options.samples > 0 && scenarios.size() < options.samples)
+    out.problems.push_back("the range admits no balanced random point: fewer samples than asked");
+
+  const ControlConfiguration droop;
+  for (auto& [scenario, origin] : scenarios) {
+    ScenarioVerification v;
+    v.origin = origin;
+    v.ced = simulate(network, control, scenario, options.simulation);
+    v.droop = simulate(network, droop, scenario, options.simulation);
+    v.prediction = predictDroop(network, scenario);
+    v.ced_violations = violations(network, v.ced, options.flow_tolerance);
+    v.under_rated = underRated(network, control, v.ced);
+    v.scenario = std::move(scenario);
+    if (!v.cedHolds()) ++out.ced_failures;
+    if (!v.under_rated.empty()) ++out.rating_failures;
+    if (!v.droop.synchronized) ++out.droop_losses;
+    const bool droop_ran = v.droop.status == SimulationStatus::Ok ||
+                           v.droop.status == SimulationStatus::NoInitialEquilibrium;
+    if (v.prediction.exact && droop_ran && v.prediction.equilibrium_excluded == v.droop.synchronized)
+      ++out.prediction_mismatches;
+    out.scenarios.push_back(std::move(v));
+  }
+  return out;
+}
+
+}  // namespace cedplan
