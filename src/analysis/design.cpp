@@ -28,14 +28,26 @@ bool deployable(const Network& network, const KeyLineSet& key, PlacementPolicy p
   return true;
 }
 
-// The deployment of one key line needing the least gamma_max; asymmetric first under Auto.
+// Under Auto, the placement that keeps the guarantees without headroom on the droop inverters:
+// without an infinite bus, asymmetric enforcement moves the centre-of-mass frequency, so every
+// droop inverter leaves P_Ref (Lemma 6.4) and may leave the range Theorem 5.1's bounds assume;
+// symmetric enforcement keeps it (Lemma 6.4, Thm 6.2). With an infinite bus the frequency is
+// pinned at 0, and one CED inverter per line suffices.
+Placement preferredPlacement(const Network& network, const std::vector<DeployOption>& candidates) {
+  const bool symmetric_possible = std::any_of(candidates.begin(), candidates.end(),
+                                              [](const DeployOption& o) { return o.placement == Placement::Symmetric; });
+  return symmetric_possible && !network.infiniteBus() ? Placement::Symmetric : Placement::Asymmetric;
+}
+
+// The deployment of one key line needing the least gamma_max (under Auto, among the preferred
+// placement's options).
 std::optional<CedDesign> bestDeployment(const Network& network, const KeyLineSet& key, const FlowBounds& bounds,
                                         LineIndex line, const DesignOptions& options) {
   std::vector<DeployOption> candidates = deployOptions(network, key, line, options.placement);
-  if (options.placement == PlacementPolicy::Auto &&
-      std::any_of(candidates.begin(), candidates.end(),
-                  [](const DeployOption& o) { return o.placement == Placement::Asymmetric; }))
-    std::erase_if(candidates, [](const DeployOption& o) { return o.placement == Placement::Symmetric; });
+  if (options.placement == PlacementPolicy::Auto) {
+    const Placement preferred = preferredPlacement(network, candidates);
+    std::erase_if(candidates, [&](const DeployOption& o) { return o.placement != preferred; });
+  }
   std::optional<CedDesign> best;
   for (const DeployOption& option : candidates) {
     CedDesign d;

@@ -28,9 +28,11 @@ std::vector<double> stateOf(const DroopDynamics& dynamics, const std::vector<dou
   return state;
 }
 
-double generatedDuration(const Network& network, const VerificationOptions& options) {
+// Long enough for plain droop to settle at the target point (Theorem 3.2's slowest mode there:
+// points near the loadability limit settle slowly), unless the user fixed the duration.
+double generatedDuration(const Network& network, const Injections& target, const VerificationOptions& options) {
   if (options.duration) return *options.duration;
-  const auto rate = slowestDecayRate(network, midRangePoint(network));
+  const auto rate = slowestDecayRate(network, target);
   const double settle = rate ? kSettleTimeConstants / *rate : kMinGeneratedDuration;
   return options.step_time + std::clamp(settle, kMinGeneratedDuration, kMaxGeneratedDuration);
 }
@@ -136,19 +138,18 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
   Verification out;
   std::vector<std::pair<Scenario, ScenarioOrigin>> scenarios;
   for (const Scenario& s : network.scenarios()) scenarios.emplace_back(s, ScenarioOrigin::File);
-  const bool generate = options.stress || options.samples > 0;
-  out.generated_duration = generate ? generatedDuration(network, options) : 0.0;
   const Injections mid = midRangePoint(network);
+  const auto add = [&](const RangePoint& p, ScenarioOrigin origin) {
+    const double duration = generatedDuration(network, p.inputs, options);
+    out.generated_duration = std::max(out.generated_duration, duration);
+    scenarios.emplace_back(stepScenario(p.name, mid, p.inputs, options.step_time, duration), origin);
+  };
   if (options.stress) {
     StressPoints stress = lineStressPoints(network);
     out.problems = std::move(stress.problems);
-    for (const RangePoint& p : stress.points)
-      scenarios.emplace_back(stepScenario(p.name, mid, p.inputs, options.step_time, out.generated_duration),
-                             ScenarioOrigin::Stress);
+    for (const RangePoint& p : stress.points) add(p, ScenarioOrigin::Stress);
   }
-  for (const RangePoint& p : randomRangePoints(network, options.samples, options.seed))
-    scenarios.emplace_back(stepScenario(p.name, mid, p.inputs, options.step_time, out.generated_duration),
-                           ScenarioOrigin::Sample);
+  for (const RangePoint& p : randomRangePoints(network, options.samples, options.seed)) add(p, ScenarioOrigin::Sample);
   if (options.samples > 0 && scenarios.size() < options.samples)
     out.problems.push_back("the range admits no balanced random point: fewer samples than asked");
 

@@ -29,15 +29,17 @@ void requireAllChecksPass(const Design& d) {
 }
 }  // namespace
 
-TEST_CASE("six-bus radial: the search picks {3-4}, CED at bus 3, gamma_max 9 x 1.1", "[design]") {
+TEST_CASE("six-bus radial, asymmetric: the search picks {3-4}, CED at bus 3, gamma_max 9 x 1.1", "[design]") {
   const Network net = cedplan::testing::sixBusRadial();
-  const Design d = designConfiguration(net, DesignOptions{});
+  DesignOptions options;
+  options.placement = PlacementPolicy::Asymmetric;
+  const Design d = designConfiguration(net, options);
   REQUIRE(d.valid);
   requireAllChecksPass(d);
   CHECK(d.key_source == "search");
   CHECK(d.key.lines() == std::vector<LineIndex>{lineId(net, "3-4")});
   REQUIRE(d.ced.size() == 1);
-  CHECK(d.ced[0].assignment.bus == busId(net, "3"));
+  CHECK(d.ced[0].assignment.bus == busId(net, "3"));  // both ends need 9: the from end is kept
   CHECK(d.ced[0].assignment.partner == busId(net, "4"));
   CHECK(d.ced[0].assignment.placement == Placement::Asymmetric);
   CHECK(d.ced[0].tension.tau_max == Approx(3.140606).epsilon(1e-6));
@@ -47,6 +49,19 @@ TEST_CASE("six-bus radial: the search picks {3-4}, CED at bus 3, gamma_max 9 x 1
   CHECK(d.droop_buses.size() == 5);
   REQUIRE(d.search.has_value());
   CHECK(d.search->satisficing.size() == 16);
+}
+
+TEST_CASE("auto placement is symmetric without an infinite bus (Lemma 6.4 keeps the droop powers)", "[design]") {
+  const Network net = cedplan::testing::sixBusRadial();
+  const Design d = designConfiguration(net, DesignOptions{});
+  REQUIRE(d.valid);
+  requireAllChecksPass(d);
+  REQUIRE(d.ced.size() == 2);
+  for (const CedDesign& c : d.ced) {
+    CHECK(c.assignment.placement == Placement::Symmetric);
+    CHECK(c.gamma_max_required == Approx(5.0).epsilon(1e-12));
+    CHECK(c.gamma_max == Approx(5.5).epsilon(1e-12));
+  }
 }
 
 TEST_CASE("six-bus radial, symmetric placement: CED at both ends, gamma_max 5", "[design]") {

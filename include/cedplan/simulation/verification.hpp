@@ -21,7 +21,7 @@ struct VerificationOptions {
   std::size_t samples = 50;           // seeded random balanced points of the range
   std::uint64_t seed = 1;
   double step_time = 1.0;             // generated scenarios step from mid-range at this time, s
-  std::optional<double> duration;     // generated scenarios' length; default from the slowest mode
+  std::optional<double> duration;     // generated scenarios' length; default from each target's slowest mode
   double flow_tolerance = 1e-3;       // relative excess of max |P| over pmax counted as a violation
 };
 
@@ -53,7 +53,7 @@ struct ScenarioVerification {
 struct Verification {
   std::vector<ScenarioVerification> scenarios;
   std::vector<std::string> problems;      // e.g. stress LPs that failed
-  double generated_duration = 0.0;
+  double generated_duration = 0.0;        // longest generated scenario, s
   std::size_t ced_failures = 0;           // scenarios where cedHolds() is false
   std::size_t rating_failures = 0;        // scenarios with an under-rated CED inverter
   std::size_t droop_losses = 0;           // scenarios where plain droop did not synchronize
