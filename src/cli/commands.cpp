@@ -10,6 +10,7 @@
 #include "cedplan/io/configuration_loader.hpp"
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/report/simulation_report.hpp"
+#include "cedplan/simulation/main_job.hpp"
 #include "cedplan/simulation/simulator.hpp"
 #include "cedplan/simulation/verification.hpp"
 #include "cedplan/report/json_report.hpp"
@@ -190,28 +191,24 @@ int runSimulate(const SimulateCommandOptions& options) {
 
 int runRun(const RunCommandOptions& options) {
   const Network network = loadNetwork(options.design.common.network);
-  const DesignOptions design_options = designOptions(network, options.design);
-  VerificationOptions verification_options;
-  verification_options.simulation = simulationOptions(options.simulation);
-  verification_options.samples = options.samples;
-  verification_options.seed = options.seed;
-  verification_options.stress = !options.no_stress;
-  verification_options.duration = options.duration;
-  for (const std::string& problem : verificationOptionProblems(verification_options)) throw UsageError(problem);
+  MainJobOptions job_options;
+  job_options.design = designOptions(network, options.design);
+  if (options.epsilon_given) job_options.fixed_epsilon = options.design.epsilon;
+  VerificationOptions& verification = job_options.verification;
+  verification.simulation = simulationOptions(options.simulation);
+  verification.samples = options.samples;
+  verification.seed = options.seed;
+  verification.stress = !options.no_stress;
+  verification.duration = options.duration;
+  for (const std::string& problem : verificationOptionProblems(verification)) throw UsageError(problem);
 
-  const Design design = designConfiguration(network, design_options);
-  const ControlConfiguration control = controlFromDesign(design);
-  const Verification verification = verifyConfiguration(network, control, verification_options);
-  const RunSummary summary = summarizeRun(network, design, control, verification);
-  emit(runReport(network, design_options, design, control, verification, summary, options.simulation.series),
-       options.design.common.output);
-  if (!summary.valid) {
-    std::cerr << "cedplan run: no valid configuration: " << summary.reasons.front()
-              << (summary.reasons.size() > 1 ? " (and " + std::to_string(summary.reasons.size() - 1) + " more)" : "")
+  const MainJob job = runMainJob(network, job_options);
+  emit(runReport(network, job_options.design, job, options.simulation.series), options.design.common.output);
+  if (job.verdict != Verdict::Valid)
+    std::cerr << "cedplan run: " << toString(job.verdict) << ": " << job.reasons.front()
+              << (job.reasons.size() > 1 ? " (and " + std::to_string(job.reasons.size() - 1) + " more)" : "")
               << "\n";
-    return kNoValidConfiguration;
-  }
-  return kDone;
+  return job.verdict == Verdict::Invalid ? kNoValidConfiguration : kDone;
 }
 
 }  // namespace cedplan::cli

@@ -70,6 +70,7 @@ struct RunCommandOptions {
   std::size_t samples = 50;
   std::uint64_t seed = 1;
   bool no_stress = false;
+  bool epsilon_given = false;  // --epsilon fixes epsilon (no rating-aware search)
   std::optional<double> duration;
 };
 

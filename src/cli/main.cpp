@@ -101,7 +101,10 @@ int dispatch(int argc, char** argv) {
   if (cuts_cmd->parsed()) return runCuts(cuts);
   if (design_cmd->parsed()) return runDesign(design);
   if (simulate_cmd->parsed()) return runSimulate(simulate);
-  if (run_cmd->parsed()) return runRun(run);
+  if (run_cmd->parsed()) {
+    run.epsilon_given = run_cmd->count("--epsilon") > 0;
+    return runRun(run);
+  }
   return kBadInput;
 }
 

@@ -161,32 +161,9 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
   return doc;
 }
 
-RunSummary summarizeRun(const Network& network, const Design& design, const ControlConfiguration& control,
-                        const Verification& v) {
-  RunSummary s;
-  if (!design.valid) s.reasons.push_back("design: " + design.reason);
-  for (const ScenarioVerification& sv : v.scenarios) {
-    if (sv.ced.status != SimulationStatus::Ok) {
-      s.reasons.push_back("scenario '" + sv.scenario.name + "' under CED: " + toString(sv.ced.status) + ": " +
-                          sv.ced.message);
-    } else if (!sv.ced.synchronized) {
-      s.reasons.push_back("scenario '" + sv.scenario.name + "' under CED did not synchronize");
-    }
-    for (const LineIndex l : sv.ced_violations)
-      s.reasons.push_back("scenario '" + sv.scenario.name + "' under CED: line " + network.line(l).id +
-                          " exceeded pmax (max |P| = " + std::to_string(sv.ced.lines[l.value()].max_abs_flow) + ")");
-    for (const std::size_t i : sv.under_rated)
-      s.reasons.push_back("scenario '" + sv.scenario.name + "': CED inverter at bus " +
-                          network.bus(control.ced[i].bus).id + " is under-sized (final P_G = " +
-                          std::to_string(sv.ced.buses[control.ced[i].bus.value()].final_pg) + ")");
-  }
-  for (const std::string& p : v.problems) s.reasons.push_back(p);
-  s.valid = s.reasons.empty();
-  return s;
-}
-
-json runReport(const Network& network, const DesignOptions& design_options, const Design& design,
-               const ControlConfiguration& control, const Verification& v, const RunSummary& summary, bool series) {
+json runReport(const Network& network, const DesignOptions& design_options, const MainJob& job, bool series) {
+  const Verification& v = job.verification;
+  const ControlConfiguration& control = job.rating.control;
   // The figures that matter: worst line loading under CED, droop losses, Theorem 3.1 agreement.
   double worst_ratio = 0.0;
   std::string worst_line, worst_scenario;
@@ -203,9 +180,10 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   doc["command"] = "run";
   doc["network"] = network.name();
   json reasons = json::array();
-  for (const std::string& r : summary.reasons) reasons.push_back(r);
+  for (const std::string& r : job.reasons) reasons.push_back(r);
   doc["verdict"] = {
-      {"valid", summary.valid},
+      {"status", toString(job.verdict)},
+      {"valid", job.verdict == Verdict::Valid},
       {"reasons", std::move(reasons)},
       {"scenarios", v.scenarios.size()},
       {"ced_failures", v.ced_failures},
@@ -213,14 +191,34 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
       {"droop_losses", v.droop_losses},
       {"theorem_3_1_mismatches", v.prediction_mismatches},
       {"worst_line_loading", {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
-  doc["design"] = designReport(network, design_options, design);
+  doc["design"] = designReport(network, design_options, job.design);
   json configuration = json::array();
-  for (const CedControl& c : control.ced)
-    configuration.push_back({{"bus", network.bus(c.bus).id},
-                             {"line", network.line(c.line).id},
-                             {"gamma_max", jsonNumber(c.gamma_max, "gamma_max")},
-                             {"epsilon", jsonNumber(c.epsilon, "epsilon")}});
+  for (std::size_t i = 0; i < control.ced.size(); ++i) {
+    const CedControl& c = control.ced[i];
+    json entry = {{"bus", network.bus(c.bus).id},
+                  {"line", network.line(c.line).id},
+                  {"gamma_max", jsonNumber(c.gamma_max, "gamma_max")},
+                  {"epsilon", jsonNumber(c.epsilon, "epsilon")}};
+    if (i < job.rating.choices.size()) {
+      const CedRatingChoice& choice = job.rating.choices[i];
+      entry["epsilon_reason"] = choice.reason;
+      entry["within_rating"] = choice.within_rating;
+      entry["rating_needed"] = {jsonNumber(choice.rating_min, "rating_min"), jsonNumber(choice.rating_max, "rating_max")};
+    }
+    if (i < job.rating.duties.size()) {
+      const CedDuty& duty = job.rating.duties[i];
+      entry["duty"] = {{"pg_max_needed", jsonNumber(duty.pg_max_needed, "pg_max_needed")},
+                       {"supply_point", duty.supply_point},
+                       {"pg_min_needed", jsonNumber(duty.pg_min_needed, "pg_min_needed")},
+                       {"sink_point", duty.sink_point},
+                       {"points_solved", duty.points_solved}};
+    }
+    configuration.push_back(std::move(entry));
+  }
   doc["configuration"] = std::move(configuration);
+  json rating_problems = json::array();
+  for (const std::string& p : job.rating.problems) rating_problems.push_back(p);
+  doc["rating_problems"] = std::move(rating_problems);
   doc["generated_duration"] = jsonNumber(v.generated_duration, "generated_duration");
   json problems = json::array();
   for (const std::string& p : v.problems) problems.push_back(p);

@@ -133,8 +133,26 @@ std::optional<double> slowestDecayRate(const Network& network, const Injections&
   return slowest;
 }
 
+VerificationPoints verificationPoints(const Network& network, const VerificationOptions& options) {
+  VerificationPoints out;
+  if (options.stress) {
+    StressPoints stress = lineStressPoints(network);
+    out.stress = std::move(stress.points);
+    out.problems = std::move(stress.problems);
+  }
+  out.samples = randomRangePoints(network, options.samples, options.seed);
+  if (out.samples.size() < options.samples)
+    out.problems.push_back("the range admits no balanced random point: fewer samples than asked");
+  return out;
+}
+
 Verification verifyConfiguration(const Network& network, const ControlConfiguration& control,
                                  const VerificationOptions& options) {
+  return verifyConfiguration(network, control, options, verificationPoints(network, options));
+}
+
+Verification verifyConfiguration(const Network& network, const ControlConfiguration& control,
+                                 const VerificationOptions& options, VerificationPoints points) {
   Verification out;
   std::vector<std::pair<Scenario, ScenarioOrigin>> scenarios;
   for (const Scenario& s : network.scenarios()) scenarios.emplace_back(s, ScenarioOrigin::File);
@@ -144,14 +162,9 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
     out.generated_duration = std::max(out.generated_duration, duration);
     scenarios.emplace_back(stepScenario(p.name, mid, p.inputs, options.step_time, duration), origin);
   };
-  if (options.stress) {
-    StressPoints stress = lineStressPoints(network);
-    out.problems = std::move(stress.problems);
-    for (const RangePoint& p : stress.points) add(p, ScenarioOrigin::Stress);
-  }
-  for (const RangePoint& p : randomRangePoints(network, options.samples, options.seed)) add(p, ScenarioOrigin::Sample);
-  if (options.samples > 0 && scenarios.size() < options.samples)
-    out.problems.push_back("the range admits no balanced random point: fewer samples than asked");
+  out.problems = std::move(points.problems);
+  for (const RangePoint& p : points.stress) add(p, ScenarioOrigin::Stress);
+  for (const RangePoint& p : points.samples) add(p, ScenarioOrigin::Sample);
 
   const ControlConfiguration droop;
   for (auto& [scenario, origin] : scenarios) {

@@ -8,6 +8,7 @@
 #include "cedplan/model/network.hpp"
 #include "cedplan/simulation/control.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
+#include "cedplan/simulation/main_job.hpp"
 #include "cedplan/simulation/verification.hpp"
 
 namespace cedplan {
@@ -17,17 +18,9 @@ namespace cedplan {
                                                       const Scenario& scenario, const SimulationResult& result,
                                                       const std::string& control_label, bool series);
 
-// The main job: design, configuration, every scenario under CED and plain droop, and a verdict.
-struct RunSummary {
-  bool valid = false;                 // design valid and every CED run held, within rating
-  std::vector<std::string> reasons;   // why not (empty when valid)
-};
-[[nodiscard]] RunSummary summarizeRun(const Network& network, const Design& design,
-                                      const ControlConfiguration& control, const Verification& verification);
-
+// The main job's report: verdict, design, configuration with the epsilon chosen and why,
+// duties and ratings, and every scenario under CED and plain droop.
 [[nodiscard]] nlohmann::ordered_json runReport(const Network& network, const DesignOptions& design_options,
-                                               const Design& design, const ControlConfiguration& control,
-                                               const Verification& verification, const RunSummary& summary,
-                                               bool series);
+                                               const MainJob& job, bool series);
 
 }  // namespace cedplan

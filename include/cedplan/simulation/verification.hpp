@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cedplan/analysis/cut_check.hpp"
+#include "cedplan/analysis/range_points.hpp"
 #include "cedplan/model/network.hpp"
 #include "cedplan/simulation/control.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
@@ -60,9 +61,21 @@ struct Verification {
   std::size_t prediction_mismatches = 0;  // radial: droop outcome differs from Theorem 3.1
 };
 
-// Runs every scenario under `control` and under plain droop. Never throws for valid input.
+// The generated operating points: per-line stress extremes and seeded random points.
+struct VerificationPoints {
+  std::vector<RangePoint> stress;
+  std::vector<RangePoint> samples;
+  std::vector<std::string> problems;
+};
+[[nodiscard]] VerificationPoints verificationPoints(const Network& network, const VerificationOptions& options);
+
+// Runs every scenario of the file and one step scenario per generated point (from the mid-range
+// steady state) under `control` and under plain droop. Never throws for valid input.
 [[nodiscard]] Verification verifyConfiguration(const Network& network, const ControlConfiguration& control,
                                                const VerificationOptions& options);
+// The same over points already generated (verificationPoints with the same options).
+[[nodiscard]] Verification verifyConfiguration(const Network& network, const ControlConfiguration& control,
+                                               const VerificationOptions& options, VerificationPoints points);
 
 // Theorem 3.1 at every piece of the scenario.
 [[nodiscard]] DroopPrediction predictDroop(const Network& network, const Scenario& scenario);

@@ -1,0 +1,93 @@
+#include "cedplan/simulation/main_job.hpp"
+
+#include <sstream>
+
+namespace cedplan {
+
+namespace {
+
+std::string fixed(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << std::fixed << x;
+  return s.str();
+}
+
+// Every point the configuration must serve: the generated ones and each piece of each scenario.
+std::vector<RangePoint> ratingPoints(const Network& network, const VerificationPoints& generated) {
+  std::vector<RangePoint> points = generated.stress;
+  points.insert(points.end(), generated.samples.begin(), generated.samples.end());
+  for (const Scenario& s : network.scenarios()) {
+    points.push_back({s.name + " at 0", inputsAt(s, network.numBuses(), 0.0)});
+    for (const ScenarioStep& step : s.steps)
+      points.push_back({s.name + " at " + fixed(step.at), inputsAt(s, network.numBuses(), step.at)});
+  }
+  return points;
+}
+
+void judge(const Network& network, MainJob& job) {
+  const Verification& v = job.verification;
+  if (!job.design.valid) job.reasons.push_back("design: " + job.design.reason);
+  bool failed = !job.design.valid;
+  for (const ScenarioVerification& sv : v.scenarios) {
+    if (sv.ced.status != SimulationStatus::Ok) {
+      job.reasons.push_back("scenario '" + sv.scenario.name + "' under CED: " + toString(sv.ced.status) + ": " +
+                            sv.ced.message);
+      failed = true;
+    } else if (!sv.ced.synchronized) {
+      job.reasons.push_back("scenario '" + sv.scenario.name + "' under CED did not synchronize");
+      failed = true;
+    }
+    for (const LineIndex l : sv.ced_violations) {
+      job.reasons.push_back("scenario '" + sv.scenario.name + "' under CED: line " + network.line(l).id +
+                            " exceeded pmax (max |P| = " + fixed(sv.ced.lines[l.value()].max_abs_flow) + " > " +
+                            fixed(network.line(l).pmax) + ")");
+      failed = true;
+    }
+  }
+  for (const std::string& p : v.problems) {
+    job.reasons.push_back(p);
+    failed = true;
+  }
+  bool under_rated = false;
+  for (const CedRatingChoice& c : job.rating.choices) {
+    if (c.within_rating) continue;
+    under_rated = true;
+    const Bus& bus = network.bus(c.bus);
+    job.reasons.push_back("CED inverter at bus " + bus.id + " (line " + network.line(c.line).id +
+                          ") needs a rating of [" + fixed(c.rating_min) + ", " + fixed(c.rating_max) +
+                          "] p.u. instead of [" + fixed(bus.pg_min) + ", " + fixed(bus.pg_max) + "]: " + c.reason);
+  }
+  job.verdict = failed ? Verdict::Invalid : under_rated ? Verdict::NeedsLargerCedRating : Verdict::Valid;
+}
+
+}  // namespace
+
+const char* toString(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::Valid: return "valid";
+    case Verdict::NeedsLargerCedRating: return "needs_larger_ced_rating";
+    case Verdict::Invalid: return "invalid";
+  }
+  return "?";
+}
+
+MainJob runMainJob(const Network& network, const MainJobOptions& options) {
+  MainJob job;
+  job.design = designConfiguration(network, options.design);
+  RatingOptions rating_options;
+  rating_options.gamma_margin = options.design.gamma_margin;
+  rating_options.epsilons = options.fixed_epsilon ? std::vector<double>{*options.fixed_epsilon}
+                                                  : RatingOptions{}.epsilons;
+  const VerificationPoints generated = verificationPoints(network, options.verification);
+  if (job.design.valid) {
+    job.rating = rateCedInverters(network, job.design, ratingPoints(network, generated), rating_options);
+  } else {
+    job.rating.control = controlFromDesign(job.design);
+  }
+  job.verification = verifyConfiguration(network, job.rating.control, options.verification, generated);
+  judge(network, job);
+  return job;
+}
+
+}  // namespace cedplan
