@@ -204,10 +204,7 @@ int runRun(const RunCommandOptions& options) {
 
   const MainJob job = runMainJob(network, job_options);
   emit(runReport(network, job_options.design, job, options.simulation.series), options.design.common.output);
-  if (job.verdict != Verdict::Valid)
-    std::cerr << "cedplan run: " << toString(job.verdict) << ": " << job.reasons.front()
-              << (job.reasons.size() > 1 ? " (and " + std::to_string(job.reasons.size() - 1) + " more)" : "")
-              << "\n";
+  std::cerr << runSummaryText(network, job);
   return job.verdict == Verdict::Invalid ? kNoValidConfiguration : kDone;
 }
 

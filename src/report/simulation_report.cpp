@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "cedplan/report/json_report.hpp"
 
@@ -240,17 +241,51 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     json entry = {{"name", sv.scenario.name}, {"origin", toString(sv.origin)}, {"theorem_3_1", std::move(p)}};
     json ced = simulationReport(network, control, sv.scenario, sv.ced, "ced", series);
     json droop = simulationReport(network, ControlConfiguration{}, sv.scenario, sv.droop, "droop", series);
-    for (json* d : {&ced, &droop}) {
-      d->erase("command");
-      d->erase("network");
-      d->erase("scenario");
-    }
     entry["ced"] = std::move(ced);
     entry["droop"] = std::move(droop);
     scenarios.push_back(std::move(entry));
   }
   doc["scenarios"] = std::move(scenarios);
   return doc;
+}
+
+std::string runSummaryText(const Network& network, const MainJob& job) {
+  std::ostringstream out;
+  out.precision(4);
+  out << "cedplan run: " << network.name() << "\n";
+  const Design& d = job.design;
+  std::string key;
+  for (const LineIndex l : d.key.lines()) key += (key.empty() ? "" : ", ") + network.line(l).id;
+  out << "  design: " << (d.valid ? "valid" : "no valid configuration") << ", key lines {" << key << "}\n";
+  for (std::size_t i = 0; i < job.rating.control.ced.size(); ++i) {
+    const CedControl& c = job.rating.control.ced[i];
+    out << "    CED inverter at bus " << network.bus(c.bus).id << " on line " << network.line(c.line).id
+        << ": gamma_max " << c.gamma_max << ", epsilon " << c.epsilon << "\n";
+  }
+  const Verification& v = job.verification;
+  std::size_t file = 0, stress = 0, samples = 0;
+  double worst = 0.0;
+  std::string worst_line;
+  for (const ScenarioVerification& sv : v.scenarios) {
+    (sv.origin == ScenarioOrigin::File ? file : sv.origin == ScenarioOrigin::Stress ? stress : samples) += 1;
+    for (std::size_t l = 0; l < sv.ced.lines.size(); ++l) {
+      const double ratio = sv.ced.lines[l].max_abs_flow / network.line(LineIndex{l}).pmax;
+      if (ratio > worst) {
+        worst = ratio;
+        worst_line = network.line(LineIndex{l}).id;
+      }
+    }
+  }
+  out << "  verified " << v.scenarios.size() << " scenarios (" << file << " from the file, " << stress << " stress, "
+      << samples << " samples): the configuration held " << v.scenarios.size() - v.ced_failures
+      << ", max |P|/pmax = " << worst << (worst_line.empty() ? "" : " on " + worst_line) << "\n";
+  out << "  plain droop lost synchronization in " << v.droop_losses << " of them";
+  if (network.isRadial())
+    out << "; Theorem 3.1 (exact on this radial network) disagreed in " << v.prediction_mismatches;
+  out << "\n  verdict: " << toString(job.verdict) << "\n";
+  for (std::size_t i = 0; i < job.reasons.size() && i < 5; ++i) out << "    - " << job.reasons[i] << "\n";
+  if (job.reasons.size() > 5) out << "    - ... and " << job.reasons.size() - 5 << " more in the report\n";
+  return out.str();
 }
 
 }  // namespace cedplan

@@ -56,7 +56,9 @@ void judge(const Network& network, MainJob& job) {
     const Bus& bus = network.bus(c.bus);
     job.reasons.push_back("CED inverter at bus " + bus.id + " (line " + network.line(c.line).id +
                           ") needs a rating of [" + fixed(c.rating_min) + ", " + fixed(c.rating_max) +
-                          "] p.u. instead of [" + fixed(bus.pg_min) + ", " + fixed(bus.pg_max) + "]: " + c.reason);
+                          "] p.u. instead of [" + fixed(bus.pg_min) + ", " + fixed(bus.pg_max) +
+                          "] (no epsilon candidate keeps it inside; epsilon = " + fixed(c.epsilon) +
+                          " needs the least extra; see configuration[].epsilon_reason)");
   }
   job.verdict = failed ? Verdict::Invalid : under_rated ? Verdict::NeedsLargerCedRating : Verdict::Valid;
 }

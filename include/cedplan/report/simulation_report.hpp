@@ -23,4 +23,7 @@ namespace cedplan {
 [[nodiscard]] nlohmann::ordered_json runReport(const Network& network, const DesignOptions& design_options,
                                                const MainJob& job, bool series);
 
+// A few lines for people: the design, what the verification showed, and the verdict.
+[[nodiscard]] std::string runSummaryText(const Network& network, const MainJob& job);
+
 }  // namespace cedplan
