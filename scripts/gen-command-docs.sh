@@ -80,5 +80,32 @@ EOT
 example "Grid-tied: key line 2-4 enforced at bus 2 against the grid:" 45 design examples/grid_tied3.yaml
 example "Symmetric placement on the six-bus network (γMax 5 at both ends):" 32 design examples/six_bus_radial.yaml --placement symmetric --gamma-margin 1
 example "No deployable key line set:" 6 design examples/six_bus_meshed.yaml -o /dev/null
+
+cat <<'EOT'
+
+## simulate — one scenario on the nonlinear model
+
+`cedplan simulate NET --config CFG.json | --droop-only --scenario NAME [--series [--series-samples N]]
+[--rtol R] [--atol A] [-o FILE]`: CVODE (BDF) from the steady state of the scenario's initial
+inputs. `CFG.json` is the output of `cedplan design -o` (or a `cedplan run` report). Reports
+synchronization, phase slips with the separating groups, per-line peaks against pmax, Δω_COM
+predicted and simulated, each inverter's final P_G against Theorem 6.2, and each CED inverter's
+γ peak and rating. See `docs/verification.md`.
+EOT
+"$bin" design examples/grid_tied3.yaml -o /tmp/cedplan-docs-cfg.json 2>/dev/null
+example "Grid-tied under plain droop: the tie line slips after the load step at 25 s:" 40 simulate examples/grid_tied3.yaml --droop-only --scenario table-6.6
+example "The same scenario with the designed configuration:" 30 simulate examples/grid_tied3.yaml --config /tmp/cedplan-docs-cfg.json --scenario table-6.6
+
+cat <<'EOT'
+
+## run — the main job
+
+`cedplan run NET [-o REPORT.json] [design options] [--samples N] [--seed S] [--no-stress]
+[--duration S] [--epsilon E] [--series] [--rtol R] [--atol A]`: design, rating-aware choice of ε,
+then every scenario (the file's, two stress points per line, N random points) under the
+configuration and under plain droop; a summary on stderr and one JSON report. Verdict `valid`,
+`needs_larger_ced_rating` (exit 0) or `invalid` (exit 1).
+EOT
+example "The six-bus network (summary on stderr, report written to a file):" 20 run examples/six_bus_radial.yaml -o /tmp/cedplan-docs-report.json
 } > "$out"
 echo "wrote $out"
