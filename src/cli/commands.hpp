@@ -5,6 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "cedplan/analysis/design.hpp"
+#include "cedplan/model/network.hpp"
+
 namespace cedplan::cli {
 
 struct CommonOptions {
@@ -74,6 +77,18 @@ struct RunCommandOptions {
   std::optional<double> duration;
 };
 
+struct BatchCommandOptions {
+  std::vector<std::string> files;
+  std::optional<std::string> list;   // a file with one network path per line
+  unsigned jobs = 1;                 // -j: networks designed in parallel
+  std::optional<std::string> shard;  // "i/n": only inputs i, i+n, i+2n, ... (1-based)
+  std::string output;                // OUT.jsonl, appended to and resumable
+  DesignCommandOptions design;       // design options for every network (design.common unused)
+};
+
+// Design options from the command line, validated (throws UsageError).
+[[nodiscard]] DesignOptions designOptions(const Network& network, const DesignCommandOptions& options);
+
 [[nodiscard]] int runValidate(const ValidateOptions& options);
 [[nodiscard]] int runBounds(const BoundsOptions& options);
 [[nodiscard]] int runSearch(const SearchCommandOptions& options);
@@ -81,5 +96,6 @@ struct RunCommandOptions {
 [[nodiscard]] int runDesign(const DesignCommandOptions& options);
 [[nodiscard]] int runSimulate(const SimulateCommandOptions& options);
 [[nodiscard]] int runRun(const RunCommandOptions& options);
+[[nodiscard]] int runBatch(const BatchCommandOptions& options);
 
 }  // namespace cedplan::cli

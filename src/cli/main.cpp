@@ -88,6 +88,20 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_flag("--no-stress", run.no_stress, "Skip the per-line stress extremes");
   run_cmd->add_option("--duration", run.duration, "Length of generated scenarios, s (default: from the slowest mode)");
 
+  BatchCommandOptions batch;
+  auto* batch_cmd = app.add_subcommand("batch", "Design many networks: one JSON line each (resumable, shardable)");
+  batch_cmd->add_option("networks", batch.files, "Network files");
+  batch_cmd->add_option("--list", batch.list, "File listing network paths, one per line");
+  batch_cmd->add_option("-j,--jobs", batch.jobs, "Networks designed in parallel")->capture_default_str();
+  batch_cmd->add_option("--shard", batch.shard, "Only shard i of n (i/n, 1-based), e.g. a Slurm array task");
+  batch_cmd->add_option("-o,--output", batch.output, "JSON Lines output; existing lines are kept and skipped")->required();
+  batch_cmd->add_option("--placement", batch.design.placement, "auto | asymmetric | symmetric")->capture_default_str();
+  batch_cmd->add_option("--method", batch.design.method, "faithful | tightened")->capture_default_str();
+  batch_cmd->add_option("--gamma-margin", batch.design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
+  batch_cmd->add_option("--epsilon", batch.design.epsilon, "Ramp width of eq. (138)")->capture_default_str();
+  batch_cmd->add_option("--time-limit", batch.design.time_limit, "Time limit of each key line search, s");
+  batch_cmd->add_flag("--force", batch.design.force, "Search all subsets even on large networks");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -101,6 +115,7 @@ int dispatch(int argc, char** argv) {
   if (cuts_cmd->parsed()) return runCuts(cuts);
   if (design_cmd->parsed()) return runDesign(design);
   if (simulate_cmd->parsed()) return runSimulate(simulate);
+  if (batch_cmd->parsed()) return runBatch(batch);
   if (run_cmd->parsed()) {
     run.epsilon_given = run_cmd->count("--epsilon") > 0;
     return runRun(run);

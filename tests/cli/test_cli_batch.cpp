@@ -1,0 +1,107 @@
+// `cedplan batch`: one line per input, errors isolated, resumable, shardable, deterministic.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/json_schema.hpp"
+#include "support/run_cli.hpp"
+
+using cedplan::testing::CliResult;
+using cedplan::testing::runCli;
+using cedplan::testing::schemaViolations;
+using cedplan::testing::sourcePath;
+using nlohmann::json;
+
+namespace {
+
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cedplan-batch-" + std::to_string(::getpid()) + "-" + name)).string();
+}
+
+std::vector<std::string> inputs() {
+  return {sourcePath("examples/six_bus_radial.yaml"), sourcePath("tests/data/bad/nan_value.yaml"),
+          sourcePath("examples/grid_tied3.yaml"), sourcePath("examples/six_bus_meshed.yaml"),
+          sourcePath("examples/star6.yaml"), sourcePath("tests/data/bad/binary_garbage.bin")};
+}
+
+std::string listFile() {
+  const std::string path = tempPath("list.txt");
+  std::ofstream out(path);
+  for (const std::string& f : inputs()) out << f << "\n";
+  return path;
+}
+
+std::vector<json> readLines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<json> rows;
+  for (std::string line; std::getline(in, line);) rows.push_back(json::parse(line));
+  return rows;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("batch writes one line per input; bad files are error lines, not a stopped batch", "[cli][batch]") {
+  const std::string out = tempPath("out.jsonl");
+  std::filesystem::remove(out);
+  const CliResult r = runCli({"batch", "--list", listFile(), "-j", "2", "-o", out});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const std::vector<json> rows = readLines(out);
+  REQUIRE(rows.size() == inputs().size());
+  for (std::size_t i = 0; i < rows.size(); ++i) CHECK(rows[i]["file"] == inputs()[i]);  // input order
+  CHECK(rows[0]["status"] == "ok");
+  CHECK(rows[1]["status"] == "invalid_input");
+  CHECK(rows[1]["exit_code"] == 2);
+  CHECK_THAT(rows[1]["errors"][0].get<std::string>(), Catch::Contains("nan_value.yaml:"));
+  CHECK(rows[3]["status"] == "no_valid_configuration");
+  CHECK(rows[5]["status"] == "invalid_input");
+  for (const json& row : rows)
+    if (row.contains("result")) CHECK(schemaViolations(row["result"], "design.schema.json").empty());
+  std::filesystem::remove(out);
+}
+
+TEST_CASE("batch resumes: finished files are skipped, a partial last line is repaired", "[cli][batch]") {
+  const std::string out = tempPath("resume.jsonl");
+  std::filesystem::remove(out);
+  const std::vector<std::string> first_two{inputs()[0], inputs()[1]};
+  REQUIRE(runCli({"batch", first_two[0], first_two[1], "-o", out}).exit_code == 0);
+  REQUIRE(readLines(out).size() == 2);
+  // A run killed mid-line leaves a partial line.
+  { std::ofstream(out, std::ios::app) << R"({"file":"half-written)"; }
+  const CliResult r = runCli({"batch", "--list", listFile(), "-o", out});
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("4 designed") && Catch::Contains("2 already in"));
+  const std::vector<json> rows = readLines(out);
+  REQUIRE(rows.size() == inputs().size());
+  for (std::size_t i = 0; i < rows.size(); ++i) CHECK(rows[i]["file"] == inputs()[i]);
+  std::filesystem::remove(out);
+}
+
+TEST_CASE("batch shards partition the inputs and -j does not change the output", "[cli][batch]") {
+  const std::string one = tempPath("j1.jsonl"), two = tempPath("j2.jsonl");
+  const std::string s1 = tempPath("s1.jsonl"), s2 = tempPath("s2.jsonl");
+  for (const auto& p : {one, two, s1, s2}) std::filesystem::remove(p);
+  const std::string list = listFile();
+  REQUIRE(runCli({"batch", "--list", list, "-j", "1", "-o", one}).exit_code == 0);
+  REQUIRE(runCli({"batch", "--list", list, "-j", "2", "-o", two}).exit_code == 0);
+  CHECK(slurp(one) == slurp(two));
+  REQUIRE(runCli({"batch", "--list", list, "--shard", "1/2", "-o", s1}).exit_code == 0);
+  REQUIRE(runCli({"batch", "--list", list, "--shard", "2/2", "-o", s2}).exit_code == 0);
+  const auto a = readLines(s1), b = readLines(s2);
+  REQUIRE(a.size() + b.size() == inputs().size());
+  CHECK(a[0]["file"] == inputs()[0]);
+  CHECK(b[0]["file"] == inputs()[1]);
+  CHECK(runCli({"batch", "--list", list, "--shard", "3/2", "-o", s1}).exit_code == 2);
+  for (const auto& p : {one, two, s1, s2}) std::filesystem::remove(p);
+}
