@@ -5,6 +5,7 @@
 #include <chrono>
 #include <unordered_map>
 
+#include "analysis/search_modes.hpp"
 #include "cedplan/analysis/flow_bounds.hpp"
 
 namespace cedplan {
@@ -53,18 +54,35 @@ std::string searchNote(BoundMethod method) {
 }
 }  // namespace
 
+const char* toString(SearchMode mode) {
+  switch (mode) {
+    case SearchMode::All: return "all";
+    case SearchMode::Irreducible: return "irreducible";
+    case SearchMode::Minimal: return "minimal";
+  }
+  return "?";
+}
+
+std::optional<SearchMode> parseSearchMode(std::string_view text) {
+  if (text == "all") return SearchMode::All;
+  if (text == "irreducible") return SearchMode::Irreducible;
+  if (text == "minimal") return SearchMode::Minimal;
+  return std::nullopt;
+}
+
 std::optional<std::string> searchRefusal(const Network& network, const SearchOptions& options) {
   if (options.mode != SearchMode::All || options.force) return std::nullopt;
   if (network.numLines() <= options.max_lines_for_all) return std::nullopt;
   return "search --mode all enumerates up to 2^L key line sets and this network has L = " +
          std::to_string(network.numLines()) + " lines (limit " + std::to_string(options.max_lines_for_all) +
-         "); use the scalable modes --mode minimal|irreducible (a later release), or --force "
+         "); use the scalable modes --mode minimal|irreducible, or --force "
          "(with --time-limit) to run it anyway";
 }
 
+namespace {
 // Procedure 5.2 / Lemma 5.2: breadth-first from E, one set size per level; each satisficing
 // set is expanded once into its one-smaller subsets, each set is tested at most once.
-SearchResult searchKeyLineSets(const Network& network, const SearchOptions& options) {
+SearchResult searchAll(const Network& network, const SearchOptions& options) {
   SearchResult result;
   BoundsWorkspace workspace;
   const Deadline deadline(options.time_limit_s);
@@ -123,6 +141,16 @@ SearchResult searchKeyLineSets(const Network& network, const SearchOptions& opti
                    " tests: the lists are partial, and only sets whose one-smaller subsets were "
                    "all tested are classified irreducible";
   return result;
+}
+}  // namespace
+
+SearchResult searchKeyLineSets(const Network& network, const SearchOptions& options) {
+  switch (options.mode) {
+    case SearchMode::Irreducible: return search::searchIrreducible(network, options);
+    case SearchMode::Minimal: return search::searchMinimal(network, options);
+    case SearchMode::All: break;
+  }
+  return searchAll(network, options);
 }
 
 }  // namespace cedplan

@@ -1,0 +1,188 @@
+// search --mode minimal: a smallest satisficing key line set (Definition 5.2) without
+// enumerating the satisficing supersets, by an implicit-hitting-set loop over the monotone
+// relaxation Q of the test (search_context.hpp).
+//
+// Why it is exact. A core is a line set every satisficing set intersects. Valid cores:
+//  - every cycle, for faithful and tightened (a key-free cycle fails Procedure 5.1, Lemma 5.1);
+//  - E \ M for a set M failing Q (Q monotone: every subset of M fails Q, hence P);
+//  - E \ S for a set S failing P but passing Q, when S is a smallest hitting set of the cores
+//    so far: a satisficing set inside S is S itself (fails) or smaller than the least hitting
+//    set (impossible). This is how non-monotone targets (faithful, --deployable) stay exact.
+// The forced lines (search_greedy.hpp) belong to every satisficing set. So the least size of a
+// hitting set of the cores that contains the forced lines is a lower bound, raised one size at
+// a time (bottom-up by size: no hitting set of size k exists => none of size k satisfices). A
+// smallest hitting set that passes P is a smallest satisficing set. Greedy descents provide
+// the first upper bound (an irreducible set); lower bound = upper bound ends the search too.
+//
+// Memory: the cores (one bitset of L bits each) up to options.memory_cap_bytes; no record of
+// tested sets is kept. Results do not depend on options.threads (search_grow.hpp).
+#include <algorithm>
+#include <optional>
+#include <string>
+
+#include "analysis/search_context.hpp"
+#include "analysis/search_greedy.hpp"
+#include "analysis/search_grow.hpp"
+#include "analysis/search_hitting_set.hpp"
+#include "analysis/search_modes.hpp"
+
+namespace cedplan::search {
+
+namespace {
+// The final irreducibility proof of the best set may overrun the time limit by this share of it
+// (a descent is two rounds of |set| tests).
+constexpr double kProofGraceShare = 0.1;
+
+struct Incumbent {
+  std::optional<LineBits> best;
+  void offer(const LineBits& set) {
+    if (!best || bySizeThenLines(set, *best)) best = set;
+  }
+  [[nodiscard]] std::size_t size(std::size_t none) const { return best ? best->count() : none; }
+};
+
+// Lines outside the incumbent first (likely unneeded: adding them keeps the set failing, so
+// the core shrinks towards the lines a solution needs), then the incumbent's lines.
+std::vector<std::size_t> growOrder(std::size_t num_lines, const Incumbent& incumbent) {
+  std::vector<std::size_t> order;
+  for (std::size_t l = 0; l < num_lines; ++l)
+    if (!incumbent.best || !incumbent.best->test(l)) order.push_back(l);
+  if (incumbent.best)
+    for (const std::size_t l : incumbent.best->indices()) order.push_back(l);
+  return order;
+}
+
+// Upper bound from a set passing Q: descend under Q, keep the result if it passes P.
+void descendInto(SetTester& tester, const LineBits& start, Incumbent& incumbent, const Deadline& deadline) {
+  const auto orders = descentOrders(tester.network());
+  std::vector<Descent> found(orders.size());
+  tester.pool().run(orders.size(), [&](std::size_t i, std::size_t worker) {
+    found[i] = descend(tester, Test::Relaxed, start, orders[i], worker, deadline);
+    if (!tester.targetIsRelaxation() && !tester.target(found[i].set, worker)) found[i].proven = false;
+  });
+  for (const Descent& d : found)
+    if (d.proven || tester.targetIsRelaxation()) incumbent.offer(d.set);
+}
+
+std::string describe(BoundMethod method, bool deployable) {
+  std::string note = "minimal with respect to the " + std::string(toString(method)) + " Theorem 5.1 test";
+  if (deployable) note += " among deployable key sets (Definition 6.6, auto placement)";
+  note += ", over all subsets of the lines (not only those Procedure 5.2's top-down walk reaches)";
+  if (method == BoundMethod::Faithful)
+    note += "; the faithful test is not monotone: pruning and forced lines come from the tightened "
+            "test, which every faithful-satisficing set passes";
+  return note;
+}
+}  // namespace
+
+SearchResult searchMinimal(const Network& network, const SearchOptions& options) {
+  const std::size_t num_lines = network.numLines();
+  const double limit = options.time_limit_s.value_or(options.default_time_limit_s);
+  const Deadline deadline(limit);
+  WorkerPool pool(options.threads);
+  SetTester tester(network, options, pool);
+  SearchResult result;
+  result.note = describe(options.method, options.deployable);
+
+  const LineBits everything = LineBits::all(num_lines);
+  if (!tester.relaxed(everything, 0)) {  // Q monotone: no subset of E passes either
+    result.proven = true;
+    result.tested = tester.tested();
+    result.note += "; E itself fails, so no key line set is satisficing";
+    return result;
+  }
+  const LineBits forced = forcedLines(tester);
+  for (const std::size_t l : forced.indices()) result.forced.push_back(LineIndex{l});
+
+  Incumbent incumbent;
+  if (tester.target(everything, 0)) {
+    const auto orders = descentOrders(network);
+    std::vector<Descent> found(orders.size());
+    pool.run(orders.size(), [&](std::size_t i, std::size_t worker) {
+      found[i] = descend(tester, Test::Target, everything, orders[i], worker, deadline);
+    });
+    for (const Descent& d : found) incumbent.offer(d.set);
+  } else {
+    descendInto(tester, everything, incumbent, deadline);
+  }
+
+  HittingSetProblem problem{&network, forced, tester.cyclesMustBeHit(), {}};
+  std::size_t lower = forced.count() + (problem.acyclic_rest ? cyclomaticNumber(network, forced.complement()) : 0);
+  std::size_t core_bytes = 0;
+  std::string stop;
+  std::uint64_t nodes = 0;
+  for (std::uint64_t iteration = 1;; ++iteration) {
+    if (lower >= incumbent.size(num_lines + 1)) {
+      result.proven = true;
+      break;
+    }
+    if (deadline.passed()) {
+      stop = "the time limit";
+      break;
+    }
+    const HittingSearch hitting = findHittingSet(problem, lower, deadline);
+    nodes += hitting.nodes;
+    if (hitting.outcome == HittingOutcome::Stopped) {
+      stop = "the time limit";
+      break;
+    }
+    if (hitting.outcome == HittingOutcome::None) {
+      ++lower;  // no hitting set of this size: no satisficing set either
+      continue;
+    }
+    const LineBits& candidate = hitting.set;  // a smallest hitting set: |candidate| == lower
+    LineBits core;
+    if (tester.target(candidate, 0)) {
+      incumbent.offer(candidate);
+      continue;
+    }
+    if (!tester.targetIsRelaxation() && tester.relaxed(candidate, 0)) {
+      core = candidate.complement();  // P fails, Q passes, candidate smallest: see file comment
+    } else {
+      const LineBits grown = growFailing(tester, candidate, growOrder(num_lines, incumbent), deadline);
+      core = grown.complement();
+      // Every one-larger set passes Q (maximal failing): a start for a better upper bound.
+      if ((iteration & (iteration - 1)) == 0 && !core.none() && !deadline.passed()) {
+        LineBits start = grown;
+        start.set(core.indices().front());
+        descendInto(tester, start, incumbent, deadline);
+      }
+    }
+    core_bytes += core.bytes();
+    problem.cores.push_back(std::move(core));
+    if (core_bytes > options.memory_cap_bytes) {
+      stop = "the memory cap (" + std::to_string(options.memory_cap_bytes) + " bytes of cores)";
+      break;
+    }
+  }
+
+  result.complete = result.proven;
+  const std::size_t upper = incumbent.size(num_lines + 1);
+  result.lower_bound = std::min(lower, upper);
+  if (incumbent.best) {
+    // Irreducibility proof of the set returned (and a last chance to shrink an unproven one).
+    const Deadline grace(kProofGraceShare * limit);
+    Descent d = descend(tester, Test::Target, *incumbent.best, descentOrders(network).front(), 0, grace);
+    if (d.proven) {
+      result.irreducible.push_back(d.set.toKeySet());
+      result.proofs.push_back(toProof(d));
+    }
+    const LineBits& best = d.set;  // never larger than the incumbent
+    result.minimal.push_back(best.toKeySet());
+    result.satisficing.push_back(best.toKeySet());
+    result.upper_bound = best.count();
+    result.lower_bound = std::min(*result.lower_bound, best.count());
+    result.gap = best.count() - *result.lower_bound;
+    if (result.proven) result.minimum_size = best.count();
+  } else if (result.proven) {
+    result.note += "; no key line set is satisficing";
+  }
+  result.tested = tester.tested();
+  result.note += "; " + std::to_string(problem.cores.size()) + " cores, " + std::to_string(nodes) +
+                 " hitting-set nodes";
+  if (!stop.empty())
+    result.note += "; stopped by " + stop + ": the set returned is the best found, lower_bound is proven";
+  return result;
+}
+
+}  // namespace cedplan::search
