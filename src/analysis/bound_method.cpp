@@ -6,6 +6,7 @@ const char* toString(BoundMethod method) {
   switch (method) {
     case BoundMethod::Faithful: return "faithful";
     case BoundMethod::Tightened: return "tightened";
+    case BoundMethod::Lp: return "lp";
   }
   return "faithful";
 }
@@ -13,6 +14,7 @@ const char* toString(BoundMethod method) {
 std::optional<BoundMethod> parseBoundMethod(std::string_view text) {
   if (text == "faithful") return BoundMethod::Faithful;
   if (text == "tightened") return BoundMethod::Tightened;
+  if (text == "lp") return BoundMethod::Lp;
   return std::nullopt;
 }
 

@@ -4,10 +4,12 @@
 #include <limits>
 
 #include "analysis/half_edge_bounds.hpp"
+#include "analysis/lp_bounds.hpp"
 
 namespace cedplan {
 
-BoundsWorkspace::BoundsWorkspace() : buffers_(std::make_unique<HalfEdgeBuffers>()) {}
+BoundsWorkspace::BoundsWorkspace()
+    : buffers_(std::make_unique<HalfEdgeBuffers>()), lp_(std::make_unique<LpBoundsCache>()) {}
 BoundsWorkspace::~BoundsWorkspace() = default;
 BoundsWorkspace::BoundsWorkspace(BoundsWorkspace&&) noexcept = default;
 BoundsWorkspace& BoundsWorkspace::operator=(BoundsWorkspace&&) noexcept = default;
@@ -28,6 +30,13 @@ bool withinLimit(double upper, double lower, double pmax) {
 // Procedure 5.1, eqs. (104)-(115); Theorem 5.1 per line.
 FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, BoundMethod method,
                           BoundsWorkspace& workspace) {
+  return boundLineFlows(network, key, BoundOptions{.method = method}, workspace);
+}
+
+FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, const BoundOptions& options,
+                          BoundsWorkspace& workspace) {
+  const BoundMethod method = options.method;
+  if (method == BoundMethod::Lp) return lpBoundLineFlows(network, key, options.capacity_rows, workspace);
   HalfEdgeBuffers& buffers = workspace.buffers();
   FlowBounds result;
   prepareHalfEdges(network, key, buffers);
@@ -61,10 +70,22 @@ FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, BoundMe
   return boundLineFlows(network, key, method, workspace);
 }
 
+FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, const BoundOptions& options) {
+  BoundsWorkspace workspace;
+  return boundLineFlows(network, key, options, workspace);
+}
+
 // Theorem 5.1: every line within its limit. Faithful evaluates half-edges on demand and stops
 // at the first failing line; the sinking value is only needed where sourcing does not suffice.
 bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, BoundMethod method,
                              BoundsWorkspace& workspace) {
+  return isConstraintSatisficing(network, key, BoundOptions{.method = method}, workspace);
+}
+
+bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, const BoundOptions& options,
+                             BoundsWorkspace& workspace) {
+  const BoundMethod method = options.method;
+  if (method == BoundMethod::Lp) return lpIsConstraintSatisficing(network, key, options.capacity_rows, workspace);
   HalfEdgeBuffers& buffers = workspace.buffers();
   prepareHalfEdges(network, key, buffers);
   if (findKeyFreeCycle(buffers)) return false;
@@ -85,6 +106,11 @@ bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, Boun
 bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, BoundMethod method) {
   BoundsWorkspace workspace;
   return isConstraintSatisficing(network, key, method, workspace);
+}
+
+bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, const BoundOptions& options) {
+  BoundsWorkspace workspace;
+  return isConstraintSatisficing(network, key, options, workspace);
 }
 
 // SPEC §8: UB(a->b) = ub if the line runs a->b, else -lb; LB likewise.

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace cedplan {
@@ -43,11 +44,23 @@ const char* toString(LpStatus status) {
 struct FlowRelaxation::Model {
   ClpSimplex simplex;
   int first_flow = 0;
-  int last_objective = -1;
+  std::vector<int> objective_columns;  // columns with a nonzero objective coefficient now
+  std::vector<double> accumulated;     // per column, scratch for optimize()
+  std::vector<int> touched;            // scratch: columns of the new objective
+  std::vector<std::uint8_t> is_touched;
 };
 
+namespace {
+// CLP's default feasibility and optimality tolerances are 1e-7; bounds are compared with
+// pmax at kSatisficingTolerance (1e-9), so the LP must be solved more tightly than that.
+constexpr double kLpTolerance = 1e-10;
+// ClpSimplex::primal startFinishOptions: keep work areas and factorization between solves
+// (1), reuse the old factorization (2).
+constexpr int kKeepFactorization = 1 | 2;
+}  // namespace
+
 FlowRelaxation::FlowRelaxation(const Network& network, const KeyLineSet& key, FlowRelaxationOptions options)
-    : network_(network), model_(std::make_unique<Model>()) {
+    : network_(network), options_(options), model_(std::make_unique<Model>()) {
   const int num_buses = static_cast<int>(network.numBuses());
   const int num_lines = static_cast<int>(network.numLines());
   const int num_cols = num_buses + num_lines;
@@ -69,63 +82,126 @@ FlowRelaxation::FlowRelaxation(const Network& network, const KeyLineSet& key, Fl
     matrix.appendCol(1, &row, &one);
   }
   for (int l = 0; l < num_lines; ++l) {
-    const LineIndex line{static_cast<std::size_t>(l)};
-    const Line& ln = network.line(line);
+    const Line& ln = network.line(LineIndex{static_cast<std::size_t>(l)});
     const int rows[2] = {static_cast<int>(ln.from.value()), static_cast<int>(ln.to.value())};
     const double values[2] = {-1.0, 1.0};
     matrix.appendCol(2, rows, values);
-    double limit = options.capacity_rows ? options.capacity_scale * network.capacity(line) : kInf;
-    if (key.contains(line)) limit = std::min(limit, ln.pmax);
-    col_lb[num_buses + l] = clpBound(-limit);
-    col_ub[num_buses + l] = clpBound(limit);
   }
   const std::vector<double> row_bound(num_buses, 0.0);
-  model_->simplex.setLogLevel(0);
-  model_->simplex.loadProblem(matrix, col_lb.data(), col_ub.data(), objective.data(), row_bound.data(),
-                              row_bound.data());
+  ClpSimplex& lp = model_->simplex;
+  lp.setLogLevel(0);
+  lp.loadProblem(matrix, col_lb.data(), col_ub.data(), objective.data(), row_bound.data(), row_bound.data());
+  lp.setPrimalTolerance(kLpTolerance);
+  lp.setDualTolerance(kLpTolerance);
+  lp.scaling(0);  // every matrix entry is +-1: nothing to scale, and no rescaling per solve
   model_->first_flow = num_buses;
+  model_->accumulated.assign(num_cols, 0.0);
+  model_->is_touched.assign(num_cols, 0);
+  setKeyLines(key);
 }
 
 FlowRelaxation::~FlowRelaxation() = default;
 
-FlowExtreme FlowRelaxation::extremeFlow(LineIndex line, int sense) {
+void FlowRelaxation::setKeyLines(const KeyLineSet& key) {
   ClpSimplex& lp = model_->simplex;
-  const int column = model_->first_flow + static_cast<int>(line.value());
-  if (model_->last_objective >= 0) lp.setObjectiveCoefficient(model_->last_objective, 0.0);
-  lp.setObjectiveCoefficient(column, 1.0);
-  model_->last_objective = column;
-  lp.setOptimizationDirection(sense > 0 ? -1.0 : 1.0);  // CLP: 1 minimizes, -1 maximizes
-  lp.primal();  // warm start from the previous basis
+  for (std::size_t l = 0; l < network_.numLines(); ++l) {
+    const LineIndex line{l};
+    double limit = options_.capacity_rows ? options_.capacity_scale * network_.capacity(line) : kInf;
+    if (key.contains(line)) limit = std::min(limit, network_.line(line).pmax);
+    lp.setColumnBounds(model_->first_flow + static_cast<int>(l), clpBound(-limit), clpBound(limit));
+  }
+}
 
-  FlowExtreme out;
+RelaxationOptimum FlowRelaxation::optimize(std::span<const RelaxationTerm> objective, int sense) {
+  ClpSimplex& lp = model_->simplex;
+  Model& m = *model_;
+  for (const int c : m.objective_columns) lp.setObjectiveCoefficient(c, 0.0);
+  m.objective_columns.clear();
+  for (const RelaxationTerm& t : objective) {
+    const int c = t.column == RelaxationTerm::Column::Injection ? static_cast<int>(t.index)
+                                                                 : m.first_flow + static_cast<int>(t.index);
+    if (!m.is_touched[c]) {
+      m.is_touched[c] = 1;
+      m.touched.push_back(c);
+    }
+    m.accumulated[c] += t.coefficient;
+  }
+  for (const int c : m.touched) {
+    if (m.accumulated[c] != 0.0) {
+      lp.setObjectiveCoefficient(c, m.accumulated[c]);
+      m.objective_columns.push_back(c);
+    }
+  }
+  lp.setOptimizationDirection(sense > 0 ? -1.0 : 1.0);  // CLP: 1 minimizes, -1 maximizes
+  const auto proven = [&] { return lp.isProvenOptimal() || lp.isProvenDualInfeasible() || lp.isProvenPrimalInfeasible(); };
+  lp.primal(0, kKeepFactorization);  // warm start from the previous basis
+  if (!proven()) {
+    // Numerical trouble (seen on infeasible ranges with free flow columns): from scratch, with
+    // the dual simplex, which proves primal infeasibility directly, then the primal again.
+    lp.allSlackBasis(true);
+    lp.dual();
+    if (!proven()) {
+      lp.allSlackBasis(true);
+      lp.primal();
+    }
+  }
+
+  RelaxationOptimum out;
   if (lp.isProvenOptimal()) {
     out.status = LpStatus::Optimal;
-    out.value = lp.getColSolution()[column];
+    const double* x = lp.getColSolution();
+    for (const int c : m.objective_columns) out.value += m.accumulated[c] * x[c];
   } else if (lp.isProvenDualInfeasible()) {
     out.status = LpStatus::Unbounded;
     out.value = sense > 0 ? kInf : -kInf;
-    out.message = "the flow of line " + network_.line(line).id + " is unbounded over the range";
-    return out;
+    out.message = "the objective is unbounded over the range";
   } else if (lp.isProvenPrimalInfeasible()) {
     out.status = LpStatus::Infeasible;
     out.message = "no balanced operating point exists in the range (ClpSimplex::primal: primal infeasible)";
-    return out;
   } else {
     out.status = LpStatus::Failed;
     out.message = "ClpSimplex::primal stopped with status " + std::to_string(lp.status()) +
                   (lp.isAbandoned() ? " (abandoned: numerical difficulties)" : "");
-    return out;
   }
-  const double* x = lp.getColSolution();
+  for (const int c : m.touched) {
+    m.accumulated[c] = 0.0;
+    m.is_touched[c] = 0;
+  }
+  m.touched.clear();
+  return out;
+}
+
+std::span<const double> FlowRelaxation::flows() const {
+  const double* x = model_->simplex.getColSolution();
+  return {x + model_->first_flow, network_.numLines()};
+}
+
+std::span<const double> FlowRelaxation::injections() const {
+  return {model_->simplex.getColSolution(), network_.numBuses()};
+}
+
+FlowExtreme FlowRelaxation::extremeFlow(LineIndex line, int sense) {
+  const RelaxationTerm term{RelaxationTerm::Column::Flow, line.value(), 1.0};
+  const RelaxationOptimum optimum = optimize(std::span<const RelaxationTerm>(&term, 1), sense);
+  FlowExtreme out;
+  out.status = optimum.status;
+  out.value = optimum.value;
+  out.message = optimum.message;
+  if (optimum.status == LpStatus::Unbounded)
+    out.message = "the flow of line " + network_.line(line).id + " is unbounded over the range";
+  if (optimum.status != LpStatus::Optimal) return out;
+  out.value = flows()[line.value()];
+  const std::span<const double> s = injections();
   const std::size_t n = network_.numBuses();
   out.point.pref.assign(n, 0.0);
   out.point.pload.assign(n, 0.0);
   for (std::size_t b = 0; b < n; ++b) {
-    const auto [pg, pl] = splitInjection(network_.bus(BusIndex{b}), x[b]);
+    const auto [pg, pl] = splitInjection(network_.bus(BusIndex{b}), s[b]);
     out.point.pref[b] = pg;
     out.point.pload[b] = pl;
   }
-  out.flows.assign(x + model_->first_flow, x + model_->first_flow + network_.numLines());
+  const std::span<const double> f = flows();
+  out.flows.assign(f.begin(), f.end());
   return out;
 }
 

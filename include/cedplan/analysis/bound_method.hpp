@@ -8,6 +8,7 @@ namespace cedplan {
 enum class BoundMethod {
   Faithful,   // Procedure 5.1 exactly as in the dissertation (reproduces Tables 5.2/5.3)
   Tightened,  // key line half-edges use min(pmax, recursive value): valid, monotone
+  Lp,         // exact optimum of the flow relaxation (CLP): never looser, monotone
 };
 
 [[nodiscard]] const char* toString(BoundMethod method);

@@ -1,6 +1,8 @@
 #pragma once
 #include <memory>
 #include <optional>
+#include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -21,6 +23,29 @@ enum class LpStatus {
 
 [[nodiscard]] const char* toString(LpStatus status);
 
+// The LP could not be solved (CLP gave up, or the range admits no balanced operating point);
+// the message names the failing call.
+class LpSolveError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// One term of a linear objective over the relaxation's columns: the net injection
+// P_G - P_L of a bus, or the flow of a line in its from -> to direction.
+struct RelaxationTerm {
+  enum class Column { Injection, Flow };
+  Column column = Column::Flow;
+  std::size_t index = 0;  // bus index (Injection) or line index (Flow)
+  double coefficient = 0.0;
+};
+
+// Optimum of a linear objective; the solution stays readable until the next solve.
+struct RelaxationOptimum {
+  LpStatus status = LpStatus::Failed;
+  double value = 0.0;   // objective value; +-inf when Unbounded
+  std::string message;  // solver detail when not Optimal
+};
+
 // An extreme operating point of the flow relaxation.
 struct FlowExtreme {
   LpStatus status = LpStatus::Failed;
@@ -39,7 +64,8 @@ struct FlowRelaxationOptions {
 
 // The flow relaxation of SPEC §5: line flows subject to Kirchhoff's current law at every bus,
 // the range box (Definition 5.1) and |P| <= pmax on key lines. One CLP model, warm-started
-// across solves (only the objective changes).
+// across solves: a new objective or a new key line set (column bounds only) starts from the
+// last optimal basis. The network must outlive the relaxation.
 class FlowRelaxation {
  public:
   FlowRelaxation(const Network& network, const KeyLineSet& key, FlowRelaxationOptions options = {});
@@ -50,9 +76,24 @@ class FlowRelaxation {
   // Largest (sense = +1) or smallest (sense = -1) flow on `line` in its from -> to direction.
   [[nodiscard]] FlowExtreme extremeFlow(LineIndex line, int sense);
 
+  // Maximize (sense = +1) or minimize (sense = -1) sum(coefficient * column). Terms on the
+  // same column add up. Never throws; the status says what happened.
+  [[nodiscard]] RelaxationOptimum optimize(std::span<const RelaxationTerm> objective, int sense);
+
+  // Replaces the key line set: |P| <= pmax on exactly these lines (with the capacity rows,
+  // if on, everywhere). Keeps the basis, so the next solve is warm-started.
+  void setKeyLines(const KeyLineSet& key);
+
+  // Solution of the last Optimal solve: flows per line (from -> to), net injections per bus.
+  [[nodiscard]] std::span<const double> flows() const;
+  [[nodiscard]] std::span<const double> injections() const;
+
+  [[nodiscard]] const FlowRelaxationOptions& options() const { return options_; }
+
  private:
   struct Model;
   const Network& network_;
+  FlowRelaxationOptions options_;
   std::unique_ptr<Model> model_;
 };
 

@@ -1,0 +1,188 @@
+#include "analysis/lp_bounds.hpp"
+
+#include <cmath>
+#include <optional>
+#include <limits>
+#include <string>
+
+#include "analysis/half_edge_bounds.hpp"
+
+namespace cedplan {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Relative distance within which a bound is read as the line's own limit: covers the
+// rounding of a basic solution (~1e-12), far below kSatisficingTolerance, so snapping never
+// changes a verdict.
+constexpr double kLpSnapTolerance = 1e-11;
+
+void fingerprint(const Network& network, std::vector<double>& out) {
+  out.clear();
+  out.reserve(2 + 4 * network.numBuses() + 4 * network.numLines());
+  out.push_back(static_cast<double>(network.numBuses()));
+  out.push_back(static_cast<double>(network.numLines()));
+  for (const Bus& bus : network.buses()) {
+    out.push_back(static_cast<double>(bus.kind));
+    out.push_back(bus.pg_min);
+    out.push_back(bus.pg_max);
+    out.push_back(bus.pl_max);
+  }
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    const Line& line = network.line(LineIndex{l});
+    out.push_back(static_cast<double>(line.from.value()));
+    out.push_back(static_cast<double>(line.to.value()));
+    out.push_back(network.capacity(LineIndex{l}));
+    out.push_back(line.pmax);
+  }
+}
+
+// -x without producing -0.0 (as in flow_bounds.cpp).
+double negated(double x) { return -x + 0.0; }
+
+bool atMostLimit(double upper, double pmax) { return upper <= pmax + kSatisficingTolerance; }
+
+// The flow bound of one direction: +1 the largest flow, -1 the smallest (from -> to); nullopt
+// when the relaxation is infeasible (message in `why`).
+std::optional<double> solveBound(FlowRelaxation& relaxation, const Network& network, LineIndex line, int sense,
+                                 std::string& why) {
+  const RelaxationTerm term{RelaxationTerm::Column::Flow, line.value(), 1.0};
+  const RelaxationOptimum optimum = relaxation.optimize(std::span<const RelaxationTerm>(&term, 1), sense);
+  switch (optimum.status) {
+    case LpStatus::Optimal: return relaxation.flows()[line.value()];
+    case LpStatus::Unbounded: return sense > 0 ? kInf : -kInf;
+    case LpStatus::Infeasible: why = optimum.message; return std::nullopt;
+    case LpStatus::Failed: break;
+  }
+  throw LpSolveError(std::string("LP bound of line ") + network.line(line).id + " (" +
+                     (sense > 0 ? "max" : "min") + " flow): " + optimum.message);
+}
+
+// True when the relaxation has a point at all (one solve with an empty objective).
+bool feasible(FlowRelaxation& relaxation) {
+  const RelaxationOptimum optimum = relaxation.optimize({}, +1);
+  if (optimum.status == LpStatus::Failed) throw LpSolveError("LP feasibility check: " + optimum.message);
+  return optimum.status != LpStatus::Infeasible;
+}
+
+// A bound within rounding of the line's own limit (pmax of a key line, B*V*V with the rows)
+// is that limit: the basic solution computes it as a sum (1.0000000000020002 for 1).
+double snappedToCap(double upper, const Network& network, const KeyLineSet& key, LineIndex line, bool capacity_rows) {
+  double cap = capacity_rows ? network.capacity(line) : kInf;
+  if (key.contains(line)) cap = std::min(cap, network.line(line).pmax);
+  if (std::isfinite(cap) && std::abs(upper - cap) <= kLpSnapTolerance * (1.0 + cap)) return cap;
+  return upper + 0.0;
+}
+
+// First non-key line of the last solution whose flow exceeds its pmax, if any.
+std::optional<std::size_t> violatedLine(const FlowRelaxation& relaxation, const Network& network,
+                                        const KeyLineSet& key) {
+  const std::span<const double> flows = relaxation.flows();
+  for (std::size_t l = 0; l < flows.size(); ++l) {
+    const double pmax = network.line(LineIndex{l}).pmax;
+    if (!atMostLimit(std::abs(flows[l]), pmax) && !key.contains(LineIndex{l})) return l;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+FlowRelaxation& lpRelaxationFor(const Network& network, const KeyLineSet& key, bool capacity_rows,
+                                LpBoundsCache& cache) {
+  fingerprint(network, cache.scratch);
+  if (!cache.relaxation || cache.capacity_rows != capacity_rows || cache.scratch != cache.fingerprint) {
+    FlowRelaxationOptions options;
+    options.capacity_rows = capacity_rows;
+    cache.relaxation = std::make_unique<FlowRelaxation>(network, key, options);
+    cache.capacity_rows = capacity_rows;
+    cache.fingerprint.swap(cache.scratch);
+    cache.last_failing_line = 0;
+  } else {
+    cache.relaxation->setKeyLines(key);
+  }
+  return *cache.relaxation;
+}
+
+// SPEC §5 `lp`: max / min of each line flow over the relaxation, 2L warm-started solves.
+FlowBounds lpBoundLineFlows(const Network& network, const KeyLineSet& key, bool capacity_rows,
+                            BoundsWorkspace& workspace) {
+  FlowRelaxation& relaxation = lpRelaxationFor(network, key, capacity_rows, workspace.lpCache());
+  FlowBounds result;
+  result.lines.resize(network.numLines());
+  result.satisficing = true;
+  const auto infeasible = [&](std::string why) {
+    FlowBounds out;
+    out.status = BoundsStatus::Infeasible;
+    out.message = std::move(why);
+    out.satisficing = false;
+    return out;
+  };
+  if (network.numLines() == 0 && !feasible(relaxation)) return infeasible("no balanced operating point exists");
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    const LineIndex line{l};
+    LineFlowBounds& b = result.lines[l];
+    std::string why;
+    const std::optional<double> upper = solveBound(relaxation, network, line, +1, why);
+    if (!upper) return infeasible(why);
+    const std::optional<double> lower = solveBound(relaxation, network, line, -1, why);
+    if (!lower) return infeasible(why);
+    b.has_sourcing_sinking = false;
+    b.ub = snappedToCap(*upper, network, key, line, capacity_rows);
+    b.lb = -snappedToCap(-*lower, network, key, line, capacity_rows) + 0.0;
+    b.ub_sourcing = b.ub_sinking = b.ub;
+    b.lb_sourcing = b.lb_sinking = b.lb;
+    const double pmax = network.line(line).pmax;
+    b.ok = atMostLimit(b.ub, pmax) && atMostLimit(negated(b.lb), pmax);
+    result.satisficing = result.satisficing && b.ok;
+  }
+  return result;
+}
+
+// Theorem 5.1 with the exact bounds, stopping at the first failing line. An infeasible
+// relaxation (the key limits cannot hold anywhere in the range) is not satisficing.
+bool lpIsConstraintSatisficing(const Network& network, const KeyLineSet& key, bool capacity_rows,
+                               BoundsWorkspace& workspace) {
+  const std::size_t num_lines = network.numLines();
+  // Directions the tightened recursion cannot certify; bit 0: upper, bit 1: lower.
+  HalfEdgeBuffers& buffers = workspace.buffers();
+  prepareHalfEdges(network, key, buffers);
+  const bool recursion_applies = !findKeyFreeCycle(buffers);
+  std::optional<HalfEdgeEvaluator> tightened;
+  if (recursion_applies) tightened.emplace(BoundMethod::Tightened, buffers);
+  const auto certified = [&](LineIndex line, bool reversed) {
+    if (!tightened) return false;
+    const double pmax = network.line(line).pmax;
+    return atMostLimit(tightened->value(HalfEdgeKind::Sourcing, halfEdge(line, reversed)), pmax) ||
+           atMostLimit(tightened->value(HalfEdgeKind::Sinking, halfEdge(line, reversed)), pmax);
+  };
+
+  LpBoundsCache& cache = workspace.lpCache();
+  FlowRelaxation* relaxation = nullptr;  // built on the first line that needs an LP
+  const std::size_t first = cache.last_failing_line < num_lines ? cache.last_failing_line : 0;
+  for (std::size_t i = 0; i < num_lines; ++i) {
+    const LineIndex line{(first + i) % num_lines};
+    if (key.contains(line)) continue;  // |P| <= pmax is a row of the relaxation
+    const double pmax = network.line(line).pmax;
+    for (const int sense : {+1, -1}) {
+      if (certified(line, sense < 0)) continue;
+      if (!relaxation) relaxation = &lpRelaxationFor(network, key, capacity_rows, cache);
+      std::string why;
+      const std::optional<double> solved = solveBound(*relaxation, network, line, sense, why);
+      if (!solved) return false;
+      const double bound = *solved;
+      if (!atMostLimit(sense > 0 ? bound : negated(bound), pmax)) {
+        cache.last_failing_line = line.value();
+        return false;
+      }
+      if (const auto other = violatedLine(*relaxation, network, key)) {
+        cache.last_failing_line = *other;
+        return false;
+      }
+    }
+  }
+  // Every line certified without an LP: the verdict still needs a point of the relaxation.
+  if (!relaxation) return feasible(lpRelaxationFor(network, key, capacity_rows, cache));
+  return true;
+}
+
+}  // namespace cedplan
