@@ -77,7 +77,11 @@ double worstRequiredGamma(const Network& network, const KeyLineSet& key, const D
 // needing the least gamma_max, then the first in search order.
 std::optional<KeyLineSet> chooseKeySet(const Network& network, const SearchResult& search,
                                        const DesignOptions& options) {
-  std::vector<KeyLineSet> candidates = search.satisficing;
+  // Mode all lists every satisficing set; the scalable modes put their answer in minimal /
+  // irreducible (deployable already when the search was asked to be).
+  std::vector<KeyLineSet> candidates = search.minimal;
+  candidates.insert(candidates.end(), search.irreducible.begin(), search.irreducible.end());
+  candidates.insert(candidates.end(), search.satisficing.begin(), search.satisficing.end());
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const KeyLineSet& a, const KeyLineSet& b) { return a.size() < b.size(); });
   std::optional<KeyLineSet> best;
@@ -170,18 +174,27 @@ Design designConfiguration(const Network& network, const DesignOptions& options)
     design.search = searchKeyLineSets(network, search_options);
     design.key_source = "search";
     const auto chosen = chooseKeySet(network, *design.search, options);
+    // Without a deployable set, show the smallest satisficing one and why it cannot be deployed.
+    const SearchResult shown = chosen || !search_options.deployable
+                                   ? *design.search
+                                   : searchKeyLineSets(network, [&] {
+                                       SearchOptions any = search_options;
+                                       any.deployable = false;
+                                       return any;
+                                     }());
+    std::vector<KeyLineSet> found = shown.minimal;
+    found.insert(found.end(), shown.satisficing.begin(), shown.satisficing.end());
     if (chosen) {
       design.key = *chosen;
-    } else if (design.search->satisficing.empty()) {
+    } else if (found.empty()) {
       design.key = KeyLineSet(network.numLines());
       design.reason = "no constraint-satisficing key line set was found";
     } else {
-      // Report on the smallest satisficing set: it passes Theorem 5.1 but cannot be deployed.
-      design.key = *std::min_element(design.search->satisficing.begin(), design.search->satisficing.end(),
+      // It passes Theorem 5.1 but cannot be deployed.
+      design.key = *std::min_element(found.begin(), found.end(),
                                      [](const KeyLineSet& a, const KeyLineSet& b) { return a.size() < b.size(); });
-      design.reason = "no constraint-satisficing key line set admits a Definition 6.6 placement (" +
-                      std::to_string(design.search->satisficing.size()) + " satisficing sets found; the smallest, {" +
-                      joinLineIds(network, design.key.lines()) + "}, is shown)";
+      design.reason = "no constraint-satisficing key line set admits a Definition 6.6 placement (the smallest "
+                      "satisficing set, {" + joinLineIds(network, design.key.lines()) + "}, is shown)";
     }
     if (!chosen && !design.search->complete) design.reason += " (the search stopped at its time limit)";
   }

@@ -22,7 +22,7 @@ namespace {
 
 BoundMethod boundMethod(const std::string& text) {
   const auto method = parseBoundMethod(text);
-  if (!method) throw UsageError("--method: '" + text + "' is not one of faithful, tightened");
+  if (!method) throw UsageError("--method: '" + text + "' is not one of faithful, tightened, lp");
   return *method;
 }
 
@@ -34,16 +34,19 @@ PlacementPolicy placementPolicy(const std::string& text) {
 }
 
 SearchOptions searchOptions(const std::string& mode, const std::string& method, std::optional<double> time_limit,
-                            bool force) {
-  if (mode != "all")
-    throw UsageError("--mode: '" + mode + "' is not available; this version implements --mode all");
+                            bool force, bool deployable, std::size_t threads) {
+  const auto parsed = parseSearchMode(mode);
+  if (!parsed) throw UsageError("--mode: '" + mode + "' is not one of all, irreducible, minimal");
   if (time_limit && !(*time_limit > 0.0 && std::isfinite(*time_limit)))
     throw UsageError("--time-limit: must be a positive number of seconds");
+  if (threads == 0) throw UsageError("--threads: must be at least 1");
   SearchOptions options;
-  options.mode = SearchMode::All;
+  options.mode = *parsed;
   options.method = boundMethod(method);
   options.time_limit_s = time_limit;
   options.force = force;
+  options.deployable = deployable;
+  options.threads = threads;
   return options;
 }
 
@@ -83,7 +86,8 @@ int runBounds(const BoundsOptions& options) {
 
 int runSearch(const SearchCommandOptions& options) {
   const Network network = loadNetwork(options.common.network);
-  const SearchOptions search = searchOptions(options.mode, options.method, options.time_limit, options.force);
+  const SearchOptions search = searchOptions(options.mode, options.method, options.time_limit, options.force,
+                                             options.deployable, options.threads);
   if (const auto refusal = searchRefusal(network, search)) throw UsageError(*refusal);
   emit(searchReport(network, search, searchKeyLineSets(network, search)), options.common.output);
   return kDone;
@@ -143,7 +147,8 @@ DesignOptions designOptions(const Network& network, const DesignCommandOptions& 
   if (options.key) {
     design_options.key = parseKeySet(network, *options.key);
   } else {
-    design_options.search = searchOptions("all", options.method, options.time_limit, options.force);
+    design_options.search = searchOptions(options.search_mode, options.method, options.time_limit, options.force,
+                                          /*deployable=*/true, options.threads);
     if (const auto refusal = searchRefusal(network, design_options.search))
       throw UsageError(*refusal + " (or give the key lines with --key)");
   }

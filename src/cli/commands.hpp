@@ -31,6 +31,8 @@ struct SearchCommandOptions {
   std::string method = "faithful";
   std::optional<double> time_limit;
   bool force = false;
+  bool deployable = false;
+  std::size_t threads = 2;
 };
 
 struct CutsOptions {
@@ -50,6 +52,8 @@ struct DesignCommandOptions {
   double epsilon = 0.2;
   std::optional<double> time_limit;
   bool force = false;
+  std::string search_mode = "minimal";  // how the key set is found when --key is not given
+  std::size_t threads = 2;
 };
 
 struct SimulationCommonOptions {
@@ -86,6 +90,34 @@ struct BatchCommandOptions {
   DesignCommandOptions design;       // design options for every network (design.common unused)
 };
 
+struct ImportCommandOptions {
+  std::string format;  // matpower | cigre
+  std::string source;  // CASE.m or a CIGRE folder
+  std::string output;  // NET.yaml
+  bool include_out_of_service = false;
+  double load_range = 1.0;
+  bool slack_as_infinite = false;
+  double droop_gain = 0.3141592653589793;
+  double inverter_d_load = 0.001;
+  double network_d_load = 0.01;
+  double unrated_pmax_fraction = 0.9;
+  double pmax_clamp_fraction = 0.95;
+  bool use_case_voltage = false;  // matpower
+  double base_mva = 1.0;          // cigre
+  std::string der = "all";        // cigre
+};
+
+struct GenerateCommandOptions {
+  std::size_t buses = 30;
+  std::size_t extra_lines = 0;
+  std::size_t count = 1;
+  std::uint64_t seed = 1;
+  double network_fraction = 0.3;
+  bool infinite_bus = false;
+  std::string output_dir;
+  std::string prefix = "generated";
+};
+
 // Design options from the command line, validated (throws UsageError).
 [[nodiscard]] DesignOptions designOptions(const Network& network, const DesignCommandOptions& options);
 
@@ -97,5 +129,7 @@ struct BatchCommandOptions {
 [[nodiscard]] int runSimulate(const SimulateCommandOptions& options);
 [[nodiscard]] int runRun(const RunCommandOptions& options);
 [[nodiscard]] int runBatch(const BatchCommandOptions& options);
+[[nodiscard]] int runImport(const ImportCommandOptions& options);
+[[nodiscard]] int runGenerate(const GenerateCommandOptions& options);
 
 }  // namespace cedplan::cli

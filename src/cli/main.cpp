@@ -22,7 +22,9 @@ void addDesignOptions(CLI::App& cmd, DesignCommandOptions& design) {
   addNetworkAndOutput(cmd, design.common);
   cmd.add_option("--key", design.key, "Key lines (default: the minimal deployable set from the search)");
   cmd.add_option("--placement", design.placement, "auto | asymmetric | symmetric")->capture_default_str();
-  cmd.add_option("--method", design.method, "faithful | tightened")->capture_default_str();
+  cmd.add_option("--method", design.method, "faithful | tightened | lp")->capture_default_str();
+  cmd.add_option("--search-mode", design.search_mode, "Key set search: minimal | irreducible | all")->capture_default_str();
+  cmd.add_option("--threads", design.threads, "Search threads")->capture_default_str();
   cmd.add_option("--gamma-margin", design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
   cmd.add_option("--epsilon", design.epsilon, "Ramp width of eq. (138), 0 < eps < 1")->capture_default_str();
   cmd.add_option("--time-limit", design.time_limit, "Time limit for the key line search, s");
@@ -54,8 +56,10 @@ int dispatch(int argc, char** argv) {
   SearchCommandOptions search;
   auto* search_cmd = app.add_subcommand("search", "Procedure 5.2: constraint-satisficing key line sets");
   addNetworkAndOutput(*search_cmd, search.common);
-  search_cmd->add_option("--mode", search.mode, "all")->capture_default_str();
-  search_cmd->add_option("--method", search.method, "faithful | tightened")->capture_default_str();
+  search_cmd->add_option("--mode", search.mode, "all | irreducible | minimal")->capture_default_str();
+  search_cmd->add_option("--method", search.method, "faithful | tightened | lp")->capture_default_str();
+  search_cmd->add_flag("--deployable", search.deployable, "Only key sets that admit a Definition 6.6 placement");
+  search_cmd->add_option("--threads", search.threads, "Worker threads (results do not depend on it)")->capture_default_str();
   search_cmd->add_option("--time-limit", search.time_limit, "Stop after S seconds (result marked incomplete)");
   search_cmd->add_flag("--force", search.force, "Run --mode all even where 2^L subsets are hopeless");
 
@@ -102,6 +106,34 @@ int dispatch(int argc, char** argv) {
   batch_cmd->add_option("--time-limit", batch.design.time_limit, "Time limit of each key line search, s");
   batch_cmd->add_flag("--force", batch.design.force, "Search all subsets even on large networks");
 
+  ImportCommandOptions import;
+  auto* import_cmd = app.add_subcommand("import", "Convert MATPOWER or CIGRE benchmark data to a network file");
+  import_cmd->add_option("format", import.format, "matpower | cigre")->required();
+  import_cmd->add_option("source", import.source, "CASE.m, or a folder of CIGRE CSV tables")->required();
+  import_cmd->add_option("-o,--output", import.output, "Network file to write")->required();
+  import_cmd->add_flag("--include-out-of-service", import.include_out_of_service, "Also status-0 branches / open switches");
+  import_cmd->add_option("--load-range", import.load_range, "pl_max = factor x load")->capture_default_str();
+  import_cmd->add_flag("--slack-as-infinite", import.slack_as_infinite, "Reference bus / external grid becomes an infinite bus");
+  import_cmd->add_option("--droop-gain", import.droop_gain, "R at every inverter, rad/s per p.u.")->capture_default_str();
+  import_cmd->add_option("--inverter-d-load", import.inverter_d_load, "D' at inverter buses")->capture_default_str();
+  import_cmd->add_option("--network-d-load", import.network_d_load, "D' at network buses (> 0)")->capture_default_str();
+  import_cmd->add_option("--unrated-pmax-fraction", import.unrated_pmax_fraction, "pmax / C for unrated branches")->capture_default_str();
+  import_cmd->add_option("--pmax-clamp-fraction", import.pmax_clamp_fraction, "pmax / C where the rating is >= C")->capture_default_str();
+  import_cmd->add_flag("--use-case-voltage", import.use_case_voltage, "MATPOWER: V = Vm of the case instead of 1.0");
+  import_cmd->add_option("--base-mva", import.base_mva, "CIGRE: per-unit base power, MVA")->capture_default_str();
+  import_cmd->add_option("--der", import.der, "CIGRE MV: none | pv_wind | all")->capture_default_str();
+
+  GenerateCommandOptions generate;
+  auto* generate_cmd = app.add_subcommand("generate", "Random candidate topologies (trees / meshes) for sweeps");
+  generate_cmd->add_option("--buses", generate.buses, "Buses per network")->capture_default_str();
+  generate_cmd->add_option("--extra-lines", generate.extra_lines, "Lines beyond a spanning tree (0 = radial)")->capture_default_str();
+  generate_cmd->add_option("--count", generate.count, "Networks to write")->capture_default_str();
+  generate_cmd->add_option("--seed", generate.seed, "Seed of the first network (then seed+1, ...)")->capture_default_str();
+  generate_cmd->add_option("--network-fraction", generate.network_fraction, "Share of passive buses")->capture_default_str();
+  generate_cmd->add_flag("--infinite-bus", generate.infinite_bus, "Bus 1 is a stiff grid connection");
+  generate_cmd->add_option("--prefix", generate.prefix, "File and network name prefix")->capture_default_str();
+  generate_cmd->add_option("-o,--output", generate.output_dir, "Folder to write into")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -116,6 +148,8 @@ int dispatch(int argc, char** argv) {
   if (design_cmd->parsed()) return runDesign(design);
   if (simulate_cmd->parsed()) return runSimulate(simulate);
   if (batch_cmd->parsed()) return runBatch(batch);
+  if (import_cmd->parsed()) return runImport(import);
+  if (generate_cmd->parsed()) return runGenerate(generate);
   if (run_cmd->parsed()) {
     run.epsilon_given = run_cmd->count("--epsilon") > 0;
     return runRun(run);

@@ -4,7 +4,7 @@
 #include <system_error>
 
 #include "io/input_limits.hpp"
-#include "io/network_yaml_writer.hpp"
+#include "cedplan/io/network_yaml_writer.hpp"
 
 namespace cedplan::io::detail {
 

@@ -1,4 +1,4 @@
-#include "io/network_yaml_writer.hpp"
+#include "cedplan/io/network_yaml_writer.hpp"
 
 #include <charconv>
 #include <cmath>

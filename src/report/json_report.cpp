@@ -79,8 +79,9 @@ json searchReport(const Network& network, const SearchOptions& options, const Se
   json doc;
   doc["command"] = "search";
   doc["network"] = network.name();
-  doc["mode"] = "all";
+  doc["mode"] = toString(options.mode);
   doc["method"] = toString(options.method);
+  if (options.deployable) doc["deployable"] = true;
   doc["complete"] = result.complete;
   doc["tested"] = result.tested;
   doc["satisficing_count"] = result.satisficing.size();
@@ -88,6 +89,22 @@ json searchReport(const Network& network, const SearchOptions& options, const Se
   doc["irreducible"] = setsJson(network, result.irreducible);
   doc["minimal"] = setsJson(network, result.minimal);
   doc["minimum_size"] = result.minimum_size ? json(*result.minimum_size) : json(nullptr);
+  if (options.mode != SearchMode::All) {
+    const auto optionalSize = [](const std::optional<std::size_t>& x) { return x ? json(*x) : json(nullptr); };
+    doc["proven"] = result.proven;
+    doc["lower_bound"] = optionalSize(result.lower_bound);
+    doc["upper_bound"] = optionalSize(result.upper_bound);
+    doc["gap"] = optionalSize(result.gap);
+    doc["forced"] = lineIdsJson(network, result.forced);
+    json proofs = json::array();
+    for (const IrreducibilityProof& p : result.proofs) {
+      json removals = json::array();
+      for (const RemovalCheck& r : p.removals)
+        removals.push_back({{"line", network.line(r.line).id}, {"satisficing", r.satisficing}});
+      proofs.push_back({{"set", lineIdsJson(network, p.set)}, {"removals", std::move(removals)}});
+    }
+    doc["proofs"] = std::move(proofs);
+  }
   if (!result.note.empty()) doc["note"] = result.note;
   return doc;
 }
@@ -151,7 +168,9 @@ json designReport(const Network& network, const DesignOptions& options, const De
   if (design.bounds.status == BoundsStatus::Ok)
     doc["bounds"] = boundsReport(network, design.key, options.method, design.bounds)["lines"];
   if (design.search) {
-    doc["search"] = {{"complete", design.search->complete},
+    doc["search"] = {{"mode", toString(options.search.mode)},
+                     {"proven", design.search->proven},
+                     {"complete", design.search->complete},
                      {"tested", design.search->tested},
                      {"satisficing_count", design.search->satisficing.size()},
                      {"minimal", setsJson(network, design.search->minimal)}};

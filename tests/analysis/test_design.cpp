@@ -48,7 +48,19 @@ TEST_CASE("six-bus radial, asymmetric: the search picks {3-4}, CED at bus 3, gam
   CHECK(d.ced[0].epsilon == 0.2);
   CHECK(d.droop_buses.size() == 5);
   REQUIRE(d.search.has_value());
+  CHECK(d.search->proven);  // the deployable minimal search proves {3-4} smallest
+  CHECK(d.search->minimum_size == 1u);
+}
+
+TEST_CASE("design with the dissertation's Procedure 5.2 (mode all) picks the same set", "[design]") {
+  const Network net = cedplan::testing::sixBusRadial();
+  DesignOptions options;
+  options.search.mode = SearchMode::All;
+  const Design d = designConfiguration(net, options);
+  REQUIRE(d.valid);
+  REQUIRE(d.search.has_value());
   CHECK(d.search->satisficing.size() == 16);
+  CHECK(d.key.lines() == std::vector<LineIndex>{lineId(net, "3-4")});
 }
 
 TEST_CASE("auto placement is symmetric without an infinite bus (Lemma 6.4 keeps the droop powers)", "[design]") {
@@ -115,7 +127,7 @@ TEST_CASE("meshed: the only cycle runs through network buses, so no configuratio
   CHECK_FALSE(d.valid);
   CHECK_THAT(d.reason, Catch::Contains("admits a Definition 6.6 placement"));
   REQUIRE(d.search.has_value());
-  CHECK_FALSE(d.search->satisficing.empty());
+  CHECK(d.search->proven);  // proven: no deployable satisficing set exists
   // The smallest satisficing set is reported: it passes Theorem 5.1 but has a line between two
   // network buses (every satisficing set must break the cycle 4-5-6 of network buses).
   CHECK(check(d, "theorem_5_1").pass);

@@ -147,7 +147,7 @@ TEST_CASE("usage errors exit 2 with a message naming the problem", "[cli]") {
       {{"cuts", kRadial, "--scenario", "nope"}, "no scenario named 'nope'"},
       {{"cuts", kRadial, "--pref", "9=1"}, "no bus with id '9'"},
       {{"cuts", kRadial, "--pref", "1=abc"}, "not a finite number"},
-      {{"search", kRadial, "--mode", "minimal"}, "--mode"},
+      {{"search", kRadial, "--mode", "best"}, "'best' is not one of all, irreducible, minimal"},
       {{"bounds", sourcePath("examples/does_not_exist.yaml")}, "does_not_exist.yaml"},
       {{"frobnicate"}, ""},
       {{}, ""},
@@ -174,9 +174,13 @@ TEST_CASE("search refuses --mode all on a network where 2^L is hopeless unless f
   const CliResult r = runCli({"search", path});
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::Contains("--mode minimal") && Catch::Contains("--force"));
-  const CliResult d = runCli({"design", path});
+  const CliResult d = runCli({"design", path, "--search-mode", "all"});
   CHECK(d.exit_code == 2);
   CHECK_THAT(d.err, Catch::Contains("--key"));
+  // The default minimal search scales: every set is satisficing, so the minimum is empty.
+  const CliResult minimal = runCli({"design", path});
+  CHECK(minimal.exit_code == 0);
+  CHECK(parsedOutput(minimal)["key_lines"] == json::array());
   const CliResult forced = runCli({"search", path, "--method", "tightened", "--force", "--time-limit", "0.2"});
   CHECK(forced.exit_code == 0);
   CHECK(parsedOutput(forced)["complete"] == false);

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <limits>
 
-#include "../../src/io/network_yaml_writer.hpp"  // private header of the io module
+#include "cedplan/io/network_yaml_writer.hpp"  // private header of the io module
 #include "cedplan/io/importers.hpp"
 #include "cedplan/io/network_loader.hpp"
 #include "support/json_schema.hpp"

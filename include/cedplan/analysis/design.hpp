@@ -13,13 +13,22 @@
 
 namespace cedplan {
 
+// The search design uses by default: a proven-minimal key set among those that admit a
+// Definition 6.6 placement (issue 4: `--deployable` by default in design).
+[[nodiscard]] inline SearchOptions deployableMinimalSearch() {
+  SearchOptions options;
+  options.mode = SearchMode::Minimal;
+  options.deployable = true;
+  return options;
+}
+
 struct DesignOptions {
   std::optional<KeyLineSet> key;         // given key set; otherwise chosen by the search
   PlacementPolicy placement = PlacementPolicy::Auto;
   BoundMethod method = BoundMethod::Faithful;
   double gamma_margin = 1.1;             // chosen gamma_max = required * margin (>= 1)
   double epsilon = 0.2;                  // ramp width of eq. (138), 0 < epsilon < 1
-  SearchOptions search;                  // used when no key set is given
+  SearchOptions search = deployableMinimalSearch();  // used when no key set is given
 };
 
 // One CED inverter of the configuration with its enforcing gain bound.
