@@ -1,5 +1,7 @@
 #include "cedplan/analysis/design.hpp"
 
+#include "cedplan/analysis/exact_tension.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -39,9 +41,38 @@ Placement preferredPlacement(const Network& network, const std::vector<DeployOpt
   return symmetric_possible && !network.infiniteBus() ? Placement::Symmetric : Placement::Asymmetric;
 }
 
+// Lemma 6.1 tension bounds of a key set: eqs. (144)-(145) from the flow bounds, and with the lp
+// method also the exact LP over the joint feasible set (docs/lp-method.md); the tighter is used.
+class KeyTension {
+ public:
+  KeyTension(const Network& network, const KeyLineSet& key, const FlowBounds& bounds, const DesignOptions& options)
+      : network_(network), bounds_(bounds) {
+    if (options.method == BoundMethod::Lp && bounds.status == BoundsStatus::Ok) {
+      FlowRelaxationOptions lp;
+      lp.capacity_rows = options.capacity_rows;
+      exact_.emplace(network, key, lp);
+    }
+  }
+  void fill(CedDesign& d) {
+    d.tension_sum = tensionBounds(network_, bounds_, d.assignment.line, d.assignment.bus);
+    d.tension = d.tension_sum;
+    if (exact_) {
+      d.tension_exact = exact_->bounds(d.assignment.line, d.assignment.bus);
+      d.tension = tighterTension(d.tension_sum, *d.tension_exact);
+    }
+  }
+
+ private:
+  const Network& network_;
+  const FlowBounds& bounds_;
+  std::optional<ExactTension> exact_;
+};
+
+BoundOptions boundOptions(const DesignOptions& options) { return BoundOptions{options.method, options.capacity_rows}; }
+
 // The deployment of one key line needing the least gamma_max (under Auto, among the preferred
 // placement's options).
-std::optional<CedDesign> bestDeployment(const Network& network, const KeyLineSet& key, const FlowBounds& bounds,
+std::optional<CedDesign> bestDeployment(const Network& network, const KeyLineSet& key, KeyTension& tension,
                                         LineIndex line, const DesignOptions& options) {
   std::vector<DeployOption> candidates = deployOptions(network, key, line, options.placement);
   if (options.placement == PlacementPolicy::Auto) {
@@ -52,7 +83,7 @@ std::optional<CedDesign> bestDeployment(const Network& network, const KeyLineSet
   for (const DeployOption& option : candidates) {
     CedDesign d;
     d.assignment = assignmentsFor(network, line, option).front();
-    d.tension = tensionBounds(network, bounds, line, option.ced_end);
+    tension.fill(d);
     d.gamma_max_required = requiredGammaMax(network, line, option.ced_end, option.placement, d.tension);
     d.epsilon = options.epsilon;
     d.gamma_max = d.gamma_max_required * options.gamma_margin;
@@ -63,11 +94,12 @@ std::optional<CedDesign> bestDeployment(const Network& network, const KeyLineSet
 
 // Largest required gamma over the key set's lines (infinity when a line cannot be deployed).
 double worstRequiredGamma(const Network& network, const KeyLineSet& key, const DesignOptions& options) {
-  const FlowBounds bounds = boundLineFlows(network, key, options.method);
+  const FlowBounds bounds = boundLineFlows(network, key, boundOptions(options));
   if (bounds.status != BoundsStatus::Ok) return std::numeric_limits<double>::infinity();
+  KeyTension tension(network, key, bounds, options);
   double worst = 1.0;
   for (const LineIndex l : key.lines()) {
-    const auto d = bestDeployment(network, key, bounds, l, options);
+    const auto d = bestDeployment(network, key, tension, l, options);
     worst = std::max(worst, d ? d->gamma_max_required : std::numeric_limits<double>::infinity());
   }
   return worst;
@@ -124,11 +156,15 @@ void addChecks(const Network& network, const DesignOptions& options, Design& des
   addCheck(design, "definition_6_6", placed,
            placed ? std::to_string(sigma.size()) + " CED inverter(s), each enforcing one key line"
                   : (undeployable.empty() ? violations.front() : undeployable.front()));
-  // Definition 6.7: recompute the required bound from the tension bounds.
+  // Definition 6.7: recompute the required bound from the tension bounds used, which must be no
+  // looser than eqs. (144)-(145).
   std::string gamma_problem;
   for (const CedDesign& d : design.ced) {
-    const double required = requiredGammaMax(network, d.assignment.line, d.assignment.bus, d.assignment.placement,
-                                             tensionBounds(network, design.bounds, d.assignment.line, d.assignment.bus));
+    const TensionBounds sum = tensionBounds(network, design.bounds, d.assignment.line, d.assignment.bus);
+    const double required =
+        requiredGammaMax(network, d.assignment.line, d.assignment.bus, d.assignment.placement, d.tension);
+    if (d.tension.tau_max > sum.tau_max + 1e-9 || d.tension.tau_min < sum.tau_min - 1e-9)
+      gamma_problem = "line " + network.line(d.assignment.line).id + ": tension bounds looser than eq. (144)";
     const std::string where = "line " + network.line(d.assignment.line).id + " (CED at bus " +
                               network.bus(d.assignment.bus).id + ")";
     if (!std::isfinite(required))
@@ -171,6 +207,7 @@ Design designConfiguration(const Network& network, const DesignOptions& options)
   } else {
     SearchOptions search_options = options.search;
     search_options.method = options.method;
+    search_options.capacity_rows = options.capacity_rows;
     design.search = searchKeyLineSets(network, search_options);
     design.key_source = "search";
     const auto chosen = chooseKeySet(network, *design.search, options);
@@ -199,11 +236,12 @@ Design designConfiguration(const Network& network, const DesignOptions& options)
     if (!chosen && !design.search->complete) design.reason += " (the search stopped at its time limit)";
   }
 
-  design.bounds = boundLineFlows(network, design.key, options.method);
+  design.bounds = boundLineFlows(network, design.key, boundOptions(options));
   std::vector<std::string> undeployable;
   if (design.bounds.status == BoundsStatus::Ok) {
+    KeyTension tension(network, design.key, design.bounds, options);
     for (const LineIndex l : design.key.lines()) {
-      const auto best = bestDeployment(network, design.key, design.bounds, l, options);
+      const auto best = bestDeployment(network, design.key, tension, l, options);
       if (!best) {
         undeployable.push_back(whyNotDeployable(network, design.key, l, options.placement));
         continue;
@@ -212,7 +250,7 @@ Design designConfiguration(const Network& network, const DesignOptions& options)
       if (best->assignment.placement == Placement::Symmetric) {
         CedDesign mirror = *best;
         mirror.assignment = assignmentsFor(network, l, {best->assignment.bus, Placement::Symmetric}).back();
-        mirror.tension = tensionBounds(network, design.bounds, l, mirror.assignment.bus);
+        tension.fill(mirror);
         design.ced.push_back(mirror);
       }
     }

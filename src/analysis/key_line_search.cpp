@@ -49,7 +49,8 @@ std::string searchNote(BoundMethod method) {
     return "the faithful Theorem 5.1 test is not monotone: subsets of a non-satisficing set were "
            "not explored (Lemma 5.2.B pruning), so satisficing sets below a failing set may be "
            "missing";
-  return "the tightened Theorem 5.1 test is monotone, so the Lemma 5.2.B pruning loses no "
+  return std::string("the ") + toString(method) +
+         " Theorem 5.1 test is monotone (a key line only adds a constraint), so the Lemma 5.2.B pruning loses no "
          "satisficing set: every satisficing set is listed";
 }
 }  // namespace
@@ -94,7 +95,7 @@ SearchResult searchAll(const Network& network, const SearchOptions& options) {
       return std::nullopt;
     }
     ++result.tested;
-    const bool ok = isConstraintSatisficing(network, set, options.method, workspace);
+    const bool ok = isConstraintSatisficing(network, set, BoundOptions{options.method, options.capacity_rows}, workspace);
     verdicts.emplace(set, ok);
     if (ok) result.satisficing.push_back(set);
     return ok;

@@ -90,6 +90,7 @@ bool isDeployable(const Network& network, const KeyLineSet& key) {
 
 SetTester::SetTester(const Network& network, const SearchOptions& options, WorkerPool& pool)
     : network_(network),
+      capacity_rows_(options.capacity_rows),
       method_(options.method),
       relaxation_(relaxationOf(options.method)),
       deployable_(options.deployable),
@@ -100,7 +101,7 @@ SetTester::SetTester(const Network& network, const SearchOptions& options, Worke
 
 bool SetTester::run(const LineBits& set, BoundMethod method, std::size_t worker) {
   tested_.fetch_add(1);
-  return isConstraintSatisficing(network_, set.toKeySet(), method, workspaces_[worker]);
+  return isConstraintSatisficing(network_, set.toKeySet(), BoundOptions{method, capacity_rows_}, workspaces_[worker]);
 }
 
 bool SetTester::target(const LineBits& set, std::size_t worker) {

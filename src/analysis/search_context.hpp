@@ -99,6 +99,7 @@ class SetTester {
   [[nodiscard]] bool run(const LineBits& set, BoundMethod method, std::size_t worker);
 
   const Network& network_;
+  bool capacity_rows_ = true;
   BoundMethod method_;
   BoundMethod relaxation_;
   bool deployable_;

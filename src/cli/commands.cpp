@@ -80,14 +80,18 @@ int runBounds(const BoundsOptions& options) {
   const Network network = loadNetwork(options.common.network);
   const KeyLineSet key = parseKeySet(network, options.key);
   const BoundMethod method = boundMethod(options.method);
-  emit(boundsReport(network, key, method, boundLineFlows(network, key, method)), options.common.output);
+  nlohmann::ordered_json doc =
+      boundsReport(network, key, method, boundLineFlows(network, key, BoundOptions{method, !options.no_capacity_rows}));
+  if (method == BoundMethod::Lp) doc["capacity_rows"] = !options.no_capacity_rows;
+  emit(doc, options.common.output);
   return kDone;
 }
 
 int runSearch(const SearchCommandOptions& options) {
   const Network network = loadNetwork(options.common.network);
-  const SearchOptions search = searchOptions(options.mode, options.method, options.time_limit, options.force,
-                                             options.deployable, options.threads);
+  SearchOptions search = searchOptions(options.mode, options.method, options.time_limit, options.force,
+                                       options.deployable, options.threads);
+  search.capacity_rows = !options.no_capacity_rows;
   if (const auto refusal = searchRefusal(network, search)) throw UsageError(*refusal);
   emit(searchReport(network, search, searchKeyLineSets(network, search)), options.common.output);
   return kDone;
@@ -140,6 +144,7 @@ int runCuts(const CutsOptions& options) {
 DesignOptions designOptions(const Network& network, const DesignCommandOptions& options) {
   DesignOptions design_options;
   design_options.method = boundMethod(options.method);
+  design_options.capacity_rows = !options.no_capacity_rows;
   design_options.placement = placementPolicy(options.placement);
   design_options.gamma_margin = options.gamma_margin;
   design_options.epsilon = options.epsilon;

@@ -23,6 +23,7 @@ struct BoundsOptions {
   CommonOptions common;
   std::string key;  // comma-separated line ids
   std::string method = "faithful";
+  bool no_capacity_rows = false;
 };
 
 struct SearchCommandOptions {
@@ -33,6 +34,7 @@ struct SearchCommandOptions {
   bool force = false;
   bool deployable = false;
   std::size_t threads = 2;
+  bool no_capacity_rows = false;
 };
 
 struct CutsOptions {
@@ -47,7 +49,8 @@ struct DesignCommandOptions {
   CommonOptions common;
   std::optional<std::string> key;
   std::string placement = "auto";
-  std::string method = "faithful";
+  std::string method = "lp";
+  bool no_capacity_rows = false;
   double gamma_margin = 1.1;
   double epsilon = 0.2;
   std::optional<double> time_limit;

@@ -24,6 +24,7 @@ void addDesignOptions(CLI::App& cmd, DesignCommandOptions& design) {
   cmd.add_option("--placement", design.placement, "auto | asymmetric | symmetric")->capture_default_str();
   cmd.add_option("--method", design.method, "faithful | tightened | lp")->capture_default_str();
   cmd.add_option("--search-mode", design.search_mode, "Key set search: minimal | irreducible | all")->capture_default_str();
+  cmd.add_flag("--no-capacity-rows", design.no_capacity_rows, "lp: drop the |P| <= B*V*V rows");
   cmd.add_option("--threads", design.threads, "Search threads")->capture_default_str();
   cmd.add_option("--gamma-margin", design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
   cmd.add_option("--epsilon", design.epsilon, "Ramp width of eq. (138), 0 < eps < 1")->capture_default_str();
@@ -51,7 +52,8 @@ int dispatch(int argc, char** argv) {
   auto* bounds_cmd = app.add_subcommand("bounds", "Procedure 5.1: line flow bounds for a key line set");
   addNetworkAndOutput(*bounds_cmd, bounds.common);
   bounds_cmd->add_option("--key", bounds.key, "Key lines, comma-separated line ids (default: none)");
-  bounds_cmd->add_option("--method", bounds.method, "faithful | tightened")->capture_default_str();
+  bounds_cmd->add_option("--method", bounds.method, "faithful | tightened | lp")->capture_default_str();
+  bounds_cmd->add_flag("--no-capacity-rows", bounds.no_capacity_rows, "lp: drop the |P| <= B*V*V rows");
 
   SearchCommandOptions search;
   auto* search_cmd = app.add_subcommand("search", "Procedure 5.2: constraint-satisficing key line sets");
@@ -59,6 +61,7 @@ int dispatch(int argc, char** argv) {
   search_cmd->add_option("--mode", search.mode, "all | irreducible | minimal")->capture_default_str();
   search_cmd->add_option("--method", search.method, "faithful | tightened | lp")->capture_default_str();
   search_cmd->add_flag("--deployable", search.deployable, "Only key sets that admit a Definition 6.6 placement");
+  search_cmd->add_flag("--no-capacity-rows", search.no_capacity_rows, "lp: drop the |P| <= B*V*V rows");
   search_cmd->add_option("--threads", search.threads, "Worker threads (results do not depend on it)")->capture_default_str();
   search_cmd->add_option("--time-limit", search.time_limit, "Stop after S seconds (result marked incomplete)");
   search_cmd->add_flag("--force", search.force, "Run --mode all even where 2^L subsets are hopeless");
@@ -100,7 +103,9 @@ int dispatch(int argc, char** argv) {
   batch_cmd->add_option("--shard", batch.shard, "Only shard i of n (i/n, 1-based), e.g. a Slurm array task");
   batch_cmd->add_option("-o,--output", batch.output, "JSON Lines output; existing lines are kept and skipped")->required();
   batch_cmd->add_option("--placement", batch.design.placement, "auto | asymmetric | symmetric")->capture_default_str();
-  batch_cmd->add_option("--method", batch.design.method, "faithful | tightened")->capture_default_str();
+  batch_cmd->add_option("--method", batch.design.method, "faithful | tightened | lp")->capture_default_str();
+  batch_cmd->add_option("--search-mode", batch.design.search_mode, "minimal | irreducible | all")->capture_default_str();
+  batch_cmd->add_flag("--no-capacity-rows", batch.design.no_capacity_rows, "lp: drop the |P| <= B*V*V rows");
   batch_cmd->add_option("--gamma-margin", batch.design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
   batch_cmd->add_option("--epsilon", batch.design.epsilon, "Ramp width of eq. (138)")->capture_default_str();
   batch_cmd->add_option("--time-limit", batch.design.time_limit, "Time limit of each key line search, s");

@@ -50,26 +50,30 @@ json boundsReport(const Network& network, const KeyLineSet& key, BoundMethod met
   doc["network"] = network.name();
   doc["method"] = toString(method);
   doc["key_lines"] = lineIdsJson(network, key);
-  doc["status"] = bounds.status == BoundsStatus::Ok ? "ok" : "unbounded_cycle";
+  doc["status"] = bounds.status == BoundsStatus::Ok               ? "ok"
+                  : bounds.status == BoundsStatus::UnboundedCycle ? "unbounded_cycle"
+                                                                  : "infeasible";
   if (bounds.status == BoundsStatus::UnboundedCycle) doc["cycle"] = lineIdsJson(network, bounds.cycle);
+  if (!bounds.message.empty()) doc["message"] = bounds.message;
   doc["satisficing"] = bounds.satisficing;
   json lines = json::array();
   for (std::size_t i = 0; i < bounds.lines.size(); ++i) {
     const LineIndex l{i};
     const Line& line = network.line(l);
     const LineFlowBounds& b = bounds.lines[i];
-    lines.push_back({{"id", line.id},
-                     {"from", network.bus(line.from).id},
-                     {"to", network.bus(line.to).id},
-                     {"key", key.contains(l)},
-                     {"ub_sourcing", jsonNumber(b.ub_sourcing, "ub_sourcing")},
-                     {"ub_sinking", jsonNumber(b.ub_sinking, "ub_sinking")},
-                     {"lb_sourcing", jsonNumber(b.lb_sourcing, "lb_sourcing")},
-                     {"lb_sinking", jsonNumber(b.lb_sinking, "lb_sinking")},
-                     {"ub", jsonNumber(b.ub, "ub")},
-                     {"lb", jsonNumber(b.lb, "lb")},
-                     {"pmax", jsonNumber(line.pmax, "pmax")},
-                     {"ok", b.ok}});
+    json row = {{"id", line.id}, {"from", network.bus(line.from).id}, {"to", network.bus(line.to).id},
+                {"key", key.contains(l)}};
+    if (b.has_sourcing_sinking) {  // Procedure 5.1's four bounds; the LP has no such split
+      row["ub_sourcing"] = jsonNumber(b.ub_sourcing, "ub_sourcing");
+      row["ub_sinking"] = jsonNumber(b.ub_sinking, "ub_sinking");
+      row["lb_sourcing"] = jsonNumber(b.lb_sourcing, "lb_sourcing");
+      row["lb_sinking"] = jsonNumber(b.lb_sinking, "lb_sinking");
+    }
+    row["ub"] = jsonNumber(b.ub, "ub");
+    row["lb"] = jsonNumber(b.lb, "lb");
+    row["pmax"] = jsonNumber(line.pmax, "pmax");
+    row["ok"] = b.ok;
+    lines.push_back(std::move(row));
   }
   doc["lines"] = std::move(lines);
   return doc;
@@ -141,6 +145,7 @@ json designReport(const Network& network, const DesignOptions& options, const De
   doc["valid"] = design.valid;
   if (!design.reason.empty()) doc["reason"] = design.reason;
   doc["method"] = toString(options.method);
+  if (options.method == BoundMethod::Lp) doc["capacity_rows"] = options.capacity_rows;
   doc["placement_policy"] = toString(options.placement);
   doc["key_lines"] = lineIdsJson(network, design.key);
   doc["key_source"] = design.key_source;
@@ -153,10 +158,16 @@ json designReport(const Network& network, const DesignOptions& options, const De
                    {"pmax", jsonNumber(network.line(d.assignment.line).pmax, "pmax")},
                    {"tau_max", jsonNumber(d.tension.tau_max, "tau_max")},
                    {"tau_min", jsonNumber(d.tension.tau_min, "tau_min")},
+                   {"tau_eq144", {{"tau_max", jsonNumber(d.tension_sum.tau_max, "tau_max")},
+                                  {"tau_min", jsonNumber(d.tension_sum.tau_min, "tau_min")}}},
                    {"gamma_max_required", jsonNumber(d.gamma_max_required, "gamma_max_required")},
                    {"gamma_max", jsonNumber(d.gamma_max, "gamma_max")},
                    {"epsilon", jsonNumber(d.epsilon, "epsilon")}});
   }
+  for (std::size_t i = 0; i < design.ced.size(); ++i)
+    if (design.ced[i].tension_exact)
+      ced[i]["tau_exact"] = {{"tau_max", jsonNumber(design.ced[i].tension_exact->tau_max, "tau_max")},
+                             {"tau_min", jsonNumber(design.ced[i].tension_exact->tau_min, "tau_min")}};
   doc["ced"] = std::move(ced);
   json droop = json::array();
   for (const BusIndex b : design.droop_buses) droop.push_back(network.bus(b).id);
@@ -167,6 +178,8 @@ json designReport(const Network& network, const DesignOptions& options, const De
   doc["gamma_margin"] = jsonNumber(options.gamma_margin, "gamma_margin");
   if (design.bounds.status == BoundsStatus::Ok)
     doc["bounds"] = boundsReport(network, design.key, options.method, design.bounds)["lines"];
+  else if (!design.bounds.message.empty())
+    doc["bounds_message"] = design.bounds.message;
   if (design.search) {
     doc["search"] = {{"mode", toString(options.search.mode)},
                      {"proven", design.search->proven},

@@ -95,9 +95,11 @@ TEST_CASE("six-bus radial, symmetric placement: CED at both ends, gamma_max 5", 
   CHECK(d.droop_buses.size() == 4);
 }
 
-TEST_CASE("grid-tied: key 2-4 enforced at bus 2 against the infinite bus", "[design]") {
+TEST_CASE("grid-tied, faithful: key 2-4 enforced at bus 2 against the infinite bus", "[design]") {
   const Network net = cedplan::testing::gridTied3();
-  const Design d = designConfiguration(net, DesignOptions{});
+  DesignOptions options;
+  options.method = BoundMethod::Faithful;
+  const Design d = designConfiguration(net, options);
   REQUIRE(d.valid);
   requireAllChecksPass(d);
   CHECK(d.key.lines() == std::vector<LineIndex>{lineId(net, "2-4")});
@@ -107,7 +109,25 @@ TEST_CASE("grid-tied: key 2-4 enforced at bus 2 against the infinite bus", "[des
   CHECK(d.ced[0].tension.tau_max == Approx(3.0 / kD).epsilon(1e-12));
   CHECK(d.ced[0].tension.tau_min == Approx(-19.0 / kD).epsilon(1e-12));
   CHECK(d.ced[0].gamma_max_required == Approx(19.0 / 3.5).epsilon(1e-12));
+  CHECK_FALSE(d.ced[0].tension_exact.has_value());
   CHECK(d.droop_buses == std::vector<BusIndex>{busId(net, "1")});
+}
+
+TEST_CASE("grid-tied, lp (default): the exact tension LP lowers gamma_max to 13.5/3.5", "[design][lp]") {
+  // By hand: eq. (145) sums UB(2->1) = 5 and UB(2->3) = 6 separately; jointly, bus 2 can send at
+  // most its own 2 plus 3.5 over the enforced tie line, so UB(2->1) + UB(2->3) <= 5.5 and
+  // tau_min = (pg_min2 - pl_max2 - 5.5) / D = -13.5 / D (docs/lp-method.md).
+  const Network net = cedplan::testing::gridTied3();
+  const Design d = designConfiguration(net, DesignOptions{});
+  REQUIRE(d.valid);
+  requireAllChecksPass(d);
+  REQUIRE(d.ced.size() == 1);
+  REQUIRE(d.ced[0].tension_exact.has_value());
+  CHECK(d.ced[0].tension_sum.tau_min == Approx(-19.0 / kD).epsilon(1e-12));
+  CHECK(d.ced[0].tension_exact->tau_min == Approx(-13.5 / kD).epsilon(1e-9));
+  CHECK(d.ced[0].tension.tau_min == Approx(-13.5 / kD).epsilon(1e-9));
+  CHECK(d.ced[0].tension.tau_max == Approx(3.0 / kD).epsilon(1e-9));
+  CHECK(d.ced[0].gamma_max_required == Approx(13.5 / 3.5).epsilon(1e-9));
 }
 
 TEST_CASE("star: plain droop is already safe, so the configuration has no CED inverter", "[design]") {

@@ -131,9 +131,17 @@ RangePoint scenarioPoint(const Network& net, const char* name, double t) {
 
 const std::vector<double> kCandidates = RatingOptions{}.epsilons;
 
+// The SPEC §8 designs use the faithful Procedure 5.1 bounds with eq. (144) (the tool's default,
+// lp with the exact tension LP, gives a smaller gamma_max on grid-tied3: see test_design).
+DesignOptions faithfulOptions() {
+  DesignOptions options;
+  options.method = BoundMethod::Faithful;
+  return options;
+}
+
 // The SPEC §8 asymmetric design of the six-bus radial network: CED at bus 3 on 3-4, gamma_max 9.9.
 Design sixBusAsymmetric(const Network& net) {
-  DesignOptions options;
+  DesignOptions options = faithfulOptions();
   options.placement = PlacementPolicy::Asymmetric;
   return designConfiguration(net, options);
 }
@@ -142,7 +150,7 @@ Design sixBusAsymmetric(const Network& net) {
 
 TEST_CASE("CED rating, grid-tied3 worked case: duty in closed form and the epsilon that fits", "[rating]") {
   const Network net = gridTied3();
-  const Design design = designConfiguration(net, DesignOptions{});
+  const Design design = designConfiguration(net, faithfulOptions());
   REQUIRE(design.valid);
   REQUIRE(design.ced.size() == 1);
   REQUIRE(design.ced[0].gamma_max == Approx(kGridGammaMax).epsilon(1e-12));
@@ -210,7 +218,7 @@ TEST_CASE("CED rating, grid-tied3 worked case: duty in closed form and the epsil
 TEST_CASE("CED rating, grid-tied3 over its range: no epsilon fits, the rating tends to the |P| -> pmax limit",
           "[rating]") {
   const Network net = gridTied3();
-  const Design design = designConfiguration(net, DesignOptions{});
+  const Design design = designConfiguration(net, faithfulOptions());
   REQUIRE(design.valid);
   const std::vector<RangePoint> points = stressAndRandom(net, 40);
   const RatingResult r = rateCedInverters(net, design, points, RatingOptions{});
@@ -349,7 +357,7 @@ TEST_CASE("CED rating, six-bus radial without an active constraint keeps the des
 
 TEST_CASE("CED rating, symmetric placement: both ends share one epsilon, duties in closed form", "[rating]") {
   const Network net = sixBusRadial();
-  DesignOptions options;
+  DesignOptions options = faithfulOptions();
   options.placement = PlacementPolicy::Symmetric;
   const Design design = designConfiguration(net, options);
   REQUIRE(design.valid);

@@ -25,7 +25,8 @@ namespace cedplan {
 struct DesignOptions {
   std::optional<KeyLineSet> key;         // given key set; otherwise chosen by the search
   PlacementPolicy placement = PlacementPolicy::Auto;
-  BoundMethod method = BoundMethod::Faithful;
+  BoundMethod method = BoundMethod::Lp;  // the tightest valid method (issue 4)
+  bool capacity_rows = true;             // lp: |P| <= B*V*V on every line
   double gamma_margin = 1.1;             // chosen gamma_max = required * margin (>= 1)
   double epsilon = 0.2;                  // ramp width of eq. (138), 0 < epsilon < 1
   SearchOptions search = deployableMinimalSearch();  // used when no key set is given
@@ -34,7 +35,9 @@ struct DesignOptions {
 // One CED inverter of the configuration with its enforcing gain bound.
 struct CedDesign {
   CedAssignment assignment;
-  TensionBounds tension;
+  TensionBounds tension;                       // the bounds gamma_max is computed from
+  TensionBounds tension_sum;                   // eqs. (144)-(145) from the flow bounds
+  std::optional<TensionBounds> tension_exact;  // lp: one LP each over the joint feasible set
   double gamma_max_required = 0.0;
   double gamma_max = 0.0;
   double epsilon = 0.0;

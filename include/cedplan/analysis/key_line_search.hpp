@@ -23,6 +23,7 @@ enum class SearchMode {
 struct SearchOptions {
   SearchMode mode = SearchMode::All;
   BoundMethod method = BoundMethod::Faithful;
+  bool capacity_rows = true;           // lp: |P| <= B*V*V rows (--no-capacity-rows drops them)
   std::optional<double> time_limit_s;  // stop and mark the result incomplete
   // --mode all refuses networks with more lines than this unless forced.
   std::size_t max_lines_for_all = 24;
