@@ -70,6 +70,24 @@ class KeyTension {
 
 BoundOptions boundOptions(const DesignOptions& options) { return BoundOptions{options.method, options.capacity_rows}; }
 
+// A line can only be a deployed key line if neither end is a network bus (Definition 6.6: the CED
+// end is an inverter, the far end a droop inverter, an infinite bus or a second CED inverter).
+// With a monotone test (tightened, lp), if keying all such lines is not satisficing then no
+// deployable key set is: every deployable set is a subset of them. Returns the proof, if any.
+std::optional<std::string> noDeployableSetProof(const Network& network, const DesignOptions& options) {
+  if (options.method == BoundMethod::Faithful) return std::nullopt;  // not monotone
+  KeyLineSet capable(network.numLines());
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    const Line& line = network.line(LineIndex{l});
+    if (network.bus(line.from).kind != BusKind::Network && network.bus(line.to).kind != BusKind::Network)
+      capable.insert(LineIndex{l});
+  }
+  if (isConstraintSatisficing(network, capable, boundOptions(options))) return std::nullopt;
+  return "no deployable key line set exists: even keying all " + std::to_string(capable.size()) +
+         " lines without a network-bus end is not constraint-satisficing (" + toString(options.method) +
+         " test, monotone)";
+}
+
 // The deployment of one key line needing the least gamma_max (under Auto, among the preferred
 // placement's options).
 std::optional<CedDesign> bestDeployment(const Network& network, const KeyLineSet& key, KeyTension& tension,
@@ -208,7 +226,16 @@ Design designConfiguration(const Network& network, const DesignOptions& options)
     SearchOptions search_options = options.search;
     search_options.method = options.method;
     search_options.capacity_rows = options.capacity_rows;
-    design.search = searchKeyLineSets(network, search_options);
+    const std::optional<std::string> hopeless =
+        search_options.deployable ? noDeployableSetProof(network, options) : std::nullopt;
+    if (hopeless) {
+      // Proven without a search: report it like a completed search that found nothing.
+      design.search = SearchResult{};
+      design.search->proven = true;
+      design.search->note = *hopeless;
+    } else {
+      design.search = searchKeyLineSets(network, search_options);
+    }
     design.key_source = "search";
     const auto chosen = chooseKeySet(network, *design.search, options);
     // Without a deployable set, show the smallest satisficing one and why it cannot be deployed.

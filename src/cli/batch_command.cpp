@@ -23,6 +23,8 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
+constexpr double kBatchSearchTimeLimit = 0.5;  // s per network's key line search (--time-limit)
+
 std::vector<std::string> inputsOf(const BatchCommandOptions& options) {
   std::vector<std::string> inputs = options.files;
   if (options.list) {
@@ -125,7 +127,10 @@ class LineAppender {
 
 }  // namespace
 
-int runBatch(const BatchCommandOptions& options) {
+int runBatch(const BatchCommandOptions& options_in) {
+  BatchCommandOptions options = options_in;
+  // A sweep cannot afford the interactive 50 s search budget per network: 0.5 s unless given.
+  if (!options.design.time_limit) options.design.time_limit = kBatchSearchTimeLimit;
   if (options.jobs == 0) throw UsageError("-j: must be at least 1");
   const std::vector<std::string> all = shardOf(inputsOf(options), options.shard);
   const std::set<std::string> done = finishedFiles(options.output);

@@ -115,7 +115,7 @@ struct GenerateCommandOptions {
   std::size_t extra_lines = 0;
   std::size_t count = 1;
   std::uint64_t seed = 1;
-  double network_fraction = 0.3;
+  double network_fraction = 0.1;
   bool infinite_bus = false;
   std::string output_dir;
   std::string prefix = "generated";

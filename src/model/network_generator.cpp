@@ -37,7 +37,7 @@ Network generateNetwork(const NetworkGeneratorOptions& o, std::uint64_t seed, co
       bus.pg_max = std::numeric_limits<double>::infinity();
       continue;
     }
-    bus.pl_max = between(0.2, 1.5);
+    bus.pl_max = between(0.1, 0.6);
     if (unit(rng) < o.network_bus_fraction) {
       bus.kind = BusKind::Network;
       bus.load_damping = 0.01;
@@ -45,8 +45,8 @@ Network generateNetwork(const NetworkGeneratorOptions& o, std::uint64_t seed, co
       bus.kind = BusKind::Inverter;
       bus.droop_gain = o.droop_gain;
       bus.load_damping = 0.001;
-      bus.pg_min = -between(0.0, 1.0);
-      bus.pg_max = between(0.5, 1.5);
+      bus.pg_min = -between(0.0, 0.3);
+      bus.pg_max = between(0.3, 1.0);
     }
   }
   std::vector<Line> lines;
@@ -57,7 +57,7 @@ Network generateNetwork(const NetworkGeneratorOptions& o, std::uint64_t seed, co
     line.from = BusIndex{a};
     line.to = BusIndex{b};
     line.id = buses[a].id + "-" + buses[b].id;
-    line.susceptance = between(2.0, 10.0);
+    line.susceptance = between(8.0, 20.0);
     line.pmax = line.susceptance * between(o.pmax_fraction_min, o.pmax_fraction_max);
     lines.push_back(line);
     return true;

@@ -187,6 +187,7 @@ json designReport(const Network& network, const DesignOptions& options, const De
                      {"tested", design.search->tested},
                      {"satisficing_count", design.search->satisficing.size()},
                      {"minimal", setsJson(network, design.search->minimal)}};
+    if (!design.search->note.empty()) doc["search"]["note"] = design.search->note;
   }
   return doc;
 }

@@ -11,7 +11,7 @@ namespace cedplan {
 struct NetworkGeneratorOptions {
   std::size_t buses = 30;
   std::size_t extra_lines = 0;         // lines beyond a spanning tree (0 = radial)
-  double network_bus_fraction = 0.3;   // share of passive buses (no inverter)
+  double network_bus_fraction = 0.1;   // share of passive buses (no inverter)
   bool infinite_bus = false;           // bus 1 is a stiff grid connection
   double droop_gain = 0.3141592653589793;  // R at every inverter, rad/s per p.u.
   double pmax_fraction_min = 0.6;      // pmax drawn in [min, max] * B*V*V

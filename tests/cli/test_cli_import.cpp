@@ -1,0 +1,62 @@
+// `cedplan import` and `cedplan generate` produce files that `cedplan validate` accepts.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <sstream>
+#include <unistd.h>
+
+#include "support/json_schema.hpp"
+#include "support/run_cli.hpp"
+
+using cedplan::testing::CliResult;
+using cedplan::testing::runCli;
+using cedplan::testing::sourcePath;
+
+namespace {
+std::string tempPath(const std::string& name) {
+  return (std::filesystem::temp_directory_path() / ("cedplan-import-" + std::to_string(::getpid()) + "-" + name)).string();
+}
+}  // namespace
+
+TEST_CASE("import matpower writes a network that validates; case33bw tie lines with --include-out-of-service",
+          "[cli][import]") {
+  const std::string cases = sourcePath("../shared/cases/matpower/");
+  REQUIRE(std::filesystem::exists(cases + "case33bw.m"));
+  const std::string out = tempPath("case33bw.yaml");
+  const CliResult r = runCli({"import", "matpower", cases + "case33bw.m", "--include-out-of-service", "-o", out});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("33 buses") && Catch::Contains("37 lines"));
+  const CliResult v = runCli({"validate", out});
+  CHECK(v.exit_code == 0);
+  CHECK_THAT(v.out, Catch::Contains("ok (33 buses, 37 lines"));
+  const CliResult d = runCli({"design", out});
+  CHECK((d.exit_code == 0 || d.exit_code == 1));  // a verdict either way, never a crash
+  std::filesystem::remove(out);
+  CHECK(runCli({"import", "matpower", cases + "nope.m", "-o", out}).exit_code == 2);
+  CHECK(runCli({"import", "pandapower", cases + "case9.m", "-o", out}).exit_code == 2);
+}
+
+TEST_CASE("import cigre mv writes a network that validates", "[cli][import]") {
+  const std::string out = tempPath("cigre-mv.yaml");
+  const CliResult r = runCli({"import", "cigre", sourcePath("../shared/cases/cigre/mv"), "--slack-as-infinite", "-o", out});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(runCli({"validate", out}).exit_code == 0);
+  std::filesystem::remove(out);
+}
+
+TEST_CASE("generate writes valid networks, one path per line, usable as a batch list", "[cli][generate]") {
+  const std::string dir = tempPath("gen");
+  const CliResult r = runCli({"generate", "--buses", "12", "--extra-lines", "2", "--count", "3", "--seed", "5", "-o", dir});
+  REQUIRE(r.exit_code == 0);
+  std::istringstream lines(r.out);
+  std::vector<std::string> args{"validate"};
+  for (std::string path; std::getline(lines, path);) args.push_back(path);
+  REQUIRE(args.size() == 4);
+  CHECK_THAT(args[1], Catch::EndsWith("generated-5.yaml"));
+  const CliResult v = runCli(args);
+  CHECK(v.exit_code == 0);
+  CHECK_THAT(v.out, Catch::Contains("ok (12 buses, 13 lines"));
+  CHECK(runCli({"generate", "--buses", "4", "--extra-lines", "9", "-o", dir}).exit_code == 2);
+  std::filesystem::remove_all(dir);
+}
