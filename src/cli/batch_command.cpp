@@ -23,7 +23,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr double kBatchSearchTimeLimit = 0.5;  // s per network's key line search (--time-limit)
+constexpr double kBatchSearchTimeLimit = 0.1;  // s per network's key line search (--time-limit)
 
 std::vector<std::string> inputsOf(const BatchCommandOptions& options) {
   std::vector<std::string> inputs = options.files;
@@ -129,7 +129,7 @@ class LineAppender {
 
 int runBatch(const BatchCommandOptions& options_in) {
   BatchCommandOptions options = options_in;
-  // A sweep cannot afford the interactive 50 s search budget per network: 0.5 s unless given.
+  // A sweep cannot afford the interactive 50 s search budget per network: 0.1 s unless given.
   if (!options.design.time_limit) options.design.time_limit = kBatchSearchTimeLimit;
   if (options.jobs == 0) throw UsageError("-j: must be at least 1");
   const std::vector<std::string> all = shardOf(inputsOf(options), options.shard);

@@ -108,7 +108,7 @@ int dispatch(int argc, char** argv) {
   batch_cmd->add_flag("--no-capacity-rows", batch.design.no_capacity_rows, "lp: drop the |P| <= B*V*V rows");
   batch_cmd->add_option("--gamma-margin", batch.design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
   batch_cmd->add_option("--epsilon", batch.design.epsilon, "Ramp width of eq. (138)")->capture_default_str();
-  batch_cmd->add_option("--time-limit", batch.design.time_limit, "Time limit of each key line search, s (default 0.5)");
+  batch_cmd->add_option("--time-limit", batch.design.time_limit, "Time limit of each key line search, s (default 0.1)");
   batch_cmd->add_flag("--force", batch.design.force, "Search all subsets even on large networks");
 
   ImportCommandOptions import;
