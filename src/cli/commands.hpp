@@ -106,6 +106,7 @@ struct ImportCommandOptions {
   double unrated_pmax_fraction = 0.9;
   double pmax_clamp_fraction = 0.95;
   bool use_case_voltage = false;  // matpower
+  double storage_at_loads = 0.0;  // matpower
   double base_mva = 1.0;          // cigre
   std::string der = "all";        // cigre
 };

@@ -1,4 +1,5 @@
 // `cedplan import` (MATPOWER, CIGRE) and `cedplan generate` (candidate topologies).
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 
@@ -21,6 +22,9 @@ int runImport(const ImportCommandOptions& options) {
   common.network_load_damping = options.network_d_load;
   common.unrated_pmax_fraction = options.unrated_pmax_fraction;
   common.pmax_clamp_fraction = options.pmax_clamp_fraction;
+  if (!(options.storage_at_loads >= 0.0 && std::isfinite(options.storage_at_loads)))
+    throw UsageError("--storage-at-loads: must be a finite number >= 0");
+  common.storage_at_loads = options.storage_at_loads;
 
   ImportResult result;
   if (options.format == "matpower") {

@@ -125,6 +125,8 @@ int dispatch(int argc, char** argv) {
   import_cmd->add_option("--unrated-pmax-fraction", import.unrated_pmax_fraction, "pmax / C for unrated branches")->capture_default_str();
   import_cmd->add_option("--pmax-clamp-fraction", import.pmax_clamp_fraction, "pmax / C where the rating is >= C")->capture_default_str();
   import_cmd->add_flag("--use-case-voltage", import.use_case_voltage, "MATPOWER: V = Vm of the case instead of 1.0");
+  import_cmd->add_option("--storage-at-loads", import.storage_at_loads,
+                         "MATPOWER: load buses get a storage inverter of range +-F*Pd (0 = passive)")->capture_default_str();
   import_cmd->add_option("--base-mva", import.base_mva, "CIGRE: per-unit base power, MVA")->capture_default_str();
   import_cmd->add_option("--der", import.der, "CIGRE MV: none | pv_wind | all")->capture_default_str();
 

@@ -281,6 +281,15 @@ class Converter {
       bus.pg_max = gen.pmax_mw / pc_.base_mva + injection;
       ++out_.summary.inverters;
       if (gen.in_service > 1) comment = std::to_string(gen.in_service) + " generators summed";
+    } else if (opt_.storage_at_loads > 0.0 && cb.pd_mw > 0.0) {
+      const double range = opt_.storage_at_loads * cb.pd_mw / pc_.base_mva;
+      bus.kind = BusKind::Inverter;
+      bus.droop_gain = opt_.droop_gain;
+      bus.load_damping = opt_.inverter_load_damping;
+      bus.pg_min = -range;
+      bus.pg_max = range;
+      ++out_.summary.inverters;
+      comment = "storage inverter at a load bus (--storage-at-loads)";
     } else {
       bus.kind = BusKind::Network;
       bus.load_damping = opt_.network_load_damping;

@@ -4,6 +4,8 @@
 #include <sstream>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include "support/json_schema.hpp"
 #include "support/run_cli.hpp"
 
@@ -34,6 +36,30 @@ TEST_CASE("import matpower writes a network that validates; case33bw tie lines w
   std::filesystem::remove(out);
   CHECK(runCli({"import", "matpower", cases + "nope.m", "-o", out}).exit_code == 2);
   CHECK(runCli({"import", "pandapower", cases + "case9.m", "-o", out}).exit_code == 2);
+}
+
+TEST_CASE("case33bw with storage inverters at its loads has a valid CED configuration", "[cli][import]") {
+  // As imported by default its 32 load buses are passive, and Definition 6.6 allows no key line
+  // at a passive bus; with --storage-at-loads 1 each load bus hosts an inverter of range +-Pd.
+  const std::string out = tempPath("case33bw-storage.yaml");
+  const std::string cases = sourcePath("../shared/cases/matpower/");
+  const CliResult r = runCli({"import", "matpower", cases + "case33bw.m", "--include-out-of-service",
+                              "--storage-at-loads", "1", "-o", out});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("33 inverters"));
+  const CliResult d = runCli({"design", out});
+  INFO(d.err);
+  CHECK(d.exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(d.out);
+  CHECK(doc["valid"] == true);
+  CHECK(doc["method"] == "lp");
+  CHECK(doc["search"]["proven"] == true);
+  CHECK(doc["key_lines"].size() == 10);  // the proven lp minimum of case33bw (docs/performance.md)
+  CHECK(cedplan::testing::schemaViolations(doc, "design.schema.json").empty());
+  const CliResult passive = runCli({"design", out + ".passive"});
+  CHECK(passive.exit_code == 2);  // no such file
+  std::filesystem::remove(out);
 }
 
 TEST_CASE("import cigre mv writes a network that validates", "[cli][import]") {

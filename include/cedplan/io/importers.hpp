@@ -31,6 +31,10 @@ struct ImportOptions {
   double network_load_damping = kImportNetworkLoadDamping;    // --network-d-load (> 0)
   double unrated_pmax_fraction = kImportUnratedPmaxFraction;  // --unrated-pmax-fraction, in (0, 1)
   double pmax_clamp_fraction = kImportPmaxClampFraction;      // --pmax-clamp-fraction, in (0, 1)
+  // --storage-at-loads F (MATPOWER): a load bus without a generator gets a storage inverter with
+  // range [-F*Pd, F*Pd] instead of being a passive network bus (0 = off). Designing CED placement
+  // for a new microgrid needs inverters where key lines end (Definition 6.6).
+  double storage_at_loads = 0.0;
 };
 
 struct MatpowerImportOptions {
