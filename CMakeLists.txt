@@ -10,6 +10,11 @@ endif()
 
 option(CEDPLAN_BUILD_TESTS "Build the test suite" ON)
 option(CEDPLAN_BUILD_BENCH "Build the benchmarks (Google Benchmark)" OFF)
+option(CEDPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(CEDPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # All dependencies are Debian 12 packages (scripts/setup.sh installs them).
 find_package(yaml-cpp CONFIG REQUIRED)

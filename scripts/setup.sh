@@ -31,6 +31,8 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
-cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+# CEDPLAN_CMAKE_ARGS adds configuration options (scripts/test.sh --sanitize uses it).
+# shellcheck disable=SC2086
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo ${CEDPLAN_CMAKE_ARGS:-} >/dev/null
 cmake --build "$build_dir" -j "$(nproc)" >/dev/null
 echo "setup: built $build_dir/cedplan" >&2
