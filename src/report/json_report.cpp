@@ -22,8 +22,6 @@ json lineIdsJson(const Network& network, const KeyLineSet& set) {
   return ids;
 }
 
-namespace {
-
 json lineIdsJson(const Network& network, const std::vector<LineIndex>& lines) {
   json ids = json::array();
   for (const LineIndex l : lines) ids.push_back(network.line(l).id);
@@ -35,6 +33,8 @@ json busIdsJson(const Network& network, const std::vector<BusIndex>& buses) {
   for (const BusIndex b : buses) ids.push_back(network.bus(b).id);
   return ids;
 }
+
+namespace {
 
 json setsJson(const Network& network, const std::vector<KeyLineSet>& sets) {
   json out = json::array();

@@ -12,18 +12,6 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-json busIds(const Network& network, const std::vector<BusIndex>& buses) {
-  json ids = json::array();
-  for (const BusIndex b : buses) ids.push_back(network.bus(b).id);
-  return ids;
-}
-
-json lineIds(const Network& network, const std::vector<LineIndex>& lines) {
-  json ids = json::array();
-  for (const LineIndex l : lines) ids.push_back(network.line(l).id);
-  return ids;
-}
-
 bool isLossy(const Network& network) {
   return std::any_of(network.lines().begin(), network.lines().end(),
                      [](const Line& l) { return l.conductance > 0.0; });
@@ -53,7 +41,7 @@ json seriesJson(const Network& network, const ControlConfiguration& control, con
   for (const Line& l : network.lines()) line_ids.push_back(l.id);
   out["lines"] = std::move(line_ids);
   out["p_line"] = seriesRows(s.flow, network.numLines(), "series.p_line");
-  out["inverters"] = busIds(network, s.inverters);
+  out["inverters"] = busIdsJson(network, s.inverters);
   out["p_g"] = seriesRows(s.pg, s.inverters.size(), "series.p_g");
   json ced = json::array();
   for (const CedControl& c : control.ced) ced.push_back(network.bus(c.bus).id + "@" + network.line(c.line).id);
@@ -83,10 +71,10 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
   doc["final_frequency_spread"] = jsonNumber(r.final_frequency_spread, "final_frequency_spread");
   doc["settling_time"] = jsonNumber(r.settling_time, "settling_time");
   json groups = json::array();
-  for (const auto& g : r.slip.groups) groups.push_back(busIds(network, g));
+  for (const auto& g : r.slip.groups) groups.push_back(busIdsJson(network, g));
   doc["phase_slip"] = {{"detected", r.slip.detected},
                        {"time", jsonNumber(r.slip.first_time, "phase_slip.time")},
-                       {"lines", lineIds(network, r.slip.lines)},
+                       {"lines", lineIdsJson(network, r.slip.lines)},
                        {"groups", std::move(groups)}};
   doc["delta_omega_com"] = {{"predicted", jsonNumber(r.com.predicted, "delta_omega_com.predicted")},
                             {"simulated", jsonNumber(r.com.simulated, "delta_omega_com.simulated")},
@@ -231,8 +219,8 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
               {"at", sv.prediction.at},
               {"exact", sv.prediction.exact}};
     if (sv.prediction.critical_cut)
-      p["critical_cut"] = {{"buses", busIds(network, sv.prediction.critical_cut->buses)},
-                           {"lines", lineIds(network, sv.prediction.critical_cut->lines)},
+      p["critical_cut"] = {{"buses", busIdsJson(network, sv.prediction.critical_cut->buses)},
+                           {"lines", lineIdsJson(network, sv.prediction.critical_cut->lines)},
                            {"imbalance", jsonNumber(sv.prediction.critical_cut->imbalance, "imbalance")},
                            {"capacity", jsonNumber(sv.prediction.critical_cut->capacity, "capacity")}};
     const bool consistent = !sv.prediction.equilibrium_excluded || !sv.droop.synchronized;

@@ -25,6 +25,8 @@ class NumericalError : public std::runtime_error {
 [[nodiscard]] nlohmann::ordered_json jsonNumber(double value, const char* what);
 
 [[nodiscard]] nlohmann::ordered_json lineIdsJson(const Network& network, const KeyLineSet& set);
+[[nodiscard]] nlohmann::ordered_json lineIdsJson(const Network& network, const std::vector<LineIndex>& lines);
+[[nodiscard]] nlohmann::ordered_json busIdsJson(const Network& network, const std::vector<BusIndex>& buses);
 
 [[nodiscard]] nlohmann::ordered_json boundsReport(const Network& network, const KeyLineSet& key,
                                           BoundMethod method, const FlowBounds& bounds);
