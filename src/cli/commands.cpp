@@ -213,7 +213,10 @@ int runRun(const RunCommandOptions& options) {
   for (const std::string& problem : verificationOptionProblems(verification)) throw UsageError(problem);
 
   const MainJob job = runMainJob(network, job_options);
-  emit(runReport(network, job_options.design, job, options.simulation.series), options.design.common.output);
+  nlohmann::ordered_json report = runReport(network, job_options.design, job, options.simulation.series);
+  if (options.html) writeRunHtml(report, *options.html);
+  if (options.html && !options.json_series) stripSeries(report);
+  emit(report, options.design.common.output);
   std::cerr << runSummaryText(network, job);
   return job.verdict == Verdict::Invalid ? kNoValidConfiguration : kDone;
 }

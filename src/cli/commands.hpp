@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/model/network.hpp"
 
@@ -82,6 +84,13 @@ struct RunCommandOptions {
   bool no_stress = false;
   bool epsilon_given = false;  // --epsilon fixes epsilon (no rating-aware search)
   std::optional<double> duration;
+  std::optional<std::string> html;  // --html REPORT.html (collects the series for it)
+  bool json_series = false;         // --series given: the JSON keeps the series too
+};
+
+struct ReportCommandOptions {
+  std::string input;                  // REPORT.json of `cedplan run`
+  std::optional<std::string> output;  // -o REPORT.html (stdout when absent)
 };
 
 struct BatchCommandOptions {
@@ -135,5 +144,10 @@ struct GenerateCommandOptions {
 [[nodiscard]] int runBatch(const BatchCommandOptions& options);
 [[nodiscard]] int runImport(const ImportCommandOptions& options);
 [[nodiscard]] int runGenerate(const GenerateCommandOptions& options);
+[[nodiscard]] int runReportCommand(const ReportCommandOptions& options);
+
+// report_command.cpp: the HTML of a run report, written atomically; a run report without series.
+void writeRunHtml(const nlohmann::ordered_json& run_report, const std::string& path);
+void stripSeries(nlohmann::ordered_json& run_report);
 
 }  // namespace cedplan::cli

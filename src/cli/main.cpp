@@ -94,6 +94,7 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_option("--seed", run.seed, "Seed of the random points")->capture_default_str();
   run_cmd->add_flag("--no-stress", run.no_stress, "Skip the per-line stress extremes");
   run_cmd->add_option("--duration", run.duration, "Length of generated scenarios, s (default: from the slowest mode)");
+  run_cmd->add_option("--html", run.html, "Also write the HTML report here (collects the time series for its plots)");
 
   BatchCommandOptions batch;
   auto* batch_cmd = app.add_subcommand("batch", "Design many networks: one JSON line each (resumable, shardable)");
@@ -141,6 +142,11 @@ int dispatch(int argc, char** argv) {
   generate_cmd->add_option("--prefix", generate.prefix, "File and network name prefix")->capture_default_str();
   generate_cmd->add_option("-o,--output", generate.output_dir, "Folder to write into")->required();
 
+  ReportCommandOptions report;
+  auto* report_cmd = app.add_subcommand("report", "HTML report (diagram, tables, plots) of a `run` JSON report");
+  report_cmd->add_option("report", report.input, "REPORT.json of `cedplan run` (with --series for the plots)")->required();
+  report_cmd->add_option("-o,--output", report.output, "Write the HTML here (atomically) instead of stdout");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -157,8 +163,11 @@ int dispatch(int argc, char** argv) {
   if (batch_cmd->parsed()) return runBatch(batch);
   if (import_cmd->parsed()) return runImport(import);
   if (generate_cmd->parsed()) return runGenerate(generate);
+  if (report_cmd->parsed()) return runReportCommand(report);
   if (run_cmd->parsed()) {
     run.epsilon_given = run_cmd->count("--epsilon") > 0;
+    run.json_series = run.simulation.series;
+    if (run.html) run.simulation.series = true;
     return runRun(run);
   }
   return kBadInput;

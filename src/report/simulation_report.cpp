@@ -50,6 +50,19 @@ json seriesJson(const Network& network, const ControlConfiguration& control, con
   return out;
 }
 
+// The network itself, for the HTML report's diagram: bus kinds and ranges, line ends and limits.
+json topologyJson(const Network& network) {
+  json buses = json::array();
+  for (const Bus& b : network.buses())
+    buses.push_back({{"id", b.id}, {"kind", toString(b.kind)}, {"pg_min", jsonNumber(b.pg_min, "pg_min")},
+                     {"pg_max", jsonNumber(b.pg_max, "pg_max")}, {"pl_max", jsonNumber(b.pl_max, "pl_max")}});
+  json lines = json::array();
+  for (const Line& l : network.lines())
+    lines.push_back({{"id", l.id}, {"from", network.bus(l.from).id}, {"to", network.bus(l.to).id},
+                     {"B", jsonNumber(l.susceptance, "B")}, {"pmax", jsonNumber(l.pmax, "pmax")}});
+  return {{"buses", std::move(buses)}, {"lines", std::move(lines)}};
+}
+
 constexpr double kFlowViolationTolerance = 1e-3;  // SPEC §9 / issue: violations beyond 0.1 %
 
 }  // namespace
@@ -212,6 +225,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   json problems = json::array();
   for (const std::string& p : v.problems) problems.push_back(p);
   doc["problems"] = std::move(problems);
+  doc["topology"] = topologyJson(network);
   json scenarios = json::array();
   for (const ScenarioVerification& sv : v.scenarios) {
     json p = {{"equilibrium_excluded", sv.prediction.equilibrium_excluded},

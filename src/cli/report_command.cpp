@@ -1,0 +1,63 @@
+// `cedplan report REPORT.json -o REPORT.html`, and the HTML file of `cedplan run --html`.
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cedplan/report/html_report.hpp"
+#include "cedplan/report/json_report.hpp"
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+namespace cedplan::cli {
+
+namespace {
+
+nlohmann::ordered_json readRunReport(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError(path + ": cannot read the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  nlohmann::ordered_json document;
+  try {
+    document = nlohmann::ordered_json::parse(text.str());
+  } catch (const nlohmann::json::parse_error& e) {
+    throw UsageError(path + ": not a JSON document (" + e.what() + ")");
+  }
+  if (const auto problem = notARunReport(document))
+    throw UsageError(path + ": not a `cedplan run` report: " + *problem +
+                     "; make one with `cedplan run NET --series -o REPORT.json`");
+  return document;
+}
+
+void writeHtml(const std::string& html, const std::optional<std::string>& output) {
+  if (output) {
+    writeFileAtomically(*output, html);
+  } else {
+    std::cout << html;
+    std::cout.flush();
+  }
+}
+
+}  // namespace
+
+void writeRunHtml(const nlohmann::ordered_json& run_report, const std::string& path) {
+  writeFileAtomically(path, htmlReport(run_report));
+}
+
+void stripSeries(nlohmann::ordered_json& run_report) {
+  if (!run_report.contains("scenarios") || !run_report["scenarios"].is_array()) return;
+  for (auto& scenario : run_report["scenarios"])
+    for (const char* control : {"ced", "droop"})
+      if (scenario.contains(control) && scenario[control].is_object()) scenario[control].erase("series");
+}
+
+int runReportCommand(const ReportCommandOptions& options) {
+  const nlohmann::ordered_json report = readRunReport(options.input);
+  if (!runReportHasSeries(report))
+    std::cerr << "cedplan report: " << options.input
+              << " has no time series: the HTML has no plots (rerun `cedplan run NET --series` or `--html`)\n";
+  writeHtml(htmlReport(report), options.output);
+  return kDone;
+}
+
+}  // namespace cedplan::cli
