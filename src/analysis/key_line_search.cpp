@@ -29,19 +29,34 @@ bool bySizeThenLines(const KeyLineSet& a, const KeyLineSet& b) {
   return false;
 }
 
+// The time limit and the caller's stop request, looked at once per kClockStride tests (when
+// progress is also reported: at most 2^L sets are tested, 0 = more than 2^63).
 class Deadline {
  public:
-  explicit Deadline(std::optional<double> limit_s)
-      : limit_(limit_s), start_(std::chrono::steady_clock::now()) {}
-  [[nodiscard]] bool passed(std::uint64_t tests_so_far) const {
-    if (!limit_ || tests_so_far % kClockStride != 0) return false;
+  Deadline(std::optional<double> limit_s, const Progress& progress, std::size_t num_lines)
+      : limit_(limit_s),
+        progress_(progress),
+        total_(num_lines < 64 ? std::uint64_t{1} << num_lines : 0),
+        start_(std::chrono::steady_clock::now()) {}
+  [[nodiscard]] bool passed(std::uint64_t tests_so_far) {
+    if (tests_so_far % kClockStride != 0) return false;
+    progress_.advance(ProgressStage::Search, tests_so_far, total_);
+    if (progress_.stopRequested()) {
+      interrupted_ = true;
+      return true;
+    }
+    if (!limit_) return false;
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
     return elapsed.count() > *limit_;
   }
+  [[nodiscard]] bool interrupted() const { return interrupted_; }
 
  private:
   std::optional<double> limit_;
+  Progress progress_;
+  std::uint64_t total_;
   std::chrono::steady_clock::time_point start_;
+  bool interrupted_ = false;
 };
 
 std::string searchNote(BoundMethod method) {
@@ -86,7 +101,7 @@ namespace {
 SearchResult searchAll(const Network& network, const SearchOptions& options) {
   SearchResult result;
   BoundsWorkspace workspace;
-  const Deadline deadline(options.time_limit_s);
+  Deadline deadline(options.time_limit_s, options.progress, network.numLines());
   std::unordered_map<KeyLineSet, bool> verdicts;
   bool stopped = false;
   const auto test = [&](const KeyLineSet& set) -> std::optional<bool> {
@@ -137,8 +152,10 @@ SearchResult searchAll(const Network& network, const SearchOptions& options) {
       if (set.size() == *result.minimum_size) result.minimal.push_back(set);
   }
   result.note = searchNote(options.method);
+  result.interrupted = deadline.interrupted();
   if (stopped)
-    result.note += "; stopped by the time limit after " + std::to_string(result.tested) +
+    result.note += std::string("; stopped by ") + (result.interrupted ? "an interrupt" : "the time limit") +
+                   " after " + std::to_string(result.tested) +
                    " tests: the lists are partial, and only sets whose one-smaller subsets were "
                    "all tested are classified irreducible";
   return result;

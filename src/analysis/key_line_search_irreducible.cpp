@@ -17,7 +17,7 @@ namespace cedplan::search {
 
 SearchResult searchIrreducible(const Network& network, const SearchOptions& options) {
   const std::size_t num_lines = network.numLines();
-  const Deadline deadline(options.time_limit_s.value_or(options.default_time_limit_s));
+  const Deadline deadline(options.time_limit_s.value_or(options.default_time_limit_s), options.progress);
   WorkerPool pool(options.threads);
   SetTester tester(network, options, pool);
   SearchResult result;
@@ -80,7 +80,10 @@ SearchResult searchIrreducible(const Network& network, const SearchOptions& opti
   }
   if (undeployable > 0)
     result.note += "; " + std::to_string(undeployable) + " irreducible set(s) found were not deployable";
-  if (!result.complete) result.note += "; stopped by the time limit before a descent finished";
+  result.interrupted = !result.complete && deadline.interrupted();
+  if (!result.complete)
+    result.note += std::string("; stopped by ") + (result.interrupted ? "an interrupt" : "the time limit") +
+                   " before a descent finished";
   result.tested = tester.tested();
   return result;
 }

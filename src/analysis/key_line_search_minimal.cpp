@@ -78,7 +78,7 @@ std::string describe(BoundMethod method, bool deployable) {
 SearchResult searchMinimal(const Network& network, const SearchOptions& options) {
   const std::size_t num_lines = network.numLines();
   const double limit = options.time_limit_s.value_or(options.default_time_limit_s);
-  const Deadline deadline(limit);
+  const Deadline deadline(limit, options.progress);
   WorkerPool pool(options.threads);
   SetTester tester(network, options, pool);
   SearchResult result;
@@ -117,13 +117,13 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
       break;
     }
     if (deadline.passed()) {
-      stop = "the time limit";
+      stop = deadline.interrupted() ? "an interrupt" : "the time limit";
       break;
     }
     const HittingSearch hitting = findHittingSet(problem, lower, deadline);
     nodes += hitting.nodes;
     if (hitting.outcome == HittingOutcome::Stopped) {
-      stop = "the time limit";
+      stop = deadline.interrupted() ? "an interrupt" : "the time limit";
       break;
     }
     if (hitting.outcome == HittingOutcome::None) {
@@ -157,11 +157,12 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   }
 
   result.complete = result.proven;
+  result.interrupted = !result.proven && deadline.interrupted();
   const std::size_t upper = incumbent.size(num_lines + 1);
   result.lower_bound = std::min(lower, upper);
   if (incumbent.best) {
     // Irreducibility proof of the set returned (and a last chance to shrink an unproven one).
-    const Deadline grace(kProofGraceShare * limit);
+    const Deadline grace(kProofGraceShare * limit, options.progress);
     Descent d = descend(tester, Test::Target, *incumbent.best, descentOrders(network).front(), 0, grace);
     if (d.proven) {
       result.irreducible.push_back(d.set.toKeySet());

@@ -4,6 +4,11 @@
 
 namespace cedplan::search {
 
+namespace {
+// Report the number of sets tested once per this many tests (a test costs microseconds).
+constexpr std::uint64_t kProgressStride = 32;
+}  // namespace
+
 WorkerPool::WorkerPool(std::size_t threads) {
   for (std::size_t w = 1; w < std::max<std::size_t>(threads, 1); ++w)
     threads_.emplace_back([this, w] { loop(w); });
@@ -97,10 +102,12 @@ SetTester::SetTester(const Network& network, const SearchOptions& options, Worke
       target_is_relaxation_(relaxation_ == method_ && !options.deployable),
       cycles_(mustHitCycles(options.method)),
       pool_(pool),
-      workspaces_(pool.size()) {}
+      workspaces_(pool.size()),
+      progress_(options.progress) {}
 
 bool SetTester::run(const LineBits& set, BoundMethod method, std::size_t worker) {
-  tested_.fetch_add(1);
+  const std::uint64_t tested = tested_.fetch_add(1) + 1;
+  if (tested % kProgressStride == 0) progress_.advance(ProgressStage::Search, tested, 0);
   return isConstraintSatisficing(network_, set.toKeySet(), BoundOptions{method, capacity_rows_}, workspaces_[worker]);
 }
 

@@ -24,16 +24,21 @@
 
 namespace cedplan::search {
 
+// The time limit, and the caller's stop request (SearchOptions::progress), which ends a search
+// the same way.
 class Deadline {
  public:
-  explicit Deadline(double limit_s) : limit_s_(limit_s), start_(std::chrono::steady_clock::now()) {}
+  explicit Deadline(double limit_s, const Progress& progress = {})
+      : limit_s_(limit_s), progress_(progress), start_(std::chrono::steady_clock::now()) {}
   [[nodiscard]] double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
-  [[nodiscard]] bool passed() const { return elapsed() > limit_s_; }
+  [[nodiscard]] bool passed() const { return interrupted() || elapsed() > limit_s_; }
+  [[nodiscard]] bool interrupted() const { return progress_.stopRequested(); }
 
  private:
   double limit_s_;
+  Progress progress_;
   std::chrono::steady_clock::time_point start_;
 };
 
@@ -108,6 +113,7 @@ class SetTester {
   WorkerPool& pool_;
   std::vector<BoundsWorkspace> workspaces_;  // one per worker
   std::atomic<std::uint64_t> tested_{0};
+  Progress progress_;  // told every kProgressStride tests
 };
 
 }  // namespace cedplan::search

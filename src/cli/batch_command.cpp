@@ -2,7 +2,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <fstream>
 #include <iostream>
@@ -16,6 +16,8 @@
 #include "cedplan/report/json_report.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "interrupt.hpp"
+#include "progress_line.hpp"
 
 namespace cedplan::cli {
 
@@ -139,13 +141,24 @@ int runBatch(const BatchCommandOptions& options_in) {
     if (done.count(f) == 0) todo.push_back(f);
   LineAppender out(options.output);
 
-  // Workers design networks in any order; lines are written in input order.
+  // Workers design networks in any order; lines are written in input order. On an interrupt no
+  // further network is started, the ones started are finished and written, and the batch stops
+  // on a line boundary (a rerun continues with the rest).
+  const InterruptScope interrupts;
+  ProgressLine progress(progressWanted(options.quiet));
   std::vector<std::optional<std::string>> lines(todo.size());
-  std::atomic<std::size_t> next{0};
+  std::size_t started = 0;  // under `mutex`: networks handed to a worker, todo[0, started)
+  bool closed = false;      // under `mutex`: start no more (interrupted)
   std::mutex mutex;
   std::condition_variable ready;
   const auto work = [&] {
-    for (std::size_t i = next++; i < todo.size(); i = next++) {
+    for (;;) {
+      std::size_t i = 0;
+      {
+        const std::lock_guard lock(mutex);
+        if (closed || started == todo.size() || progress.stopRequested()) return;
+        i = started++;
+      }
       std::string line = designLine(todo[i], options.design);
       {
         const std::lock_guard lock(mutex);
@@ -158,14 +171,31 @@ int runBatch(const BatchCommandOptions& options_in) {
   const unsigned threads = std::min<unsigned>(options.jobs, static_cast<unsigned>(std::max<std::size_t>(todo.size(), 1)));
   for (unsigned t = 0; t < threads; ++t) workers.emplace_back(work);
   std::size_t failed = 0;
-  for (std::size_t i = 0; i < todo.size(); ++i) {
+  std::size_t written = 0;
+  progress.advance(ProgressStage::Batch, 0, todo.size());
+  while (written < todo.size()) {
     std::unique_lock lock(mutex);
-    ready.wait(lock, [&] { return lines[i].has_value(); });
-    const std::string line = std::move(*lines[i]);
-    lines[i].reset();
+    // A signal handler cannot notify a condition variable: look at the interrupt flag a few
+    // times a second while waiting.
+    while (!lines[written] && !(closed && written >= started)) {
+      if (progress.stopRequested()) closed = true;
+      ready.wait_for(lock, std::chrono::milliseconds(100));
+    }
+    if (!lines[written]) break;  // interrupted, and every started network is written
+    const std::string line = std::move(*lines[written]);
+    lines[written].reset();
     lock.unlock();
     out.append(line);
     if (line.find("\"status\":\"ok\"") == std::string::npos) ++failed;
+    ++written;
+    progress.advance(ProgressStage::Batch, written, todo.size());
+  }
+  progress.finish();
+  if (written < todo.size()) {
+    std::cerr << "cedplan batch: interrupted: " << written << " of " << todo.size() << " designed and written to "
+              << options.output << " (" << failed << " without a valid configuration or with errors); "
+              << "run the same command again to continue\n";
+    return interruptExitCode();
   }
   std::cerr << "cedplan batch: " << todo.size() << " designed (" << failed << " without a valid configuration or with errors), "
             << all.size() - todo.size() << " already in " << options.output << "\n";

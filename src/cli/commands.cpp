@@ -15,6 +15,8 @@
 #include "cedplan/simulation/verification.hpp"
 #include "cedplan/report/json_report.hpp"
 #include "cli_support.hpp"
+#include "interrupt.hpp"
+#include "progress_line.hpp"
 
 namespace cedplan::cli {
 
@@ -93,8 +95,13 @@ int runSearch(const SearchCommandOptions& options) {
                                        options.deployable, options.threads);
   search.capacity_rows = !options.no_capacity_rows;
   if (const auto refusal = searchRefusal(network, search)) throw UsageError(*refusal);
-  emit(searchReport(network, search, searchKeyLineSets(network, search)), options.common.output);
-  return kDone;
+  const InterruptScope interrupts;
+  ProgressLine progress(progressWanted(options.common.quiet));
+  search.progress = Progress(progress);
+  const SearchResult result = searchKeyLineSets(network, search);
+  progress.finish();
+  emit(searchReport(network, search, result), options.common.output);
+  return result.interrupted ? interruptExitCode() : kDone;
 }
 
 int runCuts(const CutsOptions& options) {
@@ -174,8 +181,11 @@ SimulationOptions simulationOptions(const SimulationCommonOptions& options) {
 
 int runDesign(const DesignCommandOptions& options) {
   const Network network = loadNetwork(options.common.network);
-  const DesignOptions design_options = designOptions(network, options);
+  DesignOptions design_options = designOptions(network, options);
+  ProgressLine progress(progressWanted(options.common.quiet));  // Ctrl-C kills design as usual
+  design_options.search.progress = Progress(progress);
   const Design design = designConfiguration(network, design_options);
+  progress.finish();
   emit(designReport(network, design_options, design), options.common.output);
   if (!design.valid) {
     std::cerr << "cedplan design: no valid configuration: " << design.reason << "\n";
@@ -212,12 +222,17 @@ int runRun(const RunCommandOptions& options) {
   verification.duration = options.duration;
   for (const std::string& problem : verificationOptionProblems(verification)) throw UsageError(problem);
 
+  const InterruptScope interrupts;
+  ProgressLine progress(progressWanted(options.design.common.quiet));
+  job_options.progress = Progress(progress);
   const MainJob job = runMainJob(network, job_options);
+  progress.finish();
   nlohmann::ordered_json report = runReport(network, job_options.design, job, options.simulation.series);
   if (options.html) writeRunHtml(report, *options.html);
   if (options.html && !options.json_series) stripSeries(report);
   emit(report, options.design.common.output);
   std::cerr << runSummaryText(network, job);
+  if (job.interrupted) return interruptExitCode();
   return job.verdict == Verdict::Invalid ? kNoValidConfiguration : kDone;
 }
 

@@ -15,6 +15,7 @@ namespace cedplan::cli {
 struct CommonOptions {
   std::string network;                // NET.yaml
   std::optional<std::string> output;  // -o FILE (stdout when absent)
+  bool quiet = false;                 // --quiet: no progress line on stderr
 };
 
 struct ValidateOptions {
@@ -100,6 +101,7 @@ struct BatchCommandOptions {
   std::optional<std::string> shard;  // "i/n": only inputs i, i+n, i+2n, ... (1-based)
   std::string output;                // OUT.jsonl, appended to and resumable
   DesignCommandOptions design;       // design options for every network (design.common unused)
+  bool quiet = false;                // --quiet: no progress line on stderr
 };
 
 struct ImportCommandOptions {

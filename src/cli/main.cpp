@@ -1,5 +1,6 @@
 // cedplan command line: a table of subcommands, one library call each, and the exit codes
-// of SPEC §11 (0 done, 1 no valid configuration, 2 invalid input or usage, 3 internal error).
+// of SPEC §11 (0 done, 1 no valid configuration, 2 invalid input or usage, 3 internal error),
+// plus 128 + signal (130 for Ctrl-C) when run/search/batch stop on one (docs/progress.md).
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -43,6 +44,10 @@ int dispatch(int argc, char** argv) {
   CLI::App app{"cedplan: constraint-enforcing droop (CED) design for inverter-based microgrids"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "cedplan 0.1.0");
+  // Global: valid before or after the subcommand's name (fallthrough hands it up to the app).
+  bool quiet = false;
+  app.add_flag("-q,--quiet", quiet, "No progress line on stderr (drawn only when stderr is a terminal)");
+  app.fallthrough();
 
   ValidateOptions validate;
   auto* validate_cmd = app.add_subcommand("validate", "Check network files; report every error");
@@ -154,6 +159,7 @@ int dispatch(int argc, char** argv) {
     return code == 0 ? kDone : kBadInput;
   }
 
+  search.common.quiet = design.common.quiet = run.design.common.quiet = batch.quiet = quiet;
   if (validate_cmd->parsed()) return runValidate(validate);
   if (bounds_cmd->parsed()) return runBounds(bounds);
   if (search_cmd->parsed()) return runSearch(search);

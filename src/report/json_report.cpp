@@ -87,6 +87,7 @@ json searchReport(const Network& network, const SearchOptions& options, const Se
   doc["method"] = toString(options.method);
   if (options.deployable) doc["deployable"] = true;
   doc["complete"] = result.complete;
+  if (result.interrupted) doc["interrupted"] = true;
   doc["tested"] = result.tested;
   doc["satisficing_count"] = result.satisficing.size();
   doc["satisficing"] = setsJson(network, result.satisficing);

@@ -181,6 +181,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   json doc;
   doc["command"] = "run";
   doc["network"] = network.name();
+  if (job.interrupted) doc["interrupted"] = true;
   json reasons = json::array();
   for (const std::string& r : job.reasons) reasons.push_back(r);
   doc["verdict"] = {
@@ -193,6 +194,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
       {"droop_losses", v.droop_losses},
       {"theorem_3_1_mismatches", v.prediction_mismatches},
       {"worst_line_loading", {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
+  if (job.interrupted) doc["verdict"]["scenarios_planned"] = v.planned;
   doc["design"] = designReport(network, design_options, job.design);
   json configuration = json::array();
   for (std::size_t i = 0; i < control.ced.size(); ++i) {

@@ -104,7 +104,8 @@ struct SearchState {
 // the admissible one needing the least extra rating (the current epsilon unless one needs
 // kDutySlack less). Returns whether the epsilon changed.
 bool searchLine(const Network& network, const std::vector<RangePoint>& points,
-                const std::vector<double>& candidates, LineGroup& group, SearchState& state) {
+                const std::vector<double>& candidates, LineGroup& group, SearchState& state,
+                const Progress& progress, std::uint64_t& evaluations) {
   if (group.violation_at_design.empty())
     group.violation_at_design = rating_detail::violations(network, state.report, group.entries);
   const double current = state.control.ced[group.entries.front()].epsilon;
@@ -112,8 +113,10 @@ bool searchLine(const Network& network, const std::vector<RangePoint>& points,
   double best_shortfall = groupShortfall(state.report, group);
   for (const double epsilon : candidates) {
     if (epsilon == current) continue;
+    if (progress.stopRequested()) break;
     SearchState trial{withEpsilon(state.control, group, epsilon), {}};
     trial.report = cedDuties(network, trial.control, points);
+    progress.advance(ProgressStage::Rating, ++evaluations, 0);
     if (!admissible(state.report, trial.report, group)) continue;
     if (groupWithin(trial.report, group)) {
       best = std::move(trial);
@@ -164,12 +167,15 @@ RatingResult rateCedInverters(const Network& network, const Design& design,
 
   const std::vector<double> candidates = descendingCandidates(options.epsilons);
   std::vector<LineGroup> groups = groupByLine(result.control);
+  options.progress.advance(ProgressStage::Rating, 0, 0);
   SearchState state{result.control, cedDuties(network, result.control, points)};
+  std::uint64_t evaluations = 1;
+  options.progress.advance(ProgressStage::Rating, evaluations, 0);
   for (int pass = 0; pass < tol::kMaxPasses; ++pass) {
     bool changed = false;
     for (LineGroup& group : groups)
       if (!groupWithin(state.report, group))
-        changed = searchLine(network, points, candidates, group, state) || changed;
+        changed = searchLine(network, points, candidates, group, state, options.progress, evaluations) || changed;
     if (!changed) break;
   }
 

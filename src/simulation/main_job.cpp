@@ -27,6 +27,9 @@ std::vector<RangePoint> ratingPoints(const Network& network, const VerificationP
 
 void judge(const Network& network, MainJob& job) {
   const Verification& v = job.verification;
+  if (job.interrupted)
+    job.reasons.push_back("interrupted after " + std::to_string(v.scenarios.size()) + " of " +
+                          std::to_string(v.planned) + " scenarios: the verdict is not known");
   if (!job.design.valid) job.reasons.push_back("design: " + job.design.reason);
   bool failed = !job.design.valid;
   for (const ScenarioVerification& sv : v.scenarios) {
@@ -60,7 +63,10 @@ void judge(const Network& network, MainJob& job) {
                           "] (no epsilon candidate keeps it inside; epsilon = " + fixed(c.epsilon) +
                           " needs the least extra; see configuration[].epsilon_reason)");
   }
-  job.verdict = failed ? Verdict::Invalid : under_rated ? Verdict::NeedsLargerCedRating : Verdict::Valid;
+  job.verdict = job.interrupted ? Verdict::Interrupted
+                : failed        ? Verdict::Invalid
+                : under_rated   ? Verdict::NeedsLargerCedRating
+                                : Verdict::Valid;
 }
 
 }  // namespace
@@ -70,24 +76,40 @@ const char* toString(Verdict verdict) {
     case Verdict::Valid: return "valid";
     case Verdict::NeedsLargerCedRating: return "needs_larger_ced_rating";
     case Verdict::Invalid: return "invalid";
+    case Verdict::Interrupted: return "interrupted";
   }
   return "?";
 }
 
 MainJob runMainJob(const Network& network, const MainJobOptions& options) {
   MainJob job;
-  job.design = designConfiguration(network, options.design);
+  DesignOptions design_options = options.design;
+  design_options.search.progress = options.progress;
+  job.design = designConfiguration(network, design_options);
   RatingOptions rating_options;
   rating_options.gamma_margin = options.design.gamma_margin;
   rating_options.epsilons = options.fixed_epsilon ? std::vector<double>{*options.fixed_epsilon}
                                                   : RatingOptions{}.epsilons;
-  const VerificationPoints generated = verificationPoints(network, options.verification);
-  if (job.design.valid) {
+  rating_options.progress = options.progress;
+  VerificationOptions verification_options = options.verification;
+  verification_options.progress = options.progress;
+  const VerificationPoints generated = verificationPoints(network, verification_options);
+  // Each stage ends early on a stop request; the later ones are then skipped.
+  const auto interrupted = [&] {
+    return options.progress.stopRequested() || (job.design.search && job.design.search->interrupted);
+  };
+  if (job.design.valid && !interrupted()) {
     job.rating = rateCedInverters(network, job.design, ratingPoints(network, generated), rating_options);
   } else {
     job.rating.control = controlFromDesign(job.design);
   }
-  job.verification = verifyConfiguration(network, job.rating.control, options.verification, generated);
+  if (interrupted()) {
+    job.interrupted = true;
+    job.verification.planned = network.scenarios().size() + generated.stress.size() + generated.samples.size();
+  } else {
+    job.verification = verifyConfiguration(network, job.rating.control, verification_options, generated);
+    job.interrupted = job.verification.interrupted;
+  }
   judge(network, job);
   return job;
 }

@@ -167,7 +167,13 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
   for (const RangePoint& p : points.samples) add(p, ScenarioOrigin::Sample);
 
   const ControlConfiguration droop;
+  out.planned = scenarios.size();
+  options.progress.advance(ProgressStage::Verification, 0, out.planned);
   for (auto& [scenario, origin] : scenarios) {
+    if (options.progress.stopRequested()) {
+      out.interrupted = true;
+      break;
+    }
     ScenarioVerification v;
     v.origin = origin;
     v.ced = simulate(network, control, scenario, options.simulation);
@@ -178,12 +184,14 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
     v.scenario = std::move(scenario);
     if (!v.cedHolds()) ++out.ced_failures;
     if (!v.under_rated.empty()) ++out.rating_failures;
-    if (!v.droop.synchronized) ++out.droop_losses;
     const bool droop_ran = v.droop.status == SimulationStatus::Ok ||
                            v.droop.status == SimulationStatus::NoInitialEquilibrium;
+    if (!droop_ran) ++out.droop_failures;
+    if (droop_ran && !v.droop.synchronized) ++out.droop_losses;
     if (v.prediction.exact && droop_ran && v.prediction.equilibrium_excluded == v.droop.synchronized)
       ++out.prediction_mismatches;
     out.scenarios.push_back(std::move(v));
+    options.progress.advance(ProgressStage::Verification, out.scenarios.size(), out.planned);
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include "cedplan/analysis/bound_method.hpp"
 #include "cedplan/model/key_line_set.hpp"
 #include "cedplan/model/network.hpp"
+#include "cedplan/model/progress.hpp"
 
 namespace cedplan {
 
@@ -36,6 +37,9 @@ struct SearchOptions {
   // Cap on what the minimal search stores (its cores, one bitset each); on reaching it the
   // search stops with the best set and the gap. Nothing else grows with the number of tests.
   std::size_t memory_cap_bytes = std::size_t{64} << 20;
+  // Sets tested so far (stage Search; total 2^L for mode all, unknown otherwise); a stop request
+  // ends the search like the time limit, with the result marked interrupted.
+  Progress progress;
 };
 
 // One line of an irreducibility proof: the Theorem 5.1 test of set \ {line} failed.
@@ -53,6 +57,7 @@ struct IrreducibilityProof {
 // Definition 5.2 / Procedure 5.2 result.
 struct SearchResult {
   bool complete = true;                   // false when stopped by the time limit (or memory cap)
+  bool interrupted = false;               // stopped by options.progress (then not complete, not proven)
   std::uint64_t tested = 0;               // number of sets the Theorem 5.1 test ran on
   std::vector<KeyLineSet> satisficing;    // every satisficing set found (mode all); the
                                           // satisficing sets reported (scalable modes)

@@ -12,6 +12,7 @@
 #include "cedplan/analysis/range_points.hpp"
 #include "cedplan/model/ids.hpp"
 #include "cedplan/model/network.hpp"
+#include "cedplan/model/progress.hpp"
 #include "cedplan/simulation/control.hpp"
 
 namespace cedplan {
@@ -67,6 +68,9 @@ struct CedRatingChoice {
 struct RatingOptions {
   std::vector<double> epsilons = {0.2, 0.15, 0.1, 0.07, 0.05, 0.03, 0.02, 0.01};  // each in (0, 1)
   double gamma_margin = 1.1;  // gamma_max = eq. (157) bound * margin, margin >= 1
+  // Duty evaluations over all points (stage Rating, total unknown); a stop request ends the
+  // epsilon search with the candidates chosen so far.
+  Progress progress;
 };
 
 struct RatingResult {

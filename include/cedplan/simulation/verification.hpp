@@ -10,6 +10,7 @@
 #include "cedplan/analysis/cut_check.hpp"
 #include "cedplan/analysis/range_points.hpp"
 #include "cedplan/model/network.hpp"
+#include "cedplan/model/progress.hpp"
 #include "cedplan/simulation/control.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
 #include "cedplan/simulation/simulator.hpp"
@@ -24,6 +25,8 @@ struct VerificationOptions {
   double step_time = 1.0;             // generated scenarios step from mid-range at this time, s
   std::optional<double> duration;     // generated scenarios' length; default from each target's slowest mode
   double flow_tolerance = 1e-3;       // relative excess of max |P| over pmax counted as a violation
+  Progress progress;                  // scenario k of n (stage Verification); a stop request ends
+                                      // the run after the current scenario, marked interrupted
 };
 
 [[nodiscard]] std::vector<std::string> verificationOptionProblems(const VerificationOptions& options);
@@ -57,8 +60,12 @@ struct Verification {
   double generated_duration = 0.0;        // longest generated scenario, s
   std::size_t ced_failures = 0;           // scenarios where cedHolds() is false
   std::size_t rating_failures = 0;        // scenarios with an under-rated CED inverter
-  std::size_t droop_losses = 0;           // scenarios where plain droop did not synchronize
+  std::size_t droop_losses = 0;           // scenarios where plain droop ran and did not synchronize
+  std::size_t droop_failures = 0;         // scenarios where plain droop could not be simulated
+                                          // (integrator failure, non-finite state): not a loss
   std::size_t prediction_mismatches = 0;  // radial: droop outcome differs from Theorem 3.1
+  std::size_t planned = 0;                // scenarios to verify; scenarios.size() unless interrupted
+  bool interrupted = false;               // stopped by options.progress: `scenarios` is a prefix
 };
 
 // The generated operating points: per-line stress extremes and seeded random points.

@@ -1,0 +1,49 @@
+#pragma once
+// Progress of long work (key line search, rating, verification of many scenarios, batch) and a
+// cooperative stop request. The library reports how far it is and asks, at points where it can
+// stop with a consistent partial result, whether it should; it never reads a terminal or a signal
+// itself. Options structs hold a `Progress`; the default one reports nothing and never stops, so
+// callers that do not care are unchanged.
+#include <cstdint>
+
+namespace cedplan {
+
+enum class ProgressStage {
+  Search,        // key line sets tested (Procedure 5.2 and the scalable searches)
+  Rating,        // CED duty evaluations over every operating point, one per epsilon tried (SPEC §9)
+  Verification,  // scenarios simulated under CED and plain droop (SPEC §9)
+  Batch,         // network files designed
+};
+
+[[nodiscard]] const char* toString(ProgressStage stage);
+
+// Implemented by whoever shows progress (the CLI's terminal line, a test). Both functions may be
+// called from any thread of a search's worker pool, concurrently: implementations must be
+// thread-safe and cheap (a search calls advance every few dozen tests).
+class ProgressObserver {
+ public:
+  virtual ~ProgressObserver() = default;
+  // `done` units of `stage` so far, of `total` (0: the total is not known in advance).
+  virtual void advance(ProgressStage stage, std::uint64_t done, std::uint64_t total) = 0;
+  // True once the work should stop, and from then on; the library then ends like at a time
+  // limit, with the partial result marked as interrupted.
+  [[nodiscard]] virtual bool stopRequested() const = 0;
+};
+
+// A handle on an observer, or on none. Copyable; does not own the observer, which must outlive
+// the work it watches.
+class Progress {
+ public:
+  Progress() = default;  // reports nothing, never stops
+  explicit Progress(ProgressObserver& observer) : observer_(&observer) {}
+
+  void advance(ProgressStage stage, std::uint64_t done, std::uint64_t total) const {
+    if (observer_ != nullptr) observer_->advance(stage, done, total);
+  }
+  [[nodiscard]] bool stopRequested() const { return observer_ != nullptr && observer_->stopRequested(); }
+
+ private:
+  ProgressObserver* observer_ = nullptr;
+};
+
+}  // namespace cedplan
