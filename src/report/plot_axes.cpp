@@ -12,8 +12,9 @@ namespace {
 // 1, 2 or 5 times a power of ten, the smallest not below `raw` (raw > 0).
 double niceStep(double raw) {
   const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  const double fraction = raw / power;
-  const double nice = fraction <= 1.0 ? 1.0 : fraction <= 2.0 ? 2.0 : fraction <= 5.0 ? 5.0 : 10.0;
+  const double fraction = raw / power;  // in [1, 10), up to round-off: 1e-6 / 1e-6 may be 1 + 2e-16
+  constexpr double kSlack = 1e-9;
+  const double nice = fraction <= 1.0 + kSlack ? 1.0 : fraction <= 2.0 + kSlack ? 2.0 : fraction <= 5.0 + kSlack ? 5.0 : 10.0;
   return nice * power;
 }
 
