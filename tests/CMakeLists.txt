@@ -27,3 +27,19 @@ foreach(module model io analysis simulation report cli)
       WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endif()
 endforeach()
+
+# The HTML reports of the examples rendered in headless Chromium (scripts/check-report-in-browser.sh):
+# registered when Debian's chromium is found; CI sets CEDPLAN_REQUIRE_BROWSER_TEST so that a missing
+# browser fails configuration instead of skipping silently. Not in the sanitizer build (it checks the
+# rendering, not memory, and would only run the slower binary).
+find_program(CEDPLAN_CHROMIUM chromium)
+if(CEDPLAN_REQUIRE_BROWSER_TEST AND NOT CEDPLAN_CHROMIUM)
+  message(FATAL_ERROR "CEDPLAN_REQUIRE_BROWSER_TEST is ON but chromium was not found (apt-get install chromium)")
+endif()
+if(CEDPLAN_CHROMIUM AND NOT CEDPLAN_SANITIZE)
+  set(browser_test "report: every example's HTML report renders in headless Chromium with its diagram and plots")
+  add_test(NAME "${browser_test}"
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-report-in-browser.sh ${PROJECT_BINARY_DIR}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties("${browser_test}" PROPERTIES ENVIRONMENT "CHROMIUM=${CEDPLAN_CHROMIUM}" TIMEOUT 900)
+endif()
