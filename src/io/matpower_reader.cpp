@@ -131,8 +131,9 @@ class Reader {
       const auto& row = content_.gen.rows[r];
       CaseGenerator gen;
       gen.source = rowSource("gen", row, r);
-      gen.bus = std::to_string(static_cast<long long>(row[kGenBus - 1].value));
-      if (!isBusNumber(row[kGenBus - 1].value) || !result_busExists(gen.bus)) {
+      const double bus_number = row[kGenBus - 1].value;
+      gen.bus = isBusNumber(bus_number) ? std::to_string(static_cast<long long>(bus_number)) : "";
+      if (gen.bus.empty() || !result_busExists(gen.bus)) {
         problem(row[kGenBus - 1].line, row[kGenBus - 1].column,
                 "generator at bus " + numberText(row[kGenBus - 1].value) + ", which is not in mpc.bus",
                 cellKey("gen", r, kGenBus), "the number of a bus of mpc.bus");
