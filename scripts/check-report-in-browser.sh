@@ -5,7 +5,7 @@
 # report JSON; a screenshot of the page must not be blank (pixel statistics of the PNG).
 # Usage: scripts/check-report-in-browser.sh [BUILD_DIR] [--screenshots DIR]
 #   BUILD_DIR       where the cedplan binary is (default build)
-#   --screenshots   also keep a full-size screenshot of each report as DIR/report-<example>.png
+#   --screenshots   also write a 1200 x 3400 px screenshot of each report as DIR/report-<example>.png
 # Needs chromium (Debian package `chromium`; CHROMIUM=path overrides) and python3 (no modules
 # beyond the standard library). Exit 0 when every report passes, 1 otherwise.
 set -uo pipefail
@@ -142,7 +142,10 @@ print(f"ok   {name}: verdict {status}; diagram {diagrams[0]['buses']} buses / {d
       f"{len(open(report_path.replace('.json', '.html'), 'rb').read()) // 1000} kB")
 PY
   then
-    [ -n "$shots" ] && mkdir -p "$shots" && cp "$work/$name.png" "$shots/report-$name.png"
+    if [ -n "$shots" ]; then  # for docs/: the verdict, diagram, design and the first plots, 1200 px wide
+      mkdir -p "$shots"
+      browser --screenshot="$shots/report-$name.png" --window-size=1200,3400 "file://$html" >/dev/null
+    fi
   else
     failures=$((failures + 1))
   fi

@@ -235,7 +235,7 @@ std::string scenarioTable(const Json& report, const std::vector<html::PlottedSce
   if (!scenarios.is_array() || scenarios.empty()) return out + "<p>No scenario was verified.</p>\n</section>\n";
   out += "<p class=\"sub\">" + std::to_string(scenarios.size()) +
          " scenarios (the file's, per-line stress extremes and random samples of the range; generated ones last " +
-         num(number(report, "generated_duration")) + " s). Plotted in full below: " + std::to_string(plotted.size()) +
+         num(number(report, "generated_duration")) + " s). Plotted in full above: " + std::to_string(plotted.size()) +
          " (linked).</p>\n<table>\n<tr><th>#</th><th>scenario</th><th>origin</th><th>CED synchronized</th>"
          "<th>CED max |P|/pmax</th><th>CED within rating</th><th>droop synchronized</th><th>droop phase slip</th>"
          "<th>Thm 3.1 λ*</th><th>equilibrium excluded</th></tr>\n";
@@ -302,10 +302,10 @@ std::string htmlReport(const nlohmann::ordered_json& report, const HtmlReportOpt
   out += diagramSection(diagram);
   out += "<section id=\"design\">\n<h2>Design</h2>\n";
   if (!flag(design, "valid")) out += "<p class=\"note\">" + esc(text(design, "reason")) + "</p>\n";
-  out += checksTable(design) + boundsTable(design) + searchSection(design) + configurationSection(report, diagram);
+  out += "<div class=\"cols\"><div>" + boundsTable(design) + "</div><div>" + checksTable(design) +
+         searchSection(design) + "</div></div>\n" + configurationSection(report, diagram);
   for (const std::string& p : strings(member(report, "problems"))) out += "<p class=\"note\">" + esc(p) + "</p>\n";
   out += "</section>\n";
-  out += scenarioTable(report, plotted);
   out += "<section id=\"plots\">\n<h2>Scenarios plotted: CED and plain droop side by side</h2>\n";
   if (!runReportHasSeries(report))
     out += "<p class=\"note\" id=\"no-series\">This run report has no time series, so there are no plots: rerun with "
@@ -313,7 +313,9 @@ std::string htmlReport(const nlohmann::ordered_json& report, const HtmlReportOpt
   const html::PlotLimits limits{options.series_per_chart};
   for (const html::PlottedScenario& p : plotted)
     out += html::scenarioSection(member(report, "scenarios")[p.index], p, diagram, limits);
-  out += "</section>\n</main>\n</body>\n</html>\n";
+  out += "</section>\n";
+  out += scenarioTable(report, plotted);
+  out += "</main>\n</body>\n</html>\n";
   return out;
 }
 

@@ -26,6 +26,7 @@ th { background: #f3f4f6; } td.num { text-align: right; font-variant-numeric: ta
 .chart-row.heads div { flex: 0 0 560px; font-weight: bold; font-size: 13px; text-align: center; background: #f3f4f6; padding: 2px; }
 div.chart-cell.note { align-self: center; }
 figure.diagram { margin: 6px 0; }
+.cols { display: flex; gap: 36px; align-items: flex-start; flex-wrap: wrap; }
 svg text { font-size: 11px; fill: #1f2937; }
 svg .chart-title { font-size: 12.5px; font-weight: bold; } svg .axis-label { font-size: 11.5px; }
 svg .grid line { stroke: #e5e7eb; stroke-width: 1; } svg .frame { fill: none; stroke: #9ca3af; }

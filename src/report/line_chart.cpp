@@ -185,7 +185,9 @@ std::string lineChartSvg(const LineChartSpec& spec) {
     svg.element("line", {coordinate("x1", area.left), coordinate("y1", y), coordinate("x2", right), coordinate("y2", y),
                          {"class", "reference"}, {"stroke", r.color}, {"stroke-dasharray", r.dash}});
     if (!r.label.empty())
-      svg.element("text", {coordinate("x", right - 4), coordinate("y", y - 3), {"text-anchor", "end"},
+      // Above the line, or below it where the line runs along the top of the plot.
+      svg.element("text", {coordinate("x", right - 4), coordinate("y", y - 3 < area.top + 10 ? y + 11 : y - 3),
+                           {"text-anchor", "end"},
                            {"class", "reference-label"}, {"fill", r.color}},
                   r.label);
   }

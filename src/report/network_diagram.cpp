@@ -152,6 +152,8 @@ std::string networkDiagramSvg(const NetworkDiagramSpec& spec) {
   }
 
   const bool label_all = spec.label_lines && spec.lines.size() <= kLabelAllLinesUpTo;
+  std::map<std::string, std::size_t> degree;
+  for (const DiagramLine& l : spec.lines) ++degree[l.from], ++degree[l.to];
   svg.open("g", {{"class", "lines"}});
   for (std::size_t i = 0; i < spec.lines.size(); ++i) {
     const DiagramLine& l = spec.lines[i];
@@ -176,11 +178,16 @@ std::string networkDiagramSvg(const NetworkDiagramSpec& spec) {
     }
     const bool crosses_cut = cut_lines.count(l.id) > 0;
     if (label_all || (spec.label_lines && (l.key || !l.bounds_ok)) || crosses_cut) {
-      // Label beside the middle of the line, on the side away from the drawing's centre.
-      const double mx = 0.5 * (a.x + b.x), my = 0.5 * (a.y + b.y);
-      const double len = std::max(std::hypot(b.x - a.x, b.y - a.y), 1e-9);
-      double nx = -(b.y - a.y) / len, ny = (b.x - a.x) / len;
-      if (nx * (mx - spec.width / 2) + ny * (my - spec.height / 2) < 0) nx = -nx, ny = -ny;
+      // Label beside the line. Lines leaving a hub (ends of unequal degree) are labelled nearer
+      // their outer end and all on the same turning side, so that labels at a hub do not pile up;
+      // other lines on the side away from the drawing's centre.
+      const std::size_t deg_a = degree[l.from], deg_b = degree[l.to];
+      const DiagramPoint hub = deg_a >= deg_b ? a : b, rim = deg_a >= deg_b ? b : a;
+      const double along = deg_a != deg_b && std::min(deg_a, deg_b) == 1 ? 0.62 : 0.5;  // toward a leaf
+      const double mx = hub.x + along * (rim.x - hub.x), my = hub.y + along * (rim.y - hub.y);
+      const double len = std::max(std::hypot(rim.x - hub.x, rim.y - hub.y), 1e-9);
+      double nx = -(rim.y - hub.y) / len, ny = (rim.x - hub.x) / len;
+      if (deg_a == deg_b && nx * (mx - spec.width / 2) + ny * (my - spec.height / 2) < 0) nx = -nx, ny = -ny;
       if (std::fabs(ny) < 0.2) ny = ny < 0 ? -0.2 : 0.2;  // keep text off a near-vertical line
       svg.element("text", {coordinate("x", mx + 12 * nx), coordinate("y", my + 12 * ny + 4),
                            {"text-anchor", nx < -0.3 ? "end" : nx > 0.3 ? "start" : "middle"},
