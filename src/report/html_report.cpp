@@ -1,5 +1,6 @@
 #include "cedplan/report/html_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "cedplan/report/network_diagram.hpp"
@@ -140,7 +141,8 @@ std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
 std::string diagramSection(const NetworkDiagramSpec& diagram) {
   return "<section id=\"network\">\n<h2>Network</h2>\n<figure class=\"diagram\">" + networkDiagramSvg(diagram) +
          "</figure>\n<p class=\"sub\">Each line is labelled with its id, pmax and the flow bounds [lb, ub] of the "
-         "design's key line set (p.u.); key lines are orange, lines whose bounds exceed pmax red. CED inverters have "
+         "design's key line set (p.u.; above 16 lines only key lines and lines beyond pmax are labelled, every line "
+         "shows its figures on hover); key lines are orange, lines whose bounds exceed pmax red. CED inverters have "
          "an orange ring and name σ, the bus at the other end of the line they enforce. Critical cuts of Theorem 3.1 "
          "are drawn in the scenario sections below.</p>\n</section>\n";
 }
@@ -286,7 +288,9 @@ bool runReportHasSeries(const nlohmann::ordered_json& report) {
 
 std::string htmlReport(const nlohmann::ordered_json& report, const HtmlReportOptions& options) {
   const std::string name = text(report, "network", "network");
-  const NetworkDiagramSpec diagram = html::diagramFromReport(report, "network-diagram", "Network: " + name);
+  NetworkDiagramSpec diagram = html::diagramFromReport(report, "network-diagram", "Network: " + name);
+  // Taller for larger networks: 440 px up to a dozen buses, then 14 px per bus, at most 900.
+  diagram.height = std::clamp(440.0 + 14.0 * (static_cast<double>(diagram.buses.size()) - 12.0), 440.0, 900.0);
   const std::vector<html::PlottedScenario> plotted = html::chooseScenarios(report, options.plotted_scenarios);
   const Json& design = member(report, "design");
   std::string out;

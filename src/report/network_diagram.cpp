@@ -11,10 +11,12 @@ namespace cedplan {
 
 namespace {
 
-constexpr double kBusRadius = 15.0;
+constexpr double kBusRadius = 15.0;      // at most; smaller where buses are drawn closer
+constexpr double kSmallestBusRadius = 5.0;
 constexpr double kMargin = 70.0;         // room for the labels around the outermost buses
 constexpr double kLegendHeight = 54.0;   // two rows of symbol legend under the drawing
-constexpr std::size_t kLabelAllLinesUpTo = 60;  // beyond: only key lines and exceeded lines are labelled
+constexpr std::size_t kLabelAllLinesUpTo = 16;  // beyond: only key lines and exceeded lines are labelled
+                                                // (the bounds table and each line's tooltip have them all)
 
 constexpr const char* kCutColor = "#c0392b";  // the other colours are in the style sheet
 
@@ -128,6 +130,13 @@ std::string networkDiagramSvg(const NetworkDiagramSpec& spec) {
     at[spec.buses[i].id] = {spec.width / 2 + (layout[i].x - 0.5 * (min_x + max_x)) * scale,
                             spec.height / 2 + (layout[i].y - 0.5 * (min_y + max_y)) * scale};
 
+  // Symbols shrink with the closest pair of buses, so that a dense network stays legible.
+  double closest = kBusRadius * 4;
+  for (auto a = at.begin(); a != at.end(); ++a)
+    for (auto b = std::next(a); b != at.end(); ++b)
+      closest = std::min(closest, std::hypot(a->second.x - b->second.x, a->second.y - b->second.y));
+  const double radius = std::clamp(0.3 * closest, kSmallestBusRadius, kBusRadius);
+
   SvgWriter svg(spec.width, spec.height + kLegendHeight, "network-diagram", spec.title);
   svg.element("text", {coordinate("x", 14), coordinate("y", 22), {"class", "chart-title"}}, spec.title);
 
@@ -210,15 +219,15 @@ std::string networkDiagramSvg(const NetworkDiagramSpec& spec) {
       tip += " · CED inverter enforcing line " + bus.ced_line + " (σ = " + bus.sigma + ", γMax " +
              formatSignificant(bus.gamma_max, 4) + ")";
     svg.title(tip);
-    busSymbol(svg, bus.kind, p.x, p.y, kBusRadius,
+    busSymbol(svg, bus.kind, p.x, p.y, radius,
               {{"class", std::string("bus ") + toString(bus.kind) + (bus.ced ? " ced" : "")}});
-    const bool inside = bus.id.size() <= 3 && bus.kind != DiagramBusKind::Passive;
-    svg.element("text", {coordinate("x", inside ? p.x : p.x + kBusRadius + 3), coordinate("y", inside ? p.y + 4 : p.y - 10),
+    const bool inside = bus.id.size() <= 3 && bus.kind != DiagramBusKind::Passive && radius >= 11.0;
+    svg.element("text", {coordinate("x", inside ? p.x : p.x + radius + 2), coordinate("y", inside ? p.y + 4 : p.y - radius),
                          {"text-anchor", inside ? "middle" : "start"},
                          {"class", inside ? "bus-label" : "bus-label outside"}},
                 bus.id);
     if (bus.ced)
-      svg.element("text", {coordinate("x", p.x), coordinate("y", p.y + kBusRadius + 16), {"text-anchor", "middle"},
+      svg.element("text", {coordinate("x", p.x), coordinate("y", p.y + radius + 16), {"text-anchor", "middle"},
                            {"class", "ced-label"}},
                   "CED σ=" + bus.sigma + " γMax " + formatSignificant(bus.gamma_max, 3));
     svg.close();
