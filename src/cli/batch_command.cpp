@@ -81,7 +81,7 @@ std::string designLine(const std::string& path, const DesignCommandOptions& comm
   json row;
   row["file"] = path;
   try {
-    const Network network = loadNetwork(path);
+    const Network network = loadNetwork(path, command.common.limits);
     const DesignOptions options = designOptions(network, command);
     const Design design = designConfiguration(network, options);
     row["status"] = design.valid ? "ok" : "no_valid_configuration";

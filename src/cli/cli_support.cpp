@@ -1,8 +1,13 @@
 #include "cli_support.hpp"
 
+#include <pthread.h>
+#include <signal.h>
+
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <iostream>
+#include <limits>
 
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/report/json_report.hpp"
@@ -62,12 +67,43 @@ void parseBusValues(const Network& network, const std::string& option, const std
   }
 }
 
+std::size_t parseByteSize(const std::string& option, const std::string& text) {
+  std::uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  const std::string unit(end, text.data() + text.size());
+  int shift = -1;
+  if (unit.empty() || unit == "B") shift = 0;
+  if (unit == "K" || unit == "KiB") shift = 10;
+  if (unit == "M" || unit == "MiB") shift = 20;
+  if (unit == "G" || unit == "GiB") shift = 30;
+  if (ec != std::errc() || end == text.data() || shift < 0 || value == 0)
+    throw UsageError(option + ": '" + text + "' is not a positive size in bytes (e.g. 1048576, 64K, 64MiB, 1G)");
+  if (value > (std::numeric_limits<std::uint64_t>::max() >> shift) ||
+      (value << shift) > std::numeric_limits<std::size_t>::max())
+    throw UsageError(option + ": '" + text + "' is too large");
+  return static_cast<std::size_t>(value << shift);
+}
+
 Network loadNetworkOrThrow(const std::string& path) { return loadNetwork(path); }
 
 void emit(const nlohmann::ordered_json& document, const std::optional<std::string>& output) {
   const std::string text = toJsonText(document);
   if (output) {
-    writeFileAtomically(*output, text);
+    // SIGINT/SIGTERM/SIGHUP/SIGQUIT wait until the temporary file is renamed (or removed on failure):
+    // an interrupted command leaves the previous file or the complete new one, never the
+    // temporary file. A pending signal is delivered when the mask is restored.
+    sigset_t stop_signals;
+    sigset_t previous;
+    sigemptyset(&stop_signals);
+    for (const int number : {SIGINT, SIGTERM, SIGHUP, SIGQUIT}) sigaddset(&stop_signals, number);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, &previous);
+    try {
+      writeFileAtomically(*output, text);
+    } catch (...) {
+      pthread_sigmask(SIG_SETMASK, &previous, nullptr);
+      throw;
+    }
+    pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   } else {
     std::cout << text;
     std::cout.flush();

@@ -27,6 +27,9 @@ class UsageError : public std::runtime_error {
 void parseBusValues(const Network& network, const std::string& option, const std::string& text,
                     std::vector<double>& values);
 
+// "1048576", "64K", "64MiB", "1G" (binary units) -> bytes, for --max-input-size.
+[[nodiscard]] std::size_t parseByteSize(const std::string& option, const std::string& text);
+
 // Load the network or throw the formatted diagnostics as UsageError-like InputError.
 [[nodiscard]] Network loadNetworkOrThrow(const std::string& path);
 

@@ -65,7 +65,7 @@ nlohmann::ordered_json cutsAt(const Network& network, const Scenario& scenario, 
 int runValidate(const ValidateOptions& options) {
   int code = kDone;
   for (const std::string& path : options.networks) {
-    const LoadResult result = readNetworkFile(path);
+    const LoadResult result = readNetworkFile(path, options.limits);
     if (result.ok()) {
       const Network& net = std::get<Network>(result.value);
       std::cout << path << ": ok (" << net.numBuses() << " buses, " << net.numLines() << " lines, "
@@ -79,7 +79,7 @@ int runValidate(const ValidateOptions& options) {
 }
 
 int runBounds(const BoundsOptions& options) {
-  const Network network = loadNetwork(options.common.network);
+  const Network network = loadNetwork(options.common.network, options.common.limits);
   const KeyLineSet key = parseKeySet(network, options.key);
   const BoundMethod method = boundMethod(options.method);
   nlohmann::ordered_json doc =
@@ -90,7 +90,7 @@ int runBounds(const BoundsOptions& options) {
 }
 
 int runSearch(const SearchCommandOptions& options) {
-  const Network network = loadNetwork(options.common.network);
+  const Network network = loadNetwork(options.common.network, options.common.limits);
   SearchOptions search = searchOptions(options.mode, options.method, options.time_limit, options.force,
                                        options.deployable, options.threads);
   search.capacity_rows = !options.no_capacity_rows;
@@ -105,7 +105,7 @@ int runSearch(const SearchCommandOptions& options) {
 }
 
 int runCuts(const CutsOptions& options) {
-  const Network network = loadNetwork(options.common.network);
+  const Network network = loadNetwork(options.common.network, options.common.limits);
   const bool explicit_inputs = options.pref || options.pload;
   if (options.scenario && explicit_inputs)
     throw UsageError("cuts: give either --scenario NAME [--at T] or --pref/--pload, not both");
@@ -180,7 +180,7 @@ SimulationOptions simulationOptions(const SimulationCommonOptions& options) {
 }
 
 int runDesign(const DesignCommandOptions& options) {
-  const Network network = loadNetwork(options.common.network);
+  const Network network = loadNetwork(options.common.network, options.common.limits);
   DesignOptions design_options = designOptions(network, options);
   ProgressLine progress(progressWanted(options.common.quiet));  // Ctrl-C kills design as usual
   design_options.search.progress = Progress(progress);
@@ -195,7 +195,7 @@ int runDesign(const DesignCommandOptions& options) {
 }
 
 int runSimulate(const SimulateCommandOptions& options) {
-  const Network network = loadNetwork(options.common.network);
+  const Network network = loadNetwork(options.common.network, options.common.limits);
   if (options.config.has_value() == options.droop_only)
     throw UsageError("simulate: give exactly one of --config CFG.json and --droop-only");
   const Scenario* scenario = network.findScenario(options.scenario);
@@ -210,7 +210,7 @@ int runSimulate(const SimulateCommandOptions& options) {
 }
 
 int runRun(const RunCommandOptions& options) {
-  const Network network = loadNetwork(options.design.common.network);
+  const Network network = loadNetwork(options.design.common.network, options.design.common.limits);
   MainJobOptions job_options;
   job_options.design = designOptions(network, options.design);
   if (options.epsilon_given) job_options.fixed_epsilon = options.design.epsilon;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cedplan/analysis/design.hpp"
+#include "cedplan/io/input_limits.hpp"
 #include "cedplan/model/network.hpp"
 
 namespace cedplan::cli {
@@ -15,11 +16,13 @@ namespace cedplan::cli {
 struct CommonOptions {
   std::string network;                // NET.yaml
   std::optional<std::string> output;  // -o FILE (stdout when absent)
+  InputLimits limits;                 // --max-input-size, --max-buses, --max-lines
   bool quiet = false;                 // --quiet: no progress line on stderr
 };
 
 struct ValidateOptions {
   std::vector<std::string> networks;
+  InputLimits limits;
 };
 
 struct BoundsOptions {
@@ -100,7 +103,7 @@ struct BatchCommandOptions {
   unsigned jobs = 1;                 // -j: networks designed in parallel
   std::optional<std::string> shard;  // "i/n": only inputs i, i+n, i+2n, ... (1-based)
   std::string output;                // OUT.jsonl, appended to and resumable
-  DesignCommandOptions design;       // design options for every network (design.common unused)
+  DesignCommandOptions design;       // design options for every network (of design.common only limits)
   bool quiet = false;                // --quiet: no progress line on stderr
 };
 

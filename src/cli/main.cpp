@@ -49,6 +49,13 @@ int dispatch(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "No progress line on stderr (drawn only when stderr is a terminal)");
   app.fallthrough();
 
+  // Global input limits (docs/reliability.md): before the subcommand's name, or after it.
+  std::optional<std::string> max_input_size;
+  cedplan::InputLimits limits;
+  app.add_option("--max-input-size", max_input_size, "Largest network file read, bytes or 64K/64MiB/1G (default 64MiB)");
+  app.add_option("--max-buses", limits.max_buses, "Most buses in a network file")->capture_default_str();
+  app.add_option("--max-lines", limits.max_lines, "Most lines in a network file")->capture_default_str();
+
   ValidateOptions validate;
   auto* validate_cmd = app.add_subcommand("validate", "Check network files; report every error");
   validate_cmd->add_option("networks", validate.networks, "Network files")->required();
@@ -160,6 +167,10 @@ int dispatch(int argc, char** argv) {
   }
 
   search.common.quiet = design.common.quiet = run.design.common.quiet = batch.quiet = quiet;
+  if (max_input_size) limits.max_bytes = parseByteSize("--max-input-size", *max_input_size);
+  if (limits.max_buses == 0 || limits.max_lines == 0) throw UsageError("--max-buses, --max-lines: must be at least 1");
+  validate.limits = bounds.common.limits = search.common.limits = cuts.common.limits = design.common.limits =
+      simulate.common.limits = run.design.common.limits = batch.design.common.limits = limits;
   if (validate_cmd->parsed()) return runValidate(validate);
   if (bounds_cmd->parsed()) return runBounds(bounds);
   if (search_cmd->parsed()) return runSearch(search);

@@ -28,11 +28,11 @@ using io::detail::LocatedProblem;
 
 // The stages of parseNetwork, each adding its problems; semantic checks run on the elements
 // the earlier stages left intact.
-std::variant<Network, std::vector<LocatedProblem>> runStages(std::string_view text) {
+std::variant<Network, std::vector<LocatedProblem>> runStages(std::string_view text, const InputLimits& limits) {
   std::vector<LocatedProblem> problems;
-  if (auto problem = io::detail::checkText(text)) return std::vector{std::move(*problem)};
+  if (auto problem = io::detail::checkText(text, limits.max_bytes)) return std::vector{std::move(*problem)};
 
-  io::detail::YamlTree tree = io::detail::parseYamlTree(text);
+  io::detail::YamlTree tree = io::detail::parseYamlTree(text, limits);
   problems = std::move(tree.problems);
   if (!tree.root) return problems;
 
@@ -65,10 +65,19 @@ std::vector<Diagnostic> toDiagnostics(std::vector<LocatedProblem> problems, cons
     return std::pair(a.position.line, a.position.column) < std::pair(b.position.line, b.position.column);
   });
   std::vector<Diagnostic> diagnostics;
-  diagnostics.reserve(problems.size());
-  for (LocatedProblem& p : problems)
+  const std::size_t shown = std::min(problems.size(), io::detail::kMaxDiagnostics);
+  diagnostics.reserve(shown + 1);
+  for (std::size_t i = 0; i < shown; ++i) {
+    LocatedProblem& p = problems[i];
     diagnostics.push_back({file, p.position.line, p.position.column, std::move(p.what), std::move(p.key),
                            std::move(p.expected)});
+  }
+  if (shown < problems.size()) {
+    const LocatedProblem& next = problems[shown];
+    diagnostics.push_back({file, next.position.line, next.position.column,
+                           std::to_string(problems.size() - shown) + " more problems not shown", "",
+                           "a file with fewer errors (the first " + std::to_string(shown) + " are listed)"});
+  }
   return diagnostics;
 }
 
@@ -78,9 +87,9 @@ LoadResult failure(const std::string& file, std::string what, std::string expect
 
 }  // namespace
 
-LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_name) {
+LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_name, const InputLimits& limits) {
   try {
-    auto outcome = runStages(yaml_text);
+    auto outcome = runStages(yaml_text, limits);
     if (auto* network = std::get_if<Network>(&outcome)) return {std::move(*network)};
     return {toDiagnostics(std::move(std::get<std::vector<LocatedProblem>>(outcome)), display_name)};
   } catch (const std::bad_alloc&) {
@@ -93,7 +102,7 @@ LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_n
   }
 }
 
-LoadResult readNetworkFile(const std::filesystem::path& path) {
+LoadResult readNetworkFile(const std::filesystem::path& path, const InputLimits& limits) {
   const std::string file = path.string();
   try {
     std::error_code ec;
@@ -102,28 +111,34 @@ LoadResult readNetworkFile(const std::filesystem::path& path) {
     if (std::filesystem::is_directory(status)) return failure(file, "cannot read the file: it is a directory", "a network file");
     if (std::filesystem::is_regular_file(status)) {
       const auto size = std::filesystem::file_size(path, ec);
-      if (!ec && size > io::detail::kMaxInputBytes)
-        return failure(file, "file too large (" + std::to_string(size) + " bytes)",
-                       "at most " + std::to_string(io::detail::kMaxInputBytes) + " bytes");
+      if (!ec && size > limits.max_bytes) {
+        io::detail::LocatedProblem problem = io::detail::fileTooLarge(size, limits.max_bytes);
+        return failure(file, std::move(problem.what), std::move(problem.expected));
+      }
     }
     std::ifstream input(path, std::ios::binary);
     if (!input) return failure(file, std::string("cannot open the file: ") + std::strerror(errno), "a readable file");
     std::string text;
     // Read at most one byte past the limit, so that a pipe or device cannot exhaust memory.
     std::vector<char> buffer(1 << 16);
-    while (input && text.size() <= io::detail::kMaxInputBytes) {
+    while (input && text.size() <= limits.max_bytes) {
       input.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       text.append(buffer.data(), static_cast<std::size_t>(input.gcount()));
     }
     if (input.bad()) return failure(file, "cannot read the file: I/O error", "a readable file");
-    return parseNetwork(text, file);
+    if (text.size() > limits.max_bytes) {  // a pipe or device: the size was not known before
+      io::detail::LocatedProblem problem = io::detail::fileTooLarge(text.size(), limits.max_bytes);
+      return failure(file, "file too large (more than " + std::to_string(limits.max_bytes) + " bytes)",
+                     std::move(problem.expected));
+    }
+    return parseNetwork(text, file, limits);
   } catch (const std::exception& e) {
     return failure(file, std::string("cannot read the file: ") + e.what(), "a readable file");
   }
 }
 
-Network loadNetwork(const std::filesystem::path& path) {
-  LoadResult result = readNetworkFile(path);
+Network loadNetwork(const std::filesystem::path& path, const InputLimits& limits) {
+  LoadResult result = readNetworkFile(path, limits);
   if (!result.ok()) throw InputError(std::get<std::vector<Diagnostic>>(std::move(result.value)));
   return std::get<Network>(std::move(result.value));
 }

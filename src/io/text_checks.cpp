@@ -43,10 +43,13 @@ bool isDisallowedControl(std::uint8_t c) { return (c < 0x20 && c != '\t' && c !=
 
 }  // namespace
 
-std::optional<LocatedProblem> checkText(std::string_view text) {
-  if (text.size() > kMaxInputBytes)
-    return LocatedProblem{{0, 0}, "file too large (" + std::to_string(text.size()) + " bytes)", "",
-                          "at most " + std::to_string(kMaxInputBytes) + " bytes"};
+LocatedProblem fileTooLarge(std::size_t size, std::size_t max_bytes) {
+  return {{0, 0}, "file too large (" + std::to_string(size) + " bytes)", "",
+          "at most " + std::to_string(max_bytes) + " bytes (the input size limit; raise it with --max-input-size)"};
+}
+
+std::optional<LocatedProblem> checkText(std::string_view text, std::size_t max_bytes) {
+  if (text.size() > max_bytes) return fileTooLarge(text.size(), max_bytes);
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos)
     return LocatedProblem{{0, 0}, "the file is empty", "", "a network description (SPEC §10) starting with 'cedplan: 1'"};
 

@@ -33,7 +33,8 @@ struct FatalTreeError {
 // Builds a YamlNode tree from parser events.
 class TreeBuilder final : public YAML::EventHandler {
  public:
-  TreeBuilder(std::string_view text, std::vector<LocatedProblem>& problems) : text_(text), problems_(problems) {}
+  TreeBuilder(std::string_view text, const InputLimits& limits, std::vector<LocatedProblem>& problems)
+      : text_(text), limits_(limits), max_nodes_(maxDocumentNodes(limits)), problems_(problems) {}
 
   [[nodiscard]] YamlNodePtr root() const { return root_; }
   // Where the parser was, for syntax errors: the key path of the innermost open node.
@@ -65,6 +66,7 @@ class TreeBuilder final : public YAML::EventHandler {
     if (it == anchors_.end())
       throw FatalTreeError{{toPosition(mark), "self-referential alias", currentPath(),
                             "an alias may only refer to a node that is already complete"}};
+    used_aliases_ = true;
     countNodes(it->second->expanded_size, mark);
     attach(it->second, mark);
   }
@@ -139,10 +141,29 @@ class TreeBuilder final : public YAML::EventHandler {
 
   void countNodes(std::size_t count, const YAML::Mark& mark) {
     expanded_nodes_ += count;
-    if (expanded_nodes_ > kMaxExpandedNodes)
+    if (expanded_nodes_ <= max_nodes_) return;
+    const std::string budget = "at most " + std::to_string(max_nodes_) + " YAML nodes";
+    if (used_aliases_)
       throw FatalTreeError{{toPosition(mark), "document too large after alias expansion", currentPath(),
-                            "at most " + std::to_string(kMaxExpandedNodes) +
-                                " nodes with aliases expanded (nested aliases multiply)"}};
+                            budget + " with aliases expanded (nested aliases multiply)"}};
+    throw FatalTreeError{{toPosition(mark), "document too large", currentPath(),
+                          budget + " (1e6 plus " + std::to_string(kNodesPerBus) + " per bus and " +
+                              std::to_string(kNodesPerLine) + " per line allowed by --max-buses and --max-lines)"}};
+  }
+
+  // Items of the top-level 'buses' and 'lines' lists, counted as they arrive so that an
+  // oversized network is refused before it is built.
+  void countElement(const OpenNode& list, Position position) {
+    if (stack_.size() != 2 || !stack_[0].pending_key) return;
+    const std::string& key = stack_[0].pending_key->key;
+    const bool buses = key == "buses";
+    if (!buses && key != "lines") return;
+    const std::size_t limit = buses ? limits_.max_buses : limits_.max_lines;
+    if (list.node->items.size() < limit) return;
+    const std::string what = buses ? "buses" : "lines";
+    throw FatalTreeError{{position, "too many " + what + " (more than " + std::to_string(limit) + ")", key,
+                          "at most " + std::to_string(limit) + " " + what + " (the network size limit; raise it with --max-" +
+                              what + ")"}};
   }
 
   void open(YamlNode::Kind kind, const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor) {
@@ -180,6 +201,7 @@ class TreeBuilder final : public YAML::EventHandler {
     OpenNode& parent = stack_.back();
     parent.node->expanded_size += node->expanded_size;
     if (parent.node->kind == YamlNode::Kind::Sequence) {
+      countElement(parent, position);
       parent.node->items.push_back(std::move(node));
       return;
     }
@@ -216,11 +238,14 @@ class TreeBuilder final : public YAML::EventHandler {
   }
 
   std::string_view text_;
+  InputLimits limits_;
+  std::size_t max_nodes_;
   std::vector<LocatedProblem>& problems_;
   std::vector<OpenNode> stack_;
   std::map<YAML::anchor_t, YamlNodePtr> anchors_;
   YamlNodePtr root_;
   std::size_t expanded_nodes_ = 0;
+  bool used_aliases_ = false;
 };
 
 // Detects a second document without building it.
@@ -266,12 +291,12 @@ LocatedProblem syntaxProblem(const YAML::Exception& e, const std::string& path) 
 
 }  // namespace
 
-YamlTree parseYamlTree(std::string_view text) {
+YamlTree parseYamlTree(std::string_view text, const InputLimits& limits) {
   YamlTree tree;
   std::istringstream input{std::string(text)};
   try {
     YAML::Parser parser(input);
-    TreeBuilder builder(text, tree.problems);
+    TreeBuilder builder(text, limits, tree.problems);
     bool has_document = false;
     try {
       has_document = parser.HandleNextDocument(builder);

@@ -8,6 +8,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cedplan/io/input_limits.hpp"
 #include "io/source_position.hpp"
 
 namespace cedplan::io::detail {
@@ -46,8 +47,10 @@ struct YamlTree {
   std::vector<LocatedProblem> problems;   // every problem found while reading
 };
 
-// Reads the first document of `text`; never throws.
-[[nodiscard]] YamlTree parseYamlTree(std::string_view text);
+// Reads the first document of `text`; never throws. Stops at the first of: more nodes than
+// maxDocumentNodes(limits) (aliases expanded), more than limits.max_buses items under the
+// top-level 'buses' or limits.max_lines under 'lines', nesting deeper than kMaxNestingDepth.
+[[nodiscard]] YamlTree parseYamlTree(std::string_view text, const InputLimits& limits = {});
 
 // "string \"abc\"", "number 1.5", "a mapping", ... for messages.
 [[nodiscard]] std::string describeValue(const YamlNode& node);
