@@ -4,7 +4,8 @@
 # Usage: scripts/fuzz.sh [TARGET|all] [SECONDS]
 #   TARGET   network_yaml | matpower | design | all (default all)
 #   SECONDS  wall time per target (default 600)
-# Environment: FUZZ_BUILD_DIR (default build-fuzz), FUZZ_ARGS (extra libFuzzer flags).
+# Environment: FUZZ_BUILD_DIR (default build-fuzz), FUZZ_ARGS (extra libFuzzer flags),
+#   FUZZ_NO_BUILD=1 (run the targets as last built).
 # The working corpus stays outside the repository, in $FUZZ_BUILD_DIR/corpus/<target>; it is
 # seeded from examples/, tests/data/bad/, tests/data/fuzz/<target>/, ../shared/spec/examples/
 # and (MATPOWER) ../shared/cases/matpower/.
@@ -53,7 +54,7 @@ for target in "${targets[@]}"; do
     design) max_len=4096; dict=fuzz/network_yaml.dict ;;
     matpower) max_len=40000; dict=fuzz/matpower.dict ;;
   esac
-  cmake --build "$build_dir" -j2 --target "fuzz_$target"
+  [ "${FUZZ_NO_BUILD:-0}" = 1 ] || cmake --build "$build_dir" -j2 --target "fuzz_$target"
   corpus=$build_dir/corpus/$target
   seeds=$build_dir/seeds/$target
   artifacts=$build_dir/artifacts/$target
@@ -70,7 +71,7 @@ for target in "${targets[@]}"; do
     grep --line-buffered -E "INITED|DONE|pulse|ERROR|SUMMARY|Test unit written|terminate called|what\(\)"
   rc=${PIPESTATUS[0]}
   set -e
-  final=$(grep -E "^#[0-9]+ +DONE" "$log" | tail -1 || true)
+  final=$(grep -E "^#[0-9]+[[:space:]]+DONE" "$log" | tail -1 || true)
   rate=$(grep -E "^stat::average_exec_per_sec" "$log" | awk '{print $2}' || true)
   runs=$(grep -E "^stat::number_of_executed_units" "$log" | awk '{print $2}' || true)
   rss=$(grep -E "^stat::peak_rss_mb" "$log" | awk '{print $2}' || true)
