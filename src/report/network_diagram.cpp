@@ -185,8 +185,7 @@ std::string networkDiagramSvg(const NetworkDiagramSpec& spec) {
       svg.element("line", {coordinate("x1", mx - 22 * nx), coordinate("y1", my - 22 * ny), coordinate("x2", mx + 22 * nx),
                            coordinate("y2", my + 22 * ny), {"class", "cut-bar"}});
     }
-    const bool crosses_cut = cut_lines.count(l.id) > 0;
-    if (label_all || (spec.label_lines && (l.key || !l.bounds_ok)) || crosses_cut) {
+    if (label_all || (spec.label_lines && (l.key || !l.bounds_ok))) {
       // Label beside the line. Lines leaving a hub (ends of unequal degree) are labelled nearer
       // their outer end and all on the same turning side, so that labels at a hub do not pile up;
       // other lines on the side away from the drawing's centre.

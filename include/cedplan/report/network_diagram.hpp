@@ -45,7 +45,7 @@ struct NetworkDiagramSpec {
   std::vector<DiagramBus> buses;
   std::vector<DiagramLine> lines;
   std::optional<DiagramCut> cut;
-  bool label_lines = true;  // false: only lines crossing the cut are labelled
+  bool label_lines = true;  // false: no line labels (a cut diagram's caption names its lines)
   double width = 900.0;
   double height = 440.0;
 };
