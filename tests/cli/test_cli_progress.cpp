@@ -49,11 +49,14 @@ struct PtyRun {
   std::string terminal;  // everything written to stderr (the terminal)
   std::string out;       // stdout
   bool interrupted = false;  // SIGINT was sent
+  bool killed = false;       // ended by a signal (not by exit)
 };
 
 // Runs cedplan with stderr on a pseudo-terminal, stdout to a file, stdin /dev/null. When
 // `interrupt_when` is given, SIGINT is sent once (the first time the terminal text matches it).
-PtyRun runOnTerminal(const std::vector<std::string>& args, const std::optional<std::regex>& interrupt_when = {}) {
+// With `twice`, the first SIGINT waits 300 ms after the match and more follow it.
+PtyRun runOnTerminal(const std::vector<std::string>& args, const std::optional<std::regex>& interrupt_when = {},
+                     bool twice = false) {
   int master = -1, slave = -1;
   REQUIRE(::openpty(&master, &slave, nullptr, nullptr, nullptr) == 0);
   char out_name[] = "/tmp/cedplan-progress-out-XXXXXX";
@@ -90,8 +93,16 @@ PtyRun runOnTerminal(const std::vector<std::string>& args, const std::optional<s
       if (n > 0) {
         run.terminal.append(buffer, static_cast<std::size_t>(n));
         if (interrupt_when && !run.interrupted && std::regex_search(run.terminal, *interrupt_when)) {
+          if (twice) ::usleep(300000);  // well into the next step, past its look at the flag
           ::kill(pid, SIGINT);
           run.interrupted = true;
+          // Then SIGINT again every 300 ms until the process ends (a signal sent while one is
+          // still pending, before the process was scheduled, would count as one).
+          for (int k = 0; twice && !exited && k < 20; ++k) {
+            ::usleep(300000);
+            if (::waitpid(pid, &status, WNOHANG) == pid) exited = true;
+            else ::kill(pid, SIGINT);
+          }
         }
         continue;
       }
@@ -109,6 +120,7 @@ PtyRun runOnTerminal(const std::vector<std::string>& args, const std::optional<s
   }
   ::close(master);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  run.killed = WIFSIGNALED(status);
   run.out = slurp(out_name);
   std::remove(out_name);
   return run;
@@ -278,4 +290,21 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
   CHECK(slurp(out) == slurp(reference));  // the same lines, in input order, as one uninterrupted run
   std::filesystem::remove(out);
   std::filesystem::remove(reference);
+}
+
+TEST_CASE("progress: a second Ctrl-C kills at once, and -o still holds the previous file", "[cli][progress]") {
+  const std::string report = tempPath("killed-report.json");
+  const std::string previous = "{\"previous\": true}\n";
+  { std::ofstream(report) << previous; }
+  // The verification looks at the stop request between scenarios. Stretched to 200000 s, most
+  // stress scenarios take seconds (plain droop slips all the way; the third: measured 8.5 s), so
+  // the first Ctrl-C, sent as the second scenario ends, is still waiting when the next arrives.
+  const PtyRun r = runOnTerminal({"run", kSixBus, "--samples", "0", "--duration", "200000", "-o", report},
+                                 std::regex(R"(verify: 2/11 scenarios)"), /*twice=*/true);
+  INFO(r.terminal);
+  REQUIRE(r.interrupted);
+  CHECK(r.killed);
+  CHECK(r.exit_code == 128 + SIGINT);
+  CHECK(slurp(report) == previous);  // atomic -o: untouched, no half-written report
+  std::filesystem::remove(report);
 }
