@@ -69,6 +69,12 @@ All commands print JSON (SPEC §11) on stdout, or write it atomically with `-o F
 0 done (whatever the verdict), 1 `design`/`run` found no valid configuration, 2 invalid input or
 usage (message on stderr), 3 internal or numerical error. Output schemas: `schemas/*.schema.json`.
 
+On a terminal, `search`, `design`, `run` and `batch` draw a progress line on stderr (stage, how
+far, ETA); `-q`/`--quiet` turns it off, and nothing is drawn when stderr is not a terminal. Ctrl-C
+stops `run`, `search` and `batch` cleanly, their partial result marked `"interrupted": true` (batch:
+whole lines only, a rerun resumes), with exit code 130 (128 + signal, outside SPEC §11's table); a
+second Ctrl-C kills at once. See `docs/progress.md`.
+
 EOT
 printf '```console\n$ cedplan --help\n'
 cedplan --help 2>&1
