@@ -30,15 +30,22 @@ bool bySizeThenLines(const KeyLineSet& a, const KeyLineSet& b) {
 }
 
 // The time limit and the caller's stop request, looked at once per kClockStride tests (when
-// progress is also reported: at most 2^L sets are tested, 0 = more than 2^63).
+// progress is also reported: at most 2^L sets are tested, 0 = more than 2^63); the work budget
+// (one unit per test; the search is sequential, so the count is deterministic) at every test.
 class Deadline {
  public:
-  Deadline(std::optional<double> limit_s, const Progress& progress, std::size_t num_lines)
+  Deadline(std::optional<double> limit_s, std::optional<std::uint64_t> work_limit, const Progress& progress,
+           std::size_t num_lines)
       : limit_(limit_s),
+        work_limit_(work_limit),
         progress_(progress),
         total_(num_lines < 64 ? std::uint64_t{1} << num_lines : 0),
         start_(std::chrono::steady_clock::now()) {}
   [[nodiscard]] bool passed(std::uint64_t tests_so_far) {
+    if (work_limit_ && tests_so_far >= *work_limit_) {
+      budget_spent_ = true;
+      return true;
+    }
     if (tests_so_far % kClockStride != 0) return false;
     progress_.advance(ProgressStage::Search, tests_so_far, total_);
     if (progress_.stopRequested()) {
@@ -50,9 +57,15 @@ class Deadline {
     return elapsed.count() > *limit_;
   }
   [[nodiscard]] bool interrupted() const { return interrupted_; }
+  [[nodiscard]] const char* stopReason() const {
+    if (interrupted_) return "an interrupt";
+    return budget_spent_ ? "the work budget" : "the time limit";
+  }
 
  private:
   std::optional<double> limit_;
+  std::optional<std::uint64_t> work_limit_;
+  bool budget_spent_ = false;
   Progress progress_;
   std::uint64_t total_;
   std::chrono::steady_clock::time_point start_;
@@ -101,7 +114,7 @@ namespace {
 SearchResult searchAll(const Network& network, const SearchOptions& options) {
   SearchResult result;
   BoundsWorkspace workspace;
-  Deadline deadline(options.time_limit_s, options.progress, network.numLines());
+  Deadline deadline(options.time_limit_s, options.work_limit, options.progress, network.numLines());
   std::unordered_map<KeyLineSet, bool> verdicts;
   bool stopped = false;
   const auto test = [&](const KeyLineSet& set) -> std::optional<bool> {
@@ -154,8 +167,7 @@ SearchResult searchAll(const Network& network, const SearchOptions& options) {
   result.note = searchNote(options.method);
   result.interrupted = deadline.interrupted();
   if (stopped)
-    result.note += std::string("; stopped by ") + (result.interrupted ? "an interrupt" : "the time limit") +
-                   " after " + std::to_string(result.tested) +
+    result.note += std::string("; stopped by ") + deadline.stopReason() + " after " + std::to_string(result.tested) +
                    " tests: the lists are partial, and only sets whose one-smaller subsets were "
                    "all tested are classified irreducible";
   return result;

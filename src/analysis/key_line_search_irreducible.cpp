@@ -17,7 +17,7 @@ namespace cedplan::search {
 
 SearchResult searchIrreducible(const Network& network, const SearchOptions& options) {
   const std::size_t num_lines = network.numLines();
-  const Deadline deadline(options.time_limit_s.value_or(options.default_time_limit_s), options.progress);
+  Deadline deadline(wallClockLimit(options), options.work_limit, options.progress);
   WorkerPool pool(options.threads);
   SetTester tester(network, options, pool);
   SearchResult result;
@@ -42,6 +42,7 @@ SearchResult searchIrreducible(const Network& network, const SearchOptions& opti
   // Descend under P from E when E passes P; with --deployable E rarely does, then descend under
   // Q and keep the deployable results (their Q proofs are P proofs: P => Q).
   const Test test = tester.target(everything, 0) ? Test::Target : Test::Relaxed;
+  deadline.settle(tester.tested());  // each descent adds its own tests (see Deadline)
   const auto orders = descentOrders(network);
   std::vector<Descent> found(orders.size());
   pool.run(orders.size(), [&](std::size_t i, std::size_t worker) {
@@ -49,6 +50,7 @@ SearchResult searchIrreducible(const Network& network, const SearchOptions& opti
   });
   std::vector<Descent> kept;
   std::size_t undeployable = 0;
+  deadline.settle(tester.tested());
   for (Descent& d : found) {
     if (!d.proven) {
       result.complete = false;
@@ -82,8 +84,7 @@ SearchResult searchIrreducible(const Network& network, const SearchOptions& opti
     result.note += "; " + std::to_string(undeployable) + " irreducible set(s) found were not deployable";
   result.interrupted = !result.complete && deadline.interrupted();
   if (!result.complete)
-    result.note += std::string("; stopped by ") + (result.interrupted ? "an interrupt" : "the time limit") +
-                   " before a descent finished";
+    result.note += std::string("; stopped by ") + deadline.stopReason() + " before a descent finished";
   result.tested = tester.tested();
   return result;
 }

@@ -29,8 +29,8 @@
 namespace cedplan::search {
 
 namespace {
-// The final irreducibility proof of the best set may overrun the time limit by this share of it
-// (a descent is two rounds of |set| tests).
+// The final irreducibility proof of the best set may overrun the time limit and the work budget
+// by this share of them (a descent is two rounds of |set| tests).
 constexpr double kProofGraceShare = 0.1;
 
 struct Incumbent {
@@ -77,10 +77,13 @@ std::string describe(BoundMethod method, bool deployable) {
 
 SearchResult searchMinimal(const Network& network, const SearchOptions& options) {
   const std::size_t num_lines = network.numLines();
-  const double limit = options.time_limit_s.value_or(options.default_time_limit_s);
-  const Deadline deadline(limit, options.progress);
+  const double limit = wallClockLimit(options);
+  Deadline deadline(limit, options.work_limit, options.progress);
   WorkerPool pool(options.threads);
   SetTester tester(network, options, pool);
+  std::uint64_t nodes = 0;  // hitting-set branch-and-bound nodes
+  // Record the work done so far; only here, between batches (see Deadline).
+  const auto settle = [&] { deadline.settle(tester.tested() + nodes); };
   SearchResult result;
   result.note = describe(options.method, options.deployable);
 
@@ -95,7 +98,9 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   for (const std::size_t l : forced.indices()) result.forced.push_back(LineIndex{l});
 
   Incumbent incumbent;
-  if (tester.target(everything, 0)) {
+  const bool everything_passes = tester.target(everything, 0);
+  settle();
+  if (everything_passes) {
     const auto orders = descentOrders(network);
     std::vector<Descent> found(orders.size());
     pool.run(orders.size(), [&](std::size_t i, std::size_t worker) {
@@ -110,20 +115,21 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   std::size_t lower = forced.count() + (problem.acyclic_rest ? cyclomaticNumber(network, forced.complement()) : 0);
   std::size_t core_bytes = 0;
   std::string stop;
-  std::uint64_t nodes = 0;
   for (std::uint64_t iteration = 1;; ++iteration) {
+    settle();
     if (lower >= incumbent.size(num_lines + 1)) {
       result.proven = true;
       break;
     }
     if (deadline.passed()) {
-      stop = deadline.interrupted() ? "an interrupt" : "the time limit";
+      stop = deadline.stopReason();
       break;
     }
     const HittingSearch hitting = findHittingSet(problem, lower, deadline);
     nodes += hitting.nodes;
+    settle();
     if (hitting.outcome == HittingOutcome::Stopped) {
-      stop = deadline.interrupted() ? "an interrupt" : "the time limit";
+      stop = deadline.stopReason();
       break;
     }
     if (hitting.outcome == HittingOutcome::None) {
@@ -132,15 +138,20 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
     }
     const LineBits& candidate = hitting.set;  // a smallest hitting set: |candidate| == lower
     LineBits core;
-    if (tester.target(candidate, 0)) {
+    const bool candidate_passes = tester.target(candidate, 0);
+    settle();
+    if (candidate_passes) {
       incumbent.offer(candidate);
       continue;
     }
-    if (!tester.targetIsRelaxation() && tester.relaxed(candidate, 0)) {
+    const bool candidate_relaxed = !tester.targetIsRelaxation() && tester.relaxed(candidate, 0);
+    settle();
+    if (candidate_relaxed) {
       core = candidate.complement();  // P fails, Q passes, candidate smallest: see file comment
     } else {
       const LineBits grown = growFailing(tester, candidate, growOrder(num_lines, incumbent), deadline);
       core = grown.complement();
+      settle();
       // Every one-larger set passes Q (maximal failing): a start for a better upper bound.
       if ((iteration & (iteration - 1)) == 0 && !core.none() && !deadline.passed()) {
         LineBits start = grown;
@@ -162,7 +173,10 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   result.lower_bound = std::min(lower, upper);
   if (incumbent.best) {
     // Irreducibility proof of the set returned (and a last chance to shrink an unproven one).
-    const Deadline grace(kProofGraceShare * limit, options.progress);
+    std::optional<std::uint64_t> grace_work;
+    if (options.work_limit)
+      grace_work = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(kProofGraceShare * static_cast<double>(*options.work_limit)));
+    const Deadline grace(kProofGraceShare * limit, grace_work, options.progress);
     Descent d = descend(tester, Test::Target, *incumbent.best, descentOrders(network).front(), 0, grace);
     if (d.proven) {
       result.irreducible.push_back(d.set.toKeySet());

@@ -1,5 +1,7 @@
 #include "analysis/search_context.hpp"
 
+#include <limits>
+
 #include "cedplan/analysis/placement.hpp"
 
 namespace cedplan::search {
@@ -77,6 +79,11 @@ void WorkerPool::run(std::size_t count, const std::function<void(std::size_t, st
     error = error_;
   }
   if (error) std::rethrow_exception(error);
+}
+
+double wallClockLimit(const SearchOptions& options) {
+  if (options.time_limit_s) return *options.time_limit_s;
+  return options.work_limit ? std::numeric_limits<double>::infinity() : options.default_time_limit_s;
 }
 
 BoundMethod relaxationOf(BoundMethod method) {

@@ -10,6 +10,7 @@
 // Q is what all pruning uses: a set failing Q fails P, and so does each of its subsets.
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 #include <condition_variable>
 #include <exception>
 #include <functional>
@@ -24,23 +25,46 @@
 
 namespace cedplan::search {
 
-// The time limit, and the caller's stop request (SearchOptions::progress), which ends a search
-// the same way.
+// The time limit, the work budget (SearchOptions::work_limit) and the caller's stop request
+// (SearchOptions::progress), which end a search the same way. Work is counted in Theorem 5.1
+// tests plus hitting-set branch-and-bound nodes. So that a budget stop does not depend on the
+// thread count, the work done so far is recorded (settle) only by the sequential code between
+// batches; a task running in a batch adds the work it did itself (its own descent, its own
+// branch and bound) and never reads what the other tasks did.
 class Deadline {
  public:
-  explicit Deadline(double limit_s, const Progress& progress = {})
-      : limit_s_(limit_s), progress_(progress), start_(std::chrono::steady_clock::now()) {}
+  Deadline(double limit_s, std::optional<std::uint64_t> work_limit, const Progress& progress = {})
+      : limit_s_(limit_s), work_limit_(work_limit), progress_(progress), start_(std::chrono::steady_clock::now()) {}
   [[nodiscard]] double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
-  [[nodiscard]] bool passed() const { return interrupted() || elapsed() > limit_s_; }
+  // Sequential code only, never while a batch runs.
+  void settle(std::uint64_t work_so_far) { settled_ = work_so_far; }
+  // `own_work`: work the caller did since the last settle (deterministic for that caller).
+  [[nodiscard]] bool overBudget(std::uint64_t own_work = 0) const {
+    return work_limit_ && settled_ + own_work >= *work_limit_;
+  }
+  [[nodiscard]] bool passed(std::uint64_t own_work = 0) const {
+    return interrupted() || overBudget(own_work) || elapsed() > limit_s_;
+  }
   [[nodiscard]] bool interrupted() const { return progress_.stopRequested(); }
+  // Why passed() said so, for the result note (after a settle covering all work done).
+  [[nodiscard]] const char* stopReason() const {
+    if (interrupted()) return "an interrupt";
+    return overBudget() ? "the work budget" : "the time limit";
+  }
 
  private:
   double limit_s_;
+  std::optional<std::uint64_t> work_limit_;
+  std::uint64_t settled_ = 0;
   Progress progress_;
   std::chrono::steady_clock::time_point start_;
 };
+
+// The wall-clock limit of a scalable search: --time-limit, else none with a work budget (the
+// budget alone bounds the search, reproducibly), else options.default_time_limit_s.
+[[nodiscard]] double wallClockLimit(const SearchOptions& options);
 
 // Fixed pool of threads; the caller is worker 0 and takes part in every batch. Tasks are
 // indexed and write their results by index, so results never depend on the thread count.

@@ -32,14 +32,16 @@ Descent descend(SetTester& tester, Test test, LineBits start, const std::vector<
     return test == Test::Target ? tester.target(s, worker) : tester.relaxed(s, worker);
   };
   Descent d{std::move(start), {}, false};
+  std::uint64_t work = 0;  // this descent's own tests (Deadline: counted per descent)
   for (;;) {
     bool dropped = false;
     d.removals.clear();
     for (const std::size_t l : order) {
       if (!d.set.test(l)) continue;
-      if (deadline.passed()) return d;
+      if (deadline.passed(work)) return d;
       LineBits smaller = d.set;
       smaller.reset(l);
+      ++work;
       if (passes(smaller)) {
         d.set = std::move(smaller);
         dropped = true;

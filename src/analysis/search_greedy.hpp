@@ -28,7 +28,8 @@ struct Descent {
 // removal keeps the test passing, round after round until a round drops nothing; the last
 // round, run against the final set, is the proof that no single line can be removed.
 // For a monotone test one round suffices (a removal that failed on a larger set fails on
-// every subset of it), the second round only records the proof. Runs on one worker.
+// every subset of it), the second round only records the proof. Runs on one worker; its
+// work budget check counts its own tests only (on top of what `deadline` was settled to).
 [[nodiscard]] Descent descend(SetTester& tester, Test test, LineBits start,
                               const std::vector<std::size_t>& order, std::size_t worker,
                               const Deadline& deadline);

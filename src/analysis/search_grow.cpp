@@ -9,8 +9,9 @@ LineBits growFailing(SetTester& tester, LineBits m, const std::vector<std::size_
   bool last_added = true;
   std::size_t i = 0;
   std::vector<LineBits> sets;
+  std::uint64_t work = 0;  // tests run here, on top of what `deadline` was settled to
   while (i < candidates.size()) {
-    if (deadline.passed()) break;
+    if (deadline.passed(work)) break;
     const std::size_t e1 = candidates[i];
     LineBits with_e1 = m;
     with_e1.set(e1);
@@ -27,6 +28,7 @@ LineBits growFailing(SetTester& tester, LineBits m, const std::vector<std::size_
       sets[1].set(e2);
     }
     const std::vector<char> ok = tester.relaxedBatch(sets);
+    work += 2;
     const bool a = ok[0] != 0;
     const bool b = ok[1] != 0;
     if (last_added) {

@@ -6,7 +6,7 @@
 namespace cedplan::search {
 
 namespace {
-// Read the clock once per this many branch-and-bound nodes.
+// Read the clock once per this many branch-and-bound nodes (the work budget: at every node).
 constexpr std::uint64_t kClockStride = 256;
 
 class UnionFind {
@@ -131,7 +131,8 @@ class BranchAndBound {
   }
 
   bool explore(LineBits& chosen, std::size_t size, LineBits& excluded) {
-    if (++nodes_ % kClockStride == 0 && deadline_.passed()) stopped_ = true;
+    ++nodes_;
+    if (deadline_.overBudget(nodes_) || (nodes_ % kClockStride == 0 && deadline_.passed(nodes_))) stopped_ = true;
     if (stopped_ || size > limit_) return false;
     std::size_t cyclomatic = 0;
     std::vector<std::size_t> branch;

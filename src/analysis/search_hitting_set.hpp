@@ -39,7 +39,8 @@ struct HittingSearch {
 // rest E \ X needs that many more key lines to become a forest. Branching on an uncovered core
 // (fewest free lines) or, once all are hit, on a cycle of E \ X: child i takes its i-th free
 // line and excludes the earlier ones, so the children partition the hitting sets of the node.
-// Deterministic; stops (Stopped) at the deadline.
+// Deterministic; stops (Stopped) at the deadline (the work budget counts its nodes on top of
+// what `deadline` was settled to).
 [[nodiscard]] HittingSearch findHittingSet(const HittingSetProblem& problem, std::size_t limit,
                                            const Deadline& deadline);
 

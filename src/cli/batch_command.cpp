@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -25,7 +26,11 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr double kBatchSearchTimeLimit = 0.1;  // s per network's key line search (--time-limit)
+// Work budget of each network's key line search (--search-budget; tests + branch-and-bound
+// nodes) when neither it nor --time-limit is given: what a stopped search of a generated 30-bus
+// network (3 chords) did in the former 0.1 s default (4000-9000 on the loaded 2-core dev machine,
+// median 8800), and the same lines on any machine (docs/batch.md).
+constexpr std::uint64_t kBatchSearchBudget = 10000;
 
 std::vector<std::string> inputsOf(const BatchCommandOptions& options) {
   std::vector<std::string> inputs = options.files;
@@ -131,8 +136,9 @@ class LineAppender {
 
 int runBatch(const BatchCommandOptions& options_in) {
   BatchCommandOptions options = options_in;
-  // A sweep cannot afford the interactive 50 s search budget per network: 0.1 s unless given.
-  if (!options.design.time_limit) options.design.time_limit = kBatchSearchTimeLimit;
+  // A sweep cannot afford the interactive 50 s search per network; a work budget (not a wall
+  // clock) keeps its output the same on a busy or a faster machine.
+  if (!options.design.time_limit && !options.design.search_budget) options.design.search_budget = kBatchSearchBudget;
   if (options.jobs == 0) throw UsageError("-j: must be at least 1");
   const std::vector<std::string> all = shardOf(inputsOf(options), options.shard);
   const std::set<std::string> done = finishedFiles(options.output);

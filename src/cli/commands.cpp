@@ -36,16 +36,19 @@ PlacementPolicy placementPolicy(const std::string& text) {
 }
 
 SearchOptions searchOptions(const std::string& mode, const std::string& method, std::optional<double> time_limit,
-                            bool force, bool deployable, std::size_t threads) {
+                            std::optional<std::uint64_t> search_budget, bool force, bool deployable,
+                            std::size_t threads) {
   const auto parsed = parseSearchMode(mode);
   if (!parsed) throw UsageError("--mode: '" + mode + "' is not one of all, irreducible, minimal");
   if (time_limit && !(*time_limit > 0.0 && std::isfinite(*time_limit)))
     throw UsageError("--time-limit: must be a positive number of seconds");
+  if (search_budget && *search_budget == 0) throw UsageError("--search-budget: must be at least 1");
   if (threads == 0) throw UsageError("--threads: must be at least 1");
   SearchOptions options;
   options.mode = *parsed;
   options.method = boundMethod(method);
   options.time_limit_s = time_limit;
+  options.work_limit = search_budget;
   options.force = force;
   options.deployable = deployable;
   options.threads = threads;
@@ -91,7 +94,7 @@ int runBounds(const BoundsOptions& options) {
 
 int runSearch(const SearchCommandOptions& options) {
   const Network network = loadNetwork(options.common.network, options.common.limits);
-  SearchOptions search = searchOptions(options.mode, options.method, options.time_limit, options.force,
+  SearchOptions search = searchOptions(options.mode, options.method, options.time_limit, options.search_budget, options.force,
                                        options.deployable, options.threads);
   search.capacity_rows = !options.no_capacity_rows;
   if (const auto refusal = searchRefusal(network, search)) throw UsageError(*refusal);
@@ -159,7 +162,7 @@ DesignOptions designOptions(const Network& network, const DesignCommandOptions& 
   if (options.key) {
     design_options.key = parseKeySet(network, *options.key);
   } else {
-    design_options.search = searchOptions(options.search_mode, options.method, options.time_limit, options.force,
+    design_options.search = searchOptions(options.search_mode, options.method, options.time_limit, options.search_budget, options.force,
                                           /*deployable=*/true, options.threads);
     if (const auto refusal = searchRefusal(network, design_options.search))
       throw UsageError(*refusal + " (or give the key lines with --key)");

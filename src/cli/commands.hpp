@@ -37,6 +37,7 @@ struct SearchCommandOptions {
   std::string mode = "all";
   std::string method = "faithful";
   std::optional<double> time_limit;
+  std::optional<std::uint64_t> search_budget;  // --search-budget: deterministic work budget
   bool force = false;
   bool deployable = false;
   std::size_t threads = 2;
@@ -60,6 +61,7 @@ struct DesignCommandOptions {
   double gamma_margin = 1.1;
   double epsilon = 0.2;
   std::optional<double> time_limit;
+  std::optional<std::uint64_t> search_budget;  // --search-budget: deterministic work budget
   bool force = false;
   std::string search_mode = "minimal";  // how the key set is found when --key is not given
   std::size_t threads = 2;

@@ -29,7 +29,9 @@ void addDesignOptions(CLI::App& cmd, DesignCommandOptions& design) {
   cmd.add_option("--threads", design.threads, "Search threads")->capture_default_str();
   cmd.add_option("--gamma-margin", design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
   cmd.add_option("--epsilon", design.epsilon, "Ramp width of eq. (138), 0 < eps < 1")->capture_default_str();
-  cmd.add_option("--time-limit", design.time_limit, "Time limit for the key line search, s");
+  cmd.add_option("--time-limit", design.time_limit, "Wall-clock limit of the key line search, s (machine-speed dependent)");
+  cmd.add_option("--search-budget", design.search_budget,
+                 "Work budget of the key line search (tests + B&B nodes): reproducible, no wall-clock default");
   cmd.add_flag("--force", design.force, "Search all subsets even on large networks");
 }
 
@@ -75,7 +77,9 @@ int dispatch(int argc, char** argv) {
   search_cmd->add_flag("--deployable", search.deployable, "Only key sets that admit a Definition 6.6 placement");
   search_cmd->add_flag("--no-capacity-rows", search.no_capacity_rows, "lp: drop the |P| <= B*V*V rows");
   search_cmd->add_option("--threads", search.threads, "Worker threads (results do not depend on it)")->capture_default_str();
-  search_cmd->add_option("--time-limit", search.time_limit, "Stop after S seconds (result marked incomplete)");
+  search_cmd->add_option("--time-limit", search.time_limit, "Stop after S seconds (result marked incomplete; machine-speed dependent)");
+  search_cmd->add_option("--search-budget", search.search_budget,
+                         "Stop after N units of work (tests + B&B nodes): reproducible, no wall-clock default");
   search_cmd->add_flag("--force", search.force, "Run --mode all even where 2^L subsets are hopeless");
 
   CutsOptions cuts;
@@ -121,7 +125,9 @@ int dispatch(int argc, char** argv) {
   batch_cmd->add_flag("--no-capacity-rows", batch.design.no_capacity_rows, "lp: drop the |P| <= B*V*V rows");
   batch_cmd->add_option("--gamma-margin", batch.design.gamma_margin, "gamma_max = required x margin")->capture_default_str();
   batch_cmd->add_option("--epsilon", batch.design.epsilon, "Ramp width of eq. (138)")->capture_default_str();
-  batch_cmd->add_option("--time-limit", batch.design.time_limit, "Time limit of each key line search, s (default 0.1)");
+  batch_cmd->add_option("--search-budget", batch.design.search_budget,
+                        "Work budget of each key line search, tests + B&B nodes (default 10000, reproducible)");
+  batch_cmd->add_option("--time-limit", batch.design.time_limit, "Wall-clock limit of each key line search, s (machine-speed dependent; none by default)");
   batch_cmd->add_flag("--force", batch.design.force, "Search all subsets even on large networks");
 
   ImportCommandOptions import;

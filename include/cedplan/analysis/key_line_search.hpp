@@ -25,14 +25,20 @@ struct SearchOptions {
   SearchMode mode = SearchMode::All;
   BoundMethod method = BoundMethod::Faithful;
   bool capacity_rows = true;           // lp: |P| <= B*V*V rows (--no-capacity-rows drops them)
-  std::optional<double> time_limit_s;  // stop and mark the result incomplete
+  std::optional<double> time_limit_s;  // stop and mark the result incomplete (machine-speed dependent)
+  // Deterministic work budget: stop (like the time limit) once this many units of work were
+  // done, a unit being one Theorem 5.1 test or one hitting-set branch-and-bound node (minimal).
+  // The same network and options give the same result whatever the machine load or thread count.
+  // Given without time_limit_s, the scalable modes have no wall-clock limit.
+  std::optional<std::uint64_t> work_limit;
   // --mode all refuses networks with more lines than this unless forced.
   std::size_t max_lines_for_all = 24;
   bool force = false;
   // Scalable modes only (irreducible, minimal):
   bool deployable = false;      // only key sets every line of which has a Definition 6.6 deployment
   std::size_t threads = 2;      // worker threads (1 = sequential); results do not depend on it
-  // Budget when time_limit_s is unset, so that minimal always ends with a proof or a gap.
+  // Wall-clock limit when neither time_limit_s nor work_limit is set, so that minimal always
+  // ends with a proof or a gap.
   double default_time_limit_s = 50.0;
   // Cap on what the minimal search stores (its cores, one bitset each); on reaching it the
   // search stops with the best set and the gap. Nothing else grows with the number of tests.
@@ -56,7 +62,7 @@ struct IrreducibilityProof {
 
 // Definition 5.2 / Procedure 5.2 result.
 struct SearchResult {
-  bool complete = true;                   // false when stopped by the time limit (or memory cap)
+  bool complete = true;                   // false when stopped by the time limit, work budget or memory cap
   bool interrupted = false;               // stopped by options.progress (then not complete, not proven)
   std::uint64_t tested = 0;               // number of sets the Theorem 5.1 test ran on
   std::vector<KeyLineSet> satisficing;    // every satisficing set found (mode all); the
