@@ -260,7 +260,7 @@ Design designConfiguration(const Network& network, const DesignOptions& options)
       design.reason = "no constraint-satisficing key line set admits a Definition 6.6 placement (the smallest "
                       "satisficing set, {" + joinLineIds(network, design.key.lines()) + "}, is shown)";
     }
-    if (!chosen && !design.search->complete) design.reason += " (the search stopped at its time limit)";
+    if (!chosen && !design.search->complete) design.reason += " (the search stopped at its time limit or work budget)";
   }
 
   design.bounds = boundLineFlows(network, design.key, boundOptions(options));
