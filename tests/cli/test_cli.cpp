@@ -225,3 +225,29 @@ TEST_CASE("validate accepts every example and reports each file", "[cli]") {
   CHECK_THAT(r.out, Catch::Contains("six_bus_radial.yaml: ok (6 buses, 5 lines, 1 scenarios)"));
   CHECK_THAT(r.out, Catch::Contains("grid_tied3.yaml: ok (4 buses, 3 lines, 1 scenarios)"));
 }
+
+TEST_CASE("cedplan search --search-budget stops after exactly N tests, and N = 2^L is the full search", "[cli][budget]") {
+  const std::string net = sourcePath("examples/six_bus_radial.yaml");
+  // Five lines: 2^5 = 32 subsets; the 16 satisficing ones are the supersets of {3-4} (Table 5.2).
+  const CliResult cut = runCli({"search", net, "--mode", "all", "--search-budget", "5"});
+  REQUIRE(cut.exit_code == 0);
+  const json partial = parsedOutput(cut);
+  CHECK(partial["complete"] == false);
+  CHECK(partial["tested"] == 5);
+  CHECK(partial["satisficing_count"].get<int>() <= 5);
+  for (const json& set : partial["satisficing"]) {
+    bool has_key = false;
+    for (const json& id : set) has_key = has_key || id == "3-4";
+    CHECK(has_key);
+  }
+  const CliResult full = runCli({"search", net, "--mode", "all", "--search-budget", "32"});
+  REQUIRE(full.exit_code == 0);
+  const json whole = parsedOutput(full);
+  CHECK(whole["complete"] == true);
+  CHECK(whole["tested"] == 32);
+  CHECK(whole["satisficing_count"] == 16);
+
+  const CliResult zero = runCli({"search", net, "--search-budget", "0"});
+  CHECK(zero.exit_code == 2);
+  CHECK(zero.err.find("--search-budget") != std::string::npos);
+}
