@@ -17,6 +17,7 @@ packages=(
   libsundials-dev                # CVODE stiff integration (verification simulation)
   coinor-libclp-dev              # linear programs (stress scenarios, LP bounds)
   catch2                         # tests (Catch2 v2)
+  jq python3                     # the tutorials read JSON with them; python3 also checks screenshots
 )
 
 missing=()

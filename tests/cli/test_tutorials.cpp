@@ -41,11 +41,9 @@ void requireFollowed(const std::string& tutorial) {
   const ScriptRun run = checkTutorial(tutorial);
   INFO(run.output);
   REQUIRE(run.exit_code == 0);
-  // "ok" with the blocks counted, or a skip naming the missing tool; never silence.
-  const bool followed = run.output.rfind("ok   " + tutorial, 0) == 0;
-  const bool skipped = run.output.rfind("SKIP " + tutorial, 0) == 0;
-  REQUIRE((followed || skipped));
-  if (skipped) WARN(run.output);
+  // "ok" with the blocks counted. scripts/setup.sh installs jq and python3, so a skip for a
+  // missing tool means the set-up is broken: a failure here, not a warning.
+  REQUIRE(run.output.rfind("ok   " + tutorial, 0) == 0);
 }
 
 }  // namespace
