@@ -21,6 +21,7 @@
 
 #include "support/json_schema.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_files.hpp"
 
 using cedplan::testing::CliResult;
 using cedplan::testing::runCli;
@@ -28,21 +29,12 @@ using cedplan::testing::schemaViolations;
 using cedplan::testing::sourcePath;
 using nlohmann::json;
 
+using cedplan::testing::readFileBytes;
+using cedplan::testing::scratchPath;
+
 namespace {
 
 const std::string kSixBus = sourcePath("examples/six_bus_radial.yaml");
-
-std::string tempPath(const std::string& name) {
-  return (std::filesystem::temp_directory_path() / ("cedplan-progress-" + std::to_string(::getpid()) + "-" + name))
-      .string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 struct PtyRun {
   int exit_code = -1;
@@ -121,7 +113,7 @@ PtyRun runOnTerminal(const std::vector<std::string>& args, const std::optional<s
   ::close(master);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   run.killed = WIFSIGNALED(status);
-  run.out = slurp(out_name);
+  run.out = readFileBytes(out_name);
   std::remove(out_name);
   return run;
 }
@@ -154,7 +146,7 @@ std::string generatedList(const std::string& dir, std::size_t count) {
 }  // namespace
 
 TEST_CASE("progress: with stderr not a terminal nothing but the summary is written", "[cli][progress]") {
-  const std::string report = tempPath("quiet-report.json");
+  const std::string report = scratchPath("progress", "quiet-report.json");
   const CliResult plain = runCli({"run", kSixBus, "-o", report});
   REQUIRE(plain.exit_code == 0);
   const CliResult quiet = runCli({"--quiet", "run", kSixBus, "-o", report});
@@ -171,7 +163,7 @@ TEST_CASE("progress: with stderr not a terminal nothing but the summary is writt
   const CliResult search = runCli({"search", kSixBus});
   REQUIRE(search.exit_code == 0);
   CHECK(search.err.empty());
-  const std::string out = tempPath("quiet.jsonl");
+  const std::string out = scratchPath("progress", "quiet.jsonl");
   std::filesystem::remove(out);
   const CliResult batch = runCli({"batch", kSixBus, "-o", out});
   REQUIRE(batch.exit_code == 0);
@@ -182,7 +174,7 @@ TEST_CASE("progress: with stderr not a terminal nothing but the summary is writt
 }
 
 TEST_CASE("progress: on a terminal run draws 'verify: k/n scenarios ... ETA', --quiet silences it", "[cli][progress]") {
-  const std::string report = tempPath("tty-report.json");
+  const std::string report = scratchPath("progress", "tty-report.json");
   const PtyRun shown = runOnTerminal({"run", kSixBus, "--samples", "150", "-o", report});
   INFO(shown.terminal);
   REQUIRE(shown.exit_code == 0);
@@ -205,7 +197,7 @@ TEST_CASE("progress: on a terminal run draws 'verify: k/n scenarios ... ETA', --
 }
 
 TEST_CASE("progress: Ctrl-C during run's verification writes the scenarios so far, interrupted, exit 130", "[cli][progress]") {
-  const std::string report = tempPath("interrupted-report.json");
+  const std::string report = scratchPath("progress", "interrupted-report.json");
   std::filesystem::remove(report);
   // 2000 samples take minutes; interrupt once the line shows a few scenarios verified.
   const PtyRun r = runOnTerminal({"run", kSixBus, "--samples", "2000", "-o", report},
@@ -213,7 +205,7 @@ TEST_CASE("progress: Ctrl-C during run's verification writes the scenarios so fa
   INFO(r.terminal);
   REQUIRE(r.interrupted);
   CHECK(r.exit_code == 130);
-  const json doc = json::parse(slurp(report));  // complete JSON, or this throws
+  const json doc = json::parse(readFileBytes(report));  // complete JSON, or this throws
   CHECK(schemaViolations(doc, "run.schema.json").empty());
   CHECK(doc["interrupted"] == true);
   CHECK(doc["verdict"]["status"] == "interrupted");
@@ -237,7 +229,7 @@ TEST_CASE("progress: Ctrl-C during run's verification writes the scenarios so fa
 TEST_CASE("progress: Ctrl-C during a search ends it like a time limit, marked interrupted", "[cli][progress]") {
   // A radial network of 20 lines: 2^20 subsets, more than 200000 of them satisficing under the
   // tightened test, so Procedure 5.2's walk takes seconds (measured: over 5 s).
-  const std::string dir = tempPath("search-net");
+  const std::string dir = scratchPath("progress", "search-net");
   std::filesystem::remove_all(dir);
   REQUIRE(runCli({"generate", "--buses", "21", "--count", "1", "--seed", "1", "-o", dir}).exit_code == 0);
   const std::string net = std::filesystem::directory_iterator(dir)->path().string();
@@ -256,8 +248,8 @@ TEST_CASE("progress: Ctrl-C during a search ends it like a time limit, marked in
 }
 
 TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a rerun completes it", "[cli][progress]") {
-  const std::string list = generatedList(tempPath("batch-nets"), 300);
-  const std::string out = tempPath("interrupted.jsonl"), reference = tempPath("reference.jsonl");
+  const std::string list = generatedList(scratchPath("progress", "batch-nets"), 300);
+  const std::string out = scratchPath("progress", "interrupted.jsonl"), reference = scratchPath("progress", "reference.jsonl");
   std::filesystem::remove(out);
   std::filesystem::remove(reference);
   // A generous search budget: batch's default 0.1 s can cut a search on a loaded machine, and the
@@ -274,7 +266,7 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
   REQUIRE(r.interrupted);
   CHECK(r.exit_code == 130);
   CHECK_THAT(r.terminal, Catch::Contains("interrupted") && Catch::Contains("run the same command again"));
-  const std::string partial = slurp(out);
+  const std::string partial = readFileBytes(out);
   REQUIRE(!partial.empty());
   CHECK(partial.back() == '\n');  // no partial line
   const std::vector<std::string> rows = lines(partial);
@@ -286,14 +278,14 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
   CHECK_THAT(resumed.err, Catch::Contains(std::to_string(rows.size()) + " already in"));
   const CliResult whole = runCli(with(reference));
   REQUIRE(whole.exit_code == 0);
-  CHECK(lines(slurp(out)).size() == 300);
-  CHECK(slurp(out) == slurp(reference));  // the same lines, in input order, as one uninterrupted run
+  CHECK(lines(readFileBytes(out)).size() == 300);
+  CHECK(readFileBytes(out) == readFileBytes(reference));  // the same lines, in input order, as one uninterrupted run
   std::filesystem::remove(out);
   std::filesystem::remove(reference);
 }
 
 TEST_CASE("progress: a second Ctrl-C kills at once, and -o still holds the previous file", "[cli][progress]") {
-  const std::string report = tempPath("killed-report.json");
+  const std::string report = scratchPath("progress", "killed-report.json");
   const std::string previous = "{\"previous\": true}\n";
   { std::ofstream(report) << previous; }
   // The verification looks at the stop request between scenarios. Stretched to 200000 s, most
@@ -305,6 +297,6 @@ TEST_CASE("progress: a second Ctrl-C kills at once, and -o still holds the previ
   REQUIRE(r.interrupted);
   CHECK(r.killed);
   CHECK(r.exit_code == 128 + SIGINT);
-  CHECK(slurp(report) == previous);  // atomic -o: untouched, no half-written report
+  CHECK(readFileBytes(report) == previous);  // atomic -o: untouched, no half-written report
   std::filesystem::remove(report);
 }

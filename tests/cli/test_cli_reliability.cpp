@@ -31,6 +31,11 @@
 #include "cedplan/report/json_report.hpp"
 #include "support/json_schema.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_files.hpp"
+
+using cedplan::testing::readFileBytes;
+using cedplan::testing::ScratchDir;
+using cedplan::testing::writeFileBytes;
 
 namespace {
 
@@ -39,40 +44,6 @@ using cedplan::testing::runCli;
 using cedplan::testing::sourcePath;
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
-
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = std::filesystem::temp_directory_path() /
-            ("cedplan-reliability-" + std::to_string(::getpid()) + "-" + std::to_string(++counter));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  [[nodiscard]] std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void writeText(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary);
-  out << text;
-  REQUIRE(out.good());
-}
 
 std::vector<std::string> splitLines(const std::string& text) {
   std::vector<std::string> lines;
@@ -178,7 +149,7 @@ double numberOf(const json& value) {
 // Generated networks (10 buses, one chord; some designable, some not) and a list of them, in a
 // fixed order. Their key line searches finish well within the --time-limit the batches are
 // given, so the output cannot depend on the machine's speed.
-std::string generatedList(const TempDir& dir, std::size_t count = 40) {
+std::string generatedList(const ScratchDir& dir, std::size_t count = 40) {
   const CliResult generated = runCli({"generate", "--buses", "10", "--extra-lines", "1", "--count",
                                       std::to_string(count), "--seed", "20", "-o", dir / "nets"});
   INFO(generated.err);
@@ -189,7 +160,7 @@ std::string generatedList(const TempDir& dir, std::size_t count = 40) {
   REQUIRE(files.size() == count);
   std::string list;
   for (const std::string& f : files) list += f + "\n";
-  writeText(dir / "list.txt", list);
+  writeFileBytes(dir / "list.txt", list);
   return dir / "list.txt";
 }
 
@@ -222,7 +193,7 @@ TEST_CASE("reliability: the same input and options give byte-identical JSON", "[
     }
   }
   SECTION("run -o: two files with equal bytes; another seed gives other samples") {
-    const TempDir dir;
+    const ScratchDir dir{"reliability"};
     const std::vector<std::string> base{"run", grid, "--samples", "4", "--no-stress", "-o"};
     auto with = [&](const std::string& out, const std::string& seed) {
       std::vector<std::string> args = base;
@@ -232,22 +203,22 @@ TEST_CASE("reliability: the same input and options give byte-identical JSON", "[
     REQUIRE(with(dir / "a.json", "7").exit_code == 0);
     REQUIRE(with(dir / "b.json", "7").exit_code == 0);
     REQUIRE(with(dir / "c.json", "8").exit_code == 0);
-    CHECK(slurp(dir / "a.json") == slurp(dir / "b.json"));
-    CHECK(slurp(dir / "a.json") != slurp(dir / "c.json"));  // the seed is used
+    CHECK(readFileBytes(dir / "a.json") == readFileBytes(dir / "b.json"));
+    CHECK(readFileBytes(dir / "a.json") != readFileBytes(dir / "c.json"));  // the seed is used
   }
 }
 
 TEST_CASE("reliability: batch -j1 and -j2 write the same file", "[cli][reliability]") {
-  const TempDir dir;
+  const ScratchDir dir{"reliability"};
   const std::string list = generatedList(dir, 12);
   const CliResult one = runCli({"batch", "--list", list, "-j", "1", "--time-limit", "30", "-o", dir / "one.jsonl"});
   const CliResult two = runCli({"batch", "--list", list, "-j", "2", "--time-limit", "30", "-o", dir / "two.jsonl"});
   INFO(one.err << two.err);
   REQUIRE(one.exit_code == 0);
   REQUIRE(two.exit_code == 0);
-  const std::string text = slurp(dir / "one.jsonl");
+  const std::string text = readFileBytes(dir / "one.jsonl");
   CHECK(splitLines(text).size() == 12);
-  CHECK(text == slurp(dir / "two.jsonl"));
+  CHECK(text == readFileBytes(dir / "two.jsonl"));
 }
 
 TEST_CASE("reliability: JSON numbers round-trip to the library's doubles bit for bit", "[cli][reliability]") {
@@ -301,13 +272,13 @@ TEST_CASE("reliability: JSON numbers round-trip to the library's doubles bit for
 
 TEST_CASE("reliability: batch killed with SIGKILL mid-run resumes to the uninterrupted output",
           "[cli][reliability][kill]") {
-  const TempDir dir;
+  const ScratchDir dir{"reliability"};
   const std::string list = generatedList(dir);
-  const std::vector<std::string> inputs = splitLines(slurp(list));
+  const std::vector<std::string> inputs = splitLines(readFileBytes(list));
   const CliResult reference = runCli({"batch", "--list", list, "-j", "1", "--time-limit", "30", "-o", dir / "reference.jsonl"});
   INFO(reference.err);
   REQUIRE(reference.exit_code == 0);
-  const std::string expected = slurp(dir / "reference.jsonl");
+  const std::string expected = readFileBytes(dir / "reference.jsonl");
   REQUIRE(splitLines(expected).size() == inputs.size());
 
   const std::string out = dir / "out.jsonl";
@@ -318,7 +289,7 @@ TEST_CASE("reliability: batch killed with SIGKILL mid-run resumes to the uninter
     // Poll until some (not all) lines are out, then kill without warning.
     const auto deadline = Clock::now() + std::chrono::seconds(120);
     while (batch.running() && Clock::now() < deadline) {
-      const std::string text = slurp(out);
+      const std::string text = readFileBytes(out);
       lines_at_kill = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
       if (lines_at_kill >= 3) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -327,7 +298,7 @@ TEST_CASE("reliability: batch killed with SIGKILL mid-run resumes to the uninter
     batch.signal(SIGKILL);
     CHECK(WIFSIGNALED(batch.wait(std::chrono::seconds(10))));
   }
-  const std::string killed = slurp(out);
+  const std::string killed = readFileBytes(out);
   lines_at_kill = static_cast<std::size_t>(std::count(killed.begin(), killed.end(), '\n'));
   INFO("lines when killed: " << lines_at_kill << ", partial tail: " << (killed.empty() || killed.back() != '\n'));
   REQUIRE(lines_at_kill >= 3);
@@ -337,10 +308,10 @@ TEST_CASE("reliability: batch killed with SIGKILL mid-run resumes to the uninter
 
   Child resumed(command, dir / "second.log");
   REQUIRE(WEXITSTATUS(resumed.wait(std::chrono::seconds(300))) == 0);
-  INFO(slurp(dir / "second.log"));
-  CHECK(slurp(dir / "second.log").find(std::to_string(lines_at_kill) + " already in " + out) != std::string::npos);
+  INFO(readFileBytes(dir / "second.log"));
+  CHECK(readFileBytes(dir / "second.log").find(std::to_string(lines_at_kill) + " already in " + out) != std::string::npos);
 
-  const std::string text = slurp(out);
+  const std::string text = readFileBytes(out);
   const std::vector<std::string> lines = splitLines(text);
   REQUIRE(lines.size() == inputs.size());
   std::set<std::string> seen;
@@ -362,16 +333,16 @@ TEST_CASE("reliability: SIGTERM or SIGINT during run -o leaves the previous file
   for (const int number : {SIGTERM, SIGINT}) {
     for (const int delay_ms : {0, 20, 150, 400, 1000, 2500}) {
       DYNAMIC_SECTION((number == SIGTERM ? "SIGTERM" : "SIGINT") << " after " << delay_ms << " ms") {
-        const TempDir dir;
-        const TempDir logs;
+        const ScratchDir dir{"reliability"};
+        const ScratchDir logs{"reliability"};
         const std::string report = dir / "report.json";
-        writeText(report, previous);
+        writeFileBytes(report, previous);
         Child run({"run", network, "--samples", "20", "--seed", "3", "-o", report}, logs / "run.log");
         std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
         const bool signalled = run.running();
         if (signalled) run.signal(number);
         const int status = run.wait(std::chrono::seconds(300));
-        INFO("status " << status << ", stderr: " << slurp(logs / "run.log"));
+        INFO("status " << status << ", stderr: " << readFileBytes(logs / "run.log"));
 
         // Nothing but report.json in its folder: no temporary file left behind.
         std::vector<std::string> names;
@@ -379,7 +350,7 @@ TEST_CASE("reliability: SIGTERM or SIGINT during run -o leaves the previous file
           names.push_back(entry.path().filename().string());
         CHECK(names == std::vector<std::string>{"report.json"});
 
-        const std::string text = slurp(report);
+        const std::string text = readFileBytes(report);
         if (text == previous) {
           CHECK(signalled);  // a run that was left alone must have written its report
         } else {

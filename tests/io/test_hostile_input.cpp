@@ -13,6 +13,9 @@
 #include "cedplan/io/network_loader.hpp"
 #include "support/json_schema.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_files.hpp"
+
+using cedplan::testing::ScratchDir;
 
 namespace {
 
@@ -64,39 +67,10 @@ Diagnostic findProblem(const std::vector<Diagnostic>& diagnostics, const std::st
   return {};
 }
 
-// A scratch folder per test case, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;
-    path_ = std::filesystem::temp_directory_path() /
-            ("cedplan-hostile-" + std::to_string(::getpid()) + "-" + std::to_string(++counter));
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  [[nodiscard]] std::string write(const std::string& name, const std::string& text) const {
-    const std::filesystem::path file = path_ / name;
-    std::ofstream out(file, std::ios::binary);
-    out << text;
-    REQUIRE(out.good());
-    return file.string();
-  }
-  [[nodiscard]] std::filesystem::path path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
 // `cedplan validate` on `text`: exit 2 and `message` on stderr; returns stderr.
 std::string validateRefuses(const std::string& text, const std::string& message,
                             const std::vector<std::string>& global_options = {}) {
-  const TempDir dir;
+  const ScratchDir dir{"hostile"};
   const std::string file = dir.write("net.yaml", text);
   std::vector<std::string> args = global_options;
   args.insert(args.end(), {"validate", file});
@@ -126,7 +100,7 @@ TEST_CASE("hostile: the base document is valid (every case below breaks one thin
   const cedplan::LoadResult result = cedplan::parseNetwork(kBase, "hostile.yaml");
   REQUIRE(result.ok());
   CHECK(std::get<cedplan::Network>(result.value).numBuses() == 3);
-  const TempDir dir;
+  const ScratchDir dir{"hostile"};
   const auto cli = runCli({"validate", dir.write("base.yaml", kBase)});
   CHECK(cli.exit_code == 0);
   CHECK(cli.out.find("ok (3 buses, 2 lines, 1 scenarios)") != std::string::npos);
@@ -202,7 +176,7 @@ TEST_CASE("hostile: flat junk without aliases hits the node budget with its own 
 }
 
 TEST_CASE("hostile: files above the size limit are refused naming the limit and its option", "[io][hostile]") {
-  const TempDir dir;
+  const ScratchDir dir{"hostile"};
   SECTION("default 64 MiB: a sparse file of 64 MiB + 1 byte is refused before it is read") {
     const std::filesystem::path file = dir.path() / "huge.yaml";
     { std::ofstream touch(file); }
@@ -389,7 +363,7 @@ TEST_CASE("hostile: networks above the bus or line limit are refused as they are
               .find(":14:") != std::string::npos);
     CHECK(validateRefuses(text, "error: too many lines (more than 5) (key 'lines')", {"--max-lines", "5"})
               .find(":30:") != std::string::npos);
-    const TempDir dir;
+    const ScratchDir dir{"hostile"};
     const std::string file = dir.write("chain.yaml", text);
     CHECK(runCli({"--max-buses", "20", "--max-lines", "19", "validate", file}).exit_code == 0);
     const auto zero = runCli({"--max-buses", "0", "validate", file});
@@ -420,7 +394,7 @@ TEST_CASE("hostile: disconnected and cyclic graphs get the errors and statuses o
     CHECK(d.line == 8);  // the lines list
     CHECK(d.key == "lines");
     validateRefuses(text, "bus '3' cannot be reached");
-    const TempDir dir;
+    const ScratchDir dir{"hostile"};
     CHECK(runCli({"bounds", dir.write("island.yaml", text)}).exit_code == 2);
   }
   SECTION("cycles of one and two lines are input errors") {
