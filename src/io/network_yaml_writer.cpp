@@ -2,7 +2,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdint>
+#include <string>
+
+#include "io/text_checks.hpp"
 
 namespace cedplan::io {
 
@@ -47,29 +49,12 @@ std::string idText(const std::string& id) {
   return plain ? id : quoted(id);
 }
 
-// Length of the well-formed UTF-8 sequence (RFC 3629) starting at text[i], or 0.
-std::size_t utf8SequenceLength(const std::string& text, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char lead = byte(i);
-  if (lead < 0x80) return 1;
-  const std::size_t length = (lead & 0xE0) == 0xC0 ? 2 : (lead & 0xF0) == 0xE0 ? 3 : (lead & 0xF8) == 0xF0 ? 4 : 0;
-  if (length == 0 || i + length > text.size()) return 0;
-  std::uint32_t code = lead & (0x7F >> length);
-  for (std::size_t k = 1; k < length; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-    code = (code << 6) | (byte(i + k) & 0x3F);
-  }
-  constexpr std::uint32_t kMinimum[] = {0, 0, 0x80, 0x800, 0x10000};
-  if (code < kMinimum[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
-  return length;
-}
-
 // Comment text on one line, valid UTF-8 (the loader refuses anything else): control
 // characters become spaces, bytes of ill-formed sequences U+FFFD.
 std::string commentText(const std::string& text) {
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
-    const std::size_t length = utf8SequenceLength(text, i);
+    const std::size_t length = detail::utf8SequenceLength(text, i);
     const auto byte = static_cast<unsigned char>(text[i]);
     if (length == 0) {
       out += "\xEF\xBF\xBD";

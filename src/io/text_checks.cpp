@@ -7,10 +7,6 @@
 
 namespace cedplan::io::detail {
 
-namespace {
-
-// Length of the UTF-8 sequence starting at text[i], or 0 if it is not well-formed
-// (overlong forms, surrogates and code points above U+10FFFF are rejected).
 std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
   const auto byte = [&](std::size_t k) { return static_cast<std::uint8_t>(text[k]); };
   const std::uint8_t lead = byte(i);
@@ -38,6 +34,8 @@ std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
   if (code < kMinimum[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;
   return length;
 }
+
+namespace {
 
 bool isDisallowedControl(std::uint8_t c) { return (c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c == 0x7F; }
 
