@@ -22,6 +22,11 @@ foreach(module model io analysis simulation report)
   target_sources(cedplan_core PRIVATE ${module_sources})
 endforeach()
 
+# Boost.Graph's Kamada-Kawai (via its Johnson/Bellman-Ford shortest paths) trips GCC 12's
+# -Wmaybe-uninitialized inside Boost's own iterator code, pages of it per build; only this file.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/report/network_layout.cpp
+  PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+
 add_subdirectory(cli)
 
 # --- io: embedded JSON Schema ----------------------------------------------------------
