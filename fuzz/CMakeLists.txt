@@ -6,8 +6,10 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(CEDPLAN_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
-target_compile_options(cedplan_core PRIVATE -fsanitize=fuzzer-no-link ${CEDPLAN_FUZZ_SANITIZERS})
-target_link_options(cedplan_core PUBLIC -fsanitize=address,undefined)
+foreach(layer model io analysis simulation report)
+  target_compile_options(cedplan_${layer} PRIVATE -fsanitize=fuzzer-no-link ${CEDPLAN_FUZZ_SANITIZERS})
+endforeach()
+target_link_options(cedplan_core INTERFACE -fsanitize=address,undefined)
 
 # The per-input entry points, shared with the replay tests (tests/*/test_fuzz_regressions.cpp).
 add_library(cedplan_fuzz_entry_points STATIC ${PROJECT_SOURCE_DIR}/tests/support/fuzz_entry_points.cpp)

@@ -82,4 +82,21 @@ CutCheck checkCuts(const Network& network, const Injections& inputs) {
   return check;
 }
 
+// Theorem 3.1 at each piece of the scenario's piecewise-constant inputs
+ScenarioCutCheck checkScenarioCuts(const Network& network, const Scenario& scenario) {
+  ScenarioCutCheck result;
+  std::vector<double> starts{0.0};
+  for (const ScenarioStep& step : scenario.steps) starts.push_back(step.at);
+  for (const double at : starts) {
+    result.pieces.push_back({at, checkCuts(network, inputsAt(scenario, network.numBuses(), at))});
+    if (result.pieces.back().check.loadability < result.pieces[result.worst].check.loadability)
+      result.worst = result.pieces.size() - 1;
+  }
+  return result;
+}
+
+bool ScenarioCutCheck::equilibriumExcluded() const {
+  return std::any_of(pieces.begin(), pieces.end(), [](const PieceCutCheck& p) { return p.check.equilibrium_excluded; });
+}
+
 }  // namespace cedplan

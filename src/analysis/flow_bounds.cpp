@@ -8,12 +8,6 @@
 
 namespace cedplan {
 
-BoundsWorkspace::BoundsWorkspace()
-    : buffers_(std::make_unique<HalfEdgeBuffers>()), lp_(std::make_unique<LpBoundsCache>()) {}
-BoundsWorkspace::~BoundsWorkspace() = default;
-BoundsWorkspace::BoundsWorkspace(BoundsWorkspace&&) noexcept = default;
-BoundsWorkspace& BoundsWorkspace::operator=(BoundsWorkspace&&) noexcept = default;
-
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -27,26 +21,27 @@ bool withinLimit(double upper, double lower, double pmax) {
 }
 }  // namespace
 
-// Procedure 5.1, eqs. (104)-(115); Theorem 5.1 per line.
-FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, BoundMethod method,
-                          BoundsWorkspace& workspace) {
-  return boundLineFlows(network, key, BoundOptions{.method = method}, workspace);
+FlowBoundEvaluator::FlowBoundEvaluator(const Network& network, BoundOptions options)
+    : network_(&network), options_(options), buffers_(std::make_unique<HalfEdgeBuffers>()) {
+  if (options_.method == BoundMethod::Lp) lp_ = std::make_unique<LpBoundsEngine>(network, options_.capacity_rows);
 }
+FlowBoundEvaluator::~FlowBoundEvaluator() = default;
+FlowBoundEvaluator::FlowBoundEvaluator(FlowBoundEvaluator&&) noexcept = default;
+FlowBoundEvaluator& FlowBoundEvaluator::operator=(FlowBoundEvaluator&&) noexcept = default;
 
-FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, const BoundOptions& options,
-                          BoundsWorkspace& workspace) {
-  const BoundMethod method = options.method;
-  if (method == BoundMethod::Lp) return lpBoundLineFlows(network, key, options.capacity_rows, workspace);
-  HalfEdgeBuffers& buffers = workspace.buffers();
+// Procedure 5.1, eqs. (104)-(115); Theorem 5.1 per line.
+FlowBounds FlowBoundEvaluator::bounds(const KeyLineSet& key) {
+  const Network& network = *network_;
+  if (lp_) return lp_->bounds(key);
   FlowBounds result;
-  prepareHalfEdges(network, key, buffers);
-  if (findKeyFreeCycle(buffers)) {
+  prepareHalfEdges(network, key, *buffers_);
+  if (findKeyFreeCycle(*buffers_)) {
     result.status = BoundsStatus::UnboundedCycle;
-    result.cycle = buffers.cycle;
+    result.cycle = buffers_->cycle;
     result.satisficing = false;
     return result;
   }
-  HalfEdgeEvaluator evaluator(method, buffers);
+  HalfEdgeEvaluator evaluator(options_.method, *buffers_);
   evaluator.evaluateAll();
   result.lines.resize(network.numLines());
   result.satisficing = true;
@@ -65,31 +60,14 @@ FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, const B
   return result;
 }
 
-FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, BoundMethod method) {
-  BoundsWorkspace workspace;
-  return boundLineFlows(network, key, method, workspace);
-}
-
-FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, const BoundOptions& options) {
-  BoundsWorkspace workspace;
-  return boundLineFlows(network, key, options, workspace);
-}
-
 // Theorem 5.1: every line within its limit. Faithful evaluates half-edges on demand and stops
 // at the first failing line; the sinking value is only needed where sourcing does not suffice.
-bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, BoundMethod method,
-                             BoundsWorkspace& workspace) {
-  return isConstraintSatisficing(network, key, BoundOptions{.method = method}, workspace);
-}
-
-bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, const BoundOptions& options,
-                             BoundsWorkspace& workspace) {
-  const BoundMethod method = options.method;
-  if (method == BoundMethod::Lp) return lpIsConstraintSatisficing(network, key, options.capacity_rows, workspace);
-  HalfEdgeBuffers& buffers = workspace.buffers();
-  prepareHalfEdges(network, key, buffers);
-  if (findKeyFreeCycle(buffers)) return false;
-  HalfEdgeEvaluator evaluator(method, buffers);
+bool FlowBoundEvaluator::isSatisficing(const KeyLineSet& key) {
+  const Network& network = *network_;
+  if (lp_) return lp_->isSatisficing(key, *buffers_);
+  prepareHalfEdges(network, key, *buffers_);
+  if (findKeyFreeCycle(*buffers_)) return false;
+  HalfEdgeEvaluator evaluator(options_.method, *buffers_);
   for (std::size_t l = 0; l < network.numLines(); ++l) {
     const LineIndex line{l};
     const double pmax = network.line(line).pmax;
@@ -103,14 +81,12 @@ bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, cons
   return true;
 }
 
-bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, BoundMethod method) {
-  BoundsWorkspace workspace;
-  return isConstraintSatisficing(network, key, method, workspace);
+FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key, const BoundOptions& options) {
+  return FlowBoundEvaluator(network, options).bounds(key);
 }
 
 bool isConstraintSatisficing(const Network& network, const KeyLineSet& key, const BoundOptions& options) {
-  BoundsWorkspace workspace;
-  return isConstraintSatisficing(network, key, options, workspace);
+  return FlowBoundEvaluator(network, options).isSatisficing(key);
 }
 
 // SPEC §8: UB(a->b) = ub if the line runs a->b, else -lb; LB likewise.

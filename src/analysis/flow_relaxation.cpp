@@ -29,16 +29,6 @@ std::pair<double, double> splitInjection(const Bus& bus, double s) {
 
 }  // namespace
 
-const char* toString(LpStatus status) {
-  switch (status) {
-    case LpStatus::Optimal: return "optimal";
-    case LpStatus::Unbounded: return "unbounded";
-    case LpStatus::Infeasible: return "infeasible";
-    case LpStatus::Failed: return "failed";
-  }
-  return "?";
-}
-
 // Columns: one net injection s_b = P_G - P_L per bus, then one flow f_l per line.
 // Rows: s_b - sum_{l out of b} f_l + sum_{l into b} f_l = 0 (Kirchhoff's current law).
 struct FlowRelaxation::Model {

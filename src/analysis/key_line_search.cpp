@@ -56,10 +56,9 @@ class Deadline {
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
     return elapsed.count() > *limit_;
   }
-  [[nodiscard]] bool interrupted() const { return interrupted_; }
-  [[nodiscard]] const char* stopReason() const {
-    if (interrupted_) return "an interrupt";
-    return budget_spent_ ? "the work budget" : "the time limit";
+  [[nodiscard]] SearchStop stopReason() const {
+    if (interrupted_) return SearchStop::Interrupted;
+    return budget_spent_ ? SearchStop::WorkBudget : SearchStop::TimeLimit;
   }
 
  private:
@@ -72,40 +71,10 @@ class Deadline {
   bool interrupted_ = false;
 };
 
-std::string searchNote(BoundMethod method) {
-  if (method == BoundMethod::Faithful)
-    return "the faithful Theorem 5.1 test is not monotone: subsets of a non-satisficing set were "
-           "not explored (Lemma 5.2.B pruning), so satisficing sets below a failing set may be "
-           "missing";
-  return std::string("the ") + toString(method) +
-         " Theorem 5.1 test is monotone (a key line only adds a constraint), so the Lemma 5.2.B pruning loses no "
-         "satisficing set: every satisficing set is listed";
-}
 }  // namespace
 
-const char* toString(SearchMode mode) {
-  switch (mode) {
-    case SearchMode::All: return "all";
-    case SearchMode::Irreducible: return "irreducible";
-    case SearchMode::Minimal: return "minimal";
-  }
-  return "?";
-}
-
-std::optional<SearchMode> parseSearchMode(std::string_view text) {
-  if (text == "all") return SearchMode::All;
-  if (text == "irreducible") return SearchMode::Irreducible;
-  if (text == "minimal") return SearchMode::Minimal;
-  return std::nullopt;
-}
-
-std::optional<std::string> searchRefusal(const Network& network, const SearchOptions& options) {
-  if (options.mode != SearchMode::All || options.force) return std::nullopt;
-  if (network.numLines() <= options.max_lines_for_all) return std::nullopt;
-  return "search --mode all enumerates up to 2^L key line sets and this network has L = " +
-         std::to_string(network.numLines()) + " lines (limit " + std::to_string(options.max_lines_for_all) +
-         "); use the scalable modes --mode minimal|irreducible, or --force "
-         "(with --time-limit) to run it anyway";
+bool searchIsHopeless(const Network& network, const SearchOptions& options) {
+  return options.mode == SearchMode::All && !options.force && network.numLines() > options.max_lines_for_all;
 }
 
 namespace {
@@ -113,19 +82,21 @@ namespace {
 // set is expanded once into its one-smaller subsets, each set is tested at most once.
 SearchResult searchAll(const Network& network, const SearchOptions& options) {
   SearchResult result;
-  BoundsWorkspace workspace;
-  Deadline deadline(options.time_limit_s, options.work_limit, options.progress, network.numLines());
+  ExhaustiveSearch& found = result.detail.emplace<ExhaustiveSearch>();
+  std::uint64_t& tested = result.summary.tested;
+  FlowBoundEvaluator evaluator(network, options.bounds);
+  Deadline deadline(options.time_limit, options.search_budget, options.progress, network.numLines());
   std::unordered_map<KeyLineSet, bool> verdicts;
   bool stopped = false;
   const auto test = [&](const KeyLineSet& set) -> std::optional<bool> {
-    if (deadline.passed(result.tested)) {
+    if (deadline.passed(tested)) {
       stopped = true;
       return std::nullopt;
     }
-    ++result.tested;
-    const bool ok = isConstraintSatisficing(network, set, BoundOptions{options.method, options.capacity_rows}, workspace);
+    ++tested;
+    const bool ok = evaluator.isSatisficing(set);
     verdicts.emplace(set, ok);
-    if (ok) result.satisficing.push_back(set);
+    if (ok) found.satisficing.push_back(set);
     return ok;
   };
 
@@ -150,29 +121,102 @@ SearchResult searchAll(const Network& network, const SearchOptions& options) {
         satisficing_subset = satisficing_subset || *ok;
       }
       if (stopped) break;
-      if (!satisficing_subset) result.irreducible.push_back(set);
+      if (!satisficing_subset) found.irreducible.push_back(set);
     }
     level.swap(next_level);
     next_level.clear();
   }
 
-  result.complete = !stopped;
-  std::sort(result.satisficing.begin(), result.satisficing.end(), bySizeThenLines);
-  std::sort(result.irreducible.begin(), result.irreducible.end(), bySizeThenLines);
-  if (!result.irreducible.empty()) {
-    result.minimum_size = result.irreducible.front().size();
-    for (const KeyLineSet& set : result.irreducible)
-      if (set.size() == *result.minimum_size) result.minimal.push_back(set);
-  }
-  result.note = searchNote(options.method);
-  result.interrupted = deadline.interrupted();
-  if (stopped)
-    result.note += std::string("; stopped by ") + deadline.stopReason() + " after " + std::to_string(result.tested) +
-                   " tests: the lists are partial, and only sets whose one-smaller subsets were "
-                   "all tested are classified irreducible";
+  if (stopped) result.summary.stopped_by = deadline.stopReason();
+  std::sort(found.satisficing.begin(), found.satisficing.end(), bySizeThenLines);
+  std::sort(found.irreducible.begin(), found.irreducible.end(), bySizeThenLines);
   return result;
 }
 }  // namespace
+
+std::vector<KeyLineSet> SearchResult::satisficing() const {
+  if (const auto* all = std::get_if<ExhaustiveSearch>(&detail)) return all->satisficing;
+  if (const auto* minimal = std::get_if<MinimalSearch>(&detail))
+    return minimal->best ? std::vector<KeyLineSet>{*minimal->best} : std::vector<KeyLineSet>{};
+  return irreducible();
+}
+
+std::vector<KeyLineSet> SearchResult::irreducible() const {
+  if (const auto* all = std::get_if<ExhaustiveSearch>(&detail)) return all->irreducible;
+  std::vector<KeyLineSet> sets;
+  for (const IrreducibilityProof& p : proofs()) sets.push_back(p.set);
+  return sets;
+}
+
+std::vector<IrreducibilityProof> SearchResult::proofs() const {
+  if (const auto* irreducible = std::get_if<IrreducibleSearch>(&detail)) return irreducible->found;
+  if (const auto* minimal = std::get_if<MinimalSearch>(&detail))
+    return minimal->proof ? std::vector<IrreducibilityProof>{*minimal->proof} : std::vector<IrreducibilityProof>{};
+  return {};
+}
+
+std::vector<KeyLineSet> SearchResult::minimal() const {
+  if (const auto* all = std::get_if<ExhaustiveSearch>(&detail)) {
+    std::vector<KeyLineSet> smallest;
+    for (const KeyLineSet& set : all->irreducible)
+      if (set.size() == all->irreducible.front().size()) smallest.push_back(set);
+    return smallest;
+  }
+  if (const auto* minimal = std::get_if<MinimalSearch>(&detail))
+    return minimal->best ? std::vector<KeyLineSet>{*minimal->best} : std::vector<KeyLineSet>{};
+  const auto& irreducible = std::get<IrreducibleSearch>(detail);
+  if (!irreducible.size.proven || irreducible.found.empty()) return {};
+  return {irreducible.found.front().set};
+}
+
+std::optional<std::size_t> SearchResult::minimumSize() const {
+  if (const auto* all = std::get_if<ExhaustiveSearch>(&detail)) {
+    if (all->irreducible.empty()) return std::nullopt;
+    return all->irreducible.front().size();
+  }
+  if (!proven()) return std::nullopt;
+  return upperBound();
+}
+
+const SizeBounds* SearchResult::sizeBounds() const {
+  if (const auto* irreducible = std::get_if<IrreducibleSearch>(&detail)) return &irreducible->size;
+  if (const auto* minimal = std::get_if<MinimalSearch>(&detail)) return &minimal->size;
+  return nullptr;
+}
+
+std::optional<std::size_t> SearchResult::upperBound() const {
+  if (const auto* irreducible = std::get_if<IrreducibleSearch>(&detail)) {
+    if (irreducible->found.empty()) return std::nullopt;
+    return irreducible->found.front().set.size();
+  }
+  if (const auto* minimal = std::get_if<MinimalSearch>(&detail)) {
+    if (!minimal->best) return std::nullopt;
+    return minimal->best->size();
+  }
+  return std::nullopt;
+}
+
+std::optional<std::size_t> SearchResult::gap() const {
+  const SizeBounds* size = sizeBounds();
+  const auto upper = upperBound();
+  if (size == nullptr || !upper || !size->lower_bound) return std::nullopt;
+  return *upper - *size->lower_bound;
+}
+
+bool SearchResult::proven() const {
+  const SizeBounds* size = sizeBounds();
+  return size != nullptr && size->proven;
+}
+
+std::vector<KeyLineSet> SearchResult::candidates() const {
+  std::vector<KeyLineSet> sets = minimal();
+  for (std::vector<KeyLineSet> more : {irreducible(), satisficing()})
+    for (KeyLineSet& set : more)
+      if (std::find(sets.begin(), sets.end(), set) == sets.end()) sets.push_back(std::move(set));
+  std::stable_sort(sets.begin(), sets.end(),
+                   [](const KeyLineSet& a, const KeyLineSet& b) { return a.size() < b.size(); });
+  return sets;
+}
 
 SearchResult searchKeyLineSets(const Network& network, const SearchOptions& options) {
   switch (options.mode) {

@@ -17,25 +17,19 @@ namespace cedplan::search {
 
 SearchResult searchIrreducible(const Network& network, const SearchOptions& options) {
   const std::size_t num_lines = network.numLines();
-  Deadline deadline(wallClockLimit(options), options.work_limit, options.progress);
+  Deadline deadline(wallClockLimit(options), options.search_budget, options.progress);
   WorkerPool pool(options.threads);
   SetTester tester(network, options, pool);
   SearchResult result;
-  result.note = "irreducible with respect to the " + std::string(toString(options.method)) + " Theorem 5.1 test";
-  if (options.method == BoundMethod::Faithful)
-    result.note += " (not monotone: the proof shows that no single line can be removed; forced lines and "
-                   "the lower bound come from the tightened test, which every faithful-satisficing set passes)";
-  else
-    result.note += " (monotone: no proper subset is satisficing)";
-
+  IrreducibleSearch& out = result.detail.emplace<IrreducibleSearch>();
   const LineBits everything = LineBits::all(num_lines);
   if (!tester.relaxed(everything, 0)) {
-    result.note += "; E itself fails, so no key line set is satisficing";
-    result.tested = tester.tested();
+    result.summary.everything_fails = true;
+    result.summary.tested = tester.tested();
     return result;
   }
   const LineBits forced = forcedLines(tester);
-  for (const std::size_t l : forced.indices()) result.forced.push_back(LineIndex{l});
+  for (const std::size_t l : forced.indices()) out.size.forced.push_back(LineIndex{l});
   const std::size_t lower =
       forced.count() + (tester.cyclesMustBeHit() ? cyclomaticNumber(network, forced.complement()) : 0);
 
@@ -49,43 +43,26 @@ SearchResult searchIrreducible(const Network& network, const SearchOptions& opti
     found[i] = descend(tester, test, everything, orders[i], worker, deadline);
   });
   std::vector<Descent> kept;
-  std::size_t undeployable = 0;
+  bool complete = true;
   deadline.settle(tester.tested());
   for (Descent& d : found) {
     if (!d.proven) {
-      result.complete = false;
+      complete = false;
       continue;
     }
     if (test == Test::Relaxed && !tester.target(d.set, 0)) {
-      ++undeployable;
+      ++result.summary.undeployable;
       continue;
     }
     if (std::none_of(kept.begin(), kept.end(), [&](const Descent& k) { return k.set == d.set; }))
       kept.push_back(std::move(d));
   }
   std::sort(kept.begin(), kept.end(), [](const Descent& a, const Descent& b) { return bySizeThenLines(a.set, b.set); });
-  for (const Descent& d : kept) {
-    result.irreducible.push_back(d.set.toKeySet());
-    result.satisficing.push_back(d.set.toKeySet());
-    result.proofs.push_back(toProof(d));
-  }
-  result.lower_bound = lower;
-  if (!kept.empty()) {
-    result.upper_bound = kept.front().set.count();
-    result.lower_bound = std::min(lower, *result.upper_bound);
-    result.gap = *result.upper_bound - *result.lower_bound;
-    if (*result.gap == 0) {
-      result.proven = true;
-      result.minimal.push_back(kept.front().set.toKeySet());
-      result.minimum_size = *result.upper_bound;
-    }
-  }
-  if (undeployable > 0)
-    result.note += "; " + std::to_string(undeployable) + " irreducible set(s) found were not deployable";
-  result.interrupted = !result.complete && deadline.interrupted();
-  if (!result.complete)
-    result.note += std::string("; stopped by ") + deadline.stopReason() + " before a descent finished";
-  result.tested = tester.tested();
+  for (const Descent& d : kept) out.found.push_back(toProof(d));
+  out.size.lower_bound = kept.empty() ? lower : std::min(lower, kept.front().set.count());
+  out.size.proven = !kept.empty() && *out.size.lower_bound == kept.front().set.count();
+  if (!complete) result.summary.stopped_by = deadline.stopReason();
+  result.summary.tested = tester.tested();
   return result;
 }
 

@@ -64,38 +64,29 @@ void descendInto(SetTester& tester, const LineBits& start, Incumbent& incumbent,
     if (d.proven || tester.targetIsRelaxation()) incumbent.offer(d.set);
 }
 
-std::string describe(BoundMethod method, bool deployable) {
-  std::string note = "minimal with respect to the " + std::string(toString(method)) + " Theorem 5.1 test";
-  if (deployable) note += " among deployable key sets (Definition 6.6, auto placement)";
-  note += ", over all subsets of the lines (not only those Procedure 5.2's top-down walk reaches)";
-  if (method == BoundMethod::Faithful)
-    note += "; the faithful test is not monotone: pruning and forced lines come from the tightened "
-            "test, which every faithful-satisficing set passes";
-  return note;
-}
 }  // namespace
 
 SearchResult searchMinimal(const Network& network, const SearchOptions& options) {
   const std::size_t num_lines = network.numLines();
   const double limit = wallClockLimit(options);
-  Deadline deadline(limit, options.work_limit, options.progress);
+  Deadline deadline(limit, options.search_budget, options.progress);
   WorkerPool pool(options.threads);
   SetTester tester(network, options, pool);
   std::uint64_t nodes = 0;  // hitting-set branch-and-bound nodes
   // Record the work done so far; only here, between batches (see Deadline).
   const auto settle = [&] { deadline.settle(tester.tested() + nodes); };
   SearchResult result;
-  result.note = describe(options.method, options.deployable);
+  MinimalSearch& out = result.detail.emplace<MinimalSearch>();
 
   const LineBits everything = LineBits::all(num_lines);
   if (!tester.relaxed(everything, 0)) {  // Q monotone: no subset of E passes either
-    result.proven = true;
-    result.tested = tester.tested();
-    result.note += "; E itself fails, so no key line set is satisficing";
+    out.size.proven = true;
+    result.summary.everything_fails = true;
+    result.summary.tested = tester.tested();
     return result;
   }
   const LineBits forced = forcedLines(tester);
-  for (const std::size_t l : forced.indices()) result.forced.push_back(LineIndex{l});
+  for (const std::size_t l : forced.indices()) out.size.forced.push_back(LineIndex{l});
 
   Incumbent incumbent;
   const bool everything_passes = tester.target(everything, 0);
@@ -114,11 +105,11 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   HittingSetProblem problem{&network, forced, tester.cyclesMustBeHit(), {}};
   std::size_t lower = forced.count() + (problem.acyclic_rest ? cyclomaticNumber(network, forced.complement()) : 0);
   std::size_t core_bytes = 0;
-  std::string stop;
+  SearchStop stop = SearchStop::None;
   for (std::uint64_t iteration = 1;; ++iteration) {
     settle();
     if (lower >= incumbent.size(num_lines + 1)) {
-      result.proven = true;
+      out.size.proven = true;
       break;
     }
     if (deadline.passed()) {
@@ -162,41 +153,28 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
     core_bytes += core.bytes();
     problem.cores.push_back(std::move(core));
     if (core_bytes > options.memory_cap_bytes) {
-      stop = "the memory cap (" + std::to_string(options.memory_cap_bytes) + " bytes of cores)";
+      stop = SearchStop::MemoryCap;
       break;
     }
   }
 
-  result.complete = result.proven;
-  result.interrupted = !result.proven && deadline.interrupted();
+  result.summary.stopped_by = out.size.proven ? SearchStop::None : stop;
   const std::size_t upper = incumbent.size(num_lines + 1);
-  result.lower_bound = std::min(lower, upper);
+  out.size.lower_bound = std::min(lower, upper);
   if (incumbent.best) {
     // Irreducibility proof of the set returned (and a last chance to shrink an unproven one).
     std::optional<std::uint64_t> grace_work;
-    if (options.work_limit)
-      grace_work = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(kProofGraceShare * static_cast<double>(*options.work_limit)));
+    if (options.search_budget)
+      grace_work = std::max<std::uint64_t>(1, static_cast<std::uint64_t>(kProofGraceShare * static_cast<double>(*options.search_budget)));
     const Deadline grace(kProofGraceShare * limit, grace_work, options.progress);
     Descent d = descend(tester, Test::Target, *incumbent.best, descentOrders(network).front(), 0, grace);
-    if (d.proven) {
-      result.irreducible.push_back(d.set.toKeySet());
-      result.proofs.push_back(toProof(d));
-    }
-    const LineBits& best = d.set;  // never larger than the incumbent
-    result.minimal.push_back(best.toKeySet());
-    result.satisficing.push_back(best.toKeySet());
-    result.upper_bound = best.count();
-    result.lower_bound = std::min(*result.lower_bound, best.count());
-    result.gap = best.count() - *result.lower_bound;
-    if (result.proven) result.minimum_size = best.count();
-  } else if (result.proven) {
-    result.note += "; no key line set is satisficing";
+    if (d.proven) out.proof = toProof(d);
+    out.best = d.set.toKeySet();  // never larger than the incumbent
+    out.size.lower_bound = std::min(*out.size.lower_bound, d.set.count());
   }
-  result.tested = tester.tested();
-  result.note += "; " + std::to_string(problem.cores.size()) + " cores, " + std::to_string(nodes) +
-                 " hitting-set nodes";
-  if (!stop.empty())
-    result.note += "; stopped by " + stop + ": the set returned is the best found, lower_bound is proven";
+  result.summary.tested = tester.tested();
+  result.summary.nodes = nodes;
+  result.summary.cores = problem.cores.size();
   return result;
 }
 

@@ -5,7 +5,6 @@
 #include <limits>
 #include <string>
 
-#include "analysis/half_edge_bounds.hpp"
 
 namespace cedplan {
 
@@ -16,26 +15,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // rounding of a basic solution (~1e-12), far below kSatisficingTolerance, so snapping never
 // changes a verdict.
 constexpr double kLpSnapTolerance = 1e-11;
-
-void fingerprint(const Network& network, std::vector<double>& out) {
-  out.clear();
-  out.reserve(2 + 4 * network.numBuses() + 4 * network.numLines());
-  out.push_back(static_cast<double>(network.numBuses()));
-  out.push_back(static_cast<double>(network.numLines()));
-  for (const Bus& bus : network.buses()) {
-    out.push_back(static_cast<double>(bus.kind));
-    out.push_back(bus.pg_min);
-    out.push_back(bus.pg_max);
-    out.push_back(bus.pl_max);
-  }
-  for (std::size_t l = 0; l < network.numLines(); ++l) {
-    const Line& line = network.line(LineIndex{l});
-    out.push_back(static_cast<double>(line.from.value()));
-    out.push_back(static_cast<double>(line.to.value()));
-    out.push_back(network.capacity(LineIndex{l}));
-    out.push_back(line.pmax);
-  }
-}
 
 // -x without producing -0.0 (as in flow_bounds.cpp).
 double negated(double x) { return -x + 0.0; }
@@ -87,26 +66,20 @@ std::optional<std::size_t> violatedLine(const FlowRelaxation& relaxation, const 
 
 }  // namespace
 
-FlowRelaxation& lpRelaxationFor(const Network& network, const KeyLineSet& key, bool capacity_rows,
-                                LpBoundsCache& cache) {
-  fingerprint(network, cache.scratch);
-  if (!cache.relaxation || cache.capacity_rows != capacity_rows || cache.scratch != cache.fingerprint) {
+FlowRelaxation& LpBoundsEngine::relaxationFor(const KeyLineSet& key) {
+  if (!relaxation) {
     FlowRelaxationOptions options;
     options.capacity_rows = capacity_rows;
-    cache.relaxation = std::make_unique<FlowRelaxation>(network, key, options);
-    cache.capacity_rows = capacity_rows;
-    cache.fingerprint.swap(cache.scratch);
-    cache.last_failing_line = 0;
+    relaxation = std::make_unique<FlowRelaxation>(network, key, options);
   } else {
-    cache.relaxation->setKeyLines(key);
+    relaxation->setKeyLines(key);
   }
-  return *cache.relaxation;
+  return *relaxation;
 }
 
 // SPEC §5 `lp`: max / min of each line flow over the relaxation, 2L warm-started solves.
-FlowBounds lpBoundLineFlows(const Network& network, const KeyLineSet& key, bool capacity_rows,
-                            BoundsWorkspace& workspace) {
-  FlowRelaxation& relaxation = lpRelaxationFor(network, key, capacity_rows, workspace.lpCache());
+FlowBounds LpBoundsEngine::bounds(const KeyLineSet& key) {
+  FlowRelaxation& lp = relaxationFor(key);
   FlowBounds result;
   result.lines.resize(network.numLines());
   result.satisficing = true;
@@ -117,14 +90,14 @@ FlowBounds lpBoundLineFlows(const Network& network, const KeyLineSet& key, bool 
     out.satisficing = false;
     return out;
   };
-  if (network.numLines() == 0 && !feasible(relaxation)) return infeasible("no balanced operating point exists");
+  if (network.numLines() == 0 && !feasible(lp)) return infeasible("no balanced operating point exists");
   for (std::size_t l = 0; l < network.numLines(); ++l) {
     const LineIndex line{l};
     LineFlowBounds& b = result.lines[l];
     std::string why;
-    const std::optional<double> upper = solveBound(relaxation, network, line, +1, why);
+    const std::optional<double> upper = solveBound(lp, network, line, +1, why);
     if (!upper) return infeasible(why);
-    const std::optional<double> lower = solveBound(relaxation, network, line, -1, why);
+    const std::optional<double> lower = solveBound(lp, network, line, -1, why);
     if (!lower) return infeasible(why);
     b.has_sourcing_sinking = false;
     b.ub = snappedToCap(*upper, network, key, line, capacity_rows);
@@ -140,11 +113,9 @@ FlowBounds lpBoundLineFlows(const Network& network, const KeyLineSet& key, bool 
 
 // Theorem 5.1 with the exact bounds, stopping at the first failing line. An infeasible
 // relaxation (the key limits cannot hold anywhere in the range) is not satisficing.
-bool lpIsConstraintSatisficing(const Network& network, const KeyLineSet& key, bool capacity_rows,
-                               BoundsWorkspace& workspace) {
+bool LpBoundsEngine::isSatisficing(const KeyLineSet& key, HalfEdgeBuffers& buffers) {
   const std::size_t num_lines = network.numLines();
   // Directions the tightened recursion cannot certify; bit 0: upper, bit 1: lower.
-  HalfEdgeBuffers& buffers = workspace.buffers();
   prepareHalfEdges(network, key, buffers);
   const bool recursion_applies = !findKeyFreeCycle(buffers);
   std::optional<HalfEdgeEvaluator> tightened;
@@ -156,32 +127,31 @@ bool lpIsConstraintSatisficing(const Network& network, const KeyLineSet& key, bo
            atMostLimit(tightened->value(HalfEdgeKind::Sinking, halfEdge(line, reversed)), pmax);
   };
 
-  LpBoundsCache& cache = workspace.lpCache();
-  FlowRelaxation* relaxation = nullptr;  // built on the first line that needs an LP
-  const std::size_t first = cache.last_failing_line < num_lines ? cache.last_failing_line : 0;
+  FlowRelaxation* solver = nullptr;  // built on the first line that needs an LP
+  const std::size_t first = last_failing_line < num_lines ? last_failing_line : 0;
   for (std::size_t i = 0; i < num_lines; ++i) {
     const LineIndex line{(first + i) % num_lines};
     if (key.contains(line)) continue;  // |P| <= pmax is a row of the relaxation
     const double pmax = network.line(line).pmax;
     for (const int sense : {+1, -1}) {
       if (certified(line, sense < 0)) continue;
-      if (!relaxation) relaxation = &lpRelaxationFor(network, key, capacity_rows, cache);
+      if (!solver) solver = &relaxationFor(key);
       std::string why;
-      const std::optional<double> solved = solveBound(*relaxation, network, line, sense, why);
+      const std::optional<double> solved = solveBound(*solver, network, line, sense, why);
       if (!solved) return false;
       const double bound = *solved;
       if (!atMostLimit(sense > 0 ? bound : negated(bound), pmax)) {
-        cache.last_failing_line = line.value();
+        last_failing_line = line.value();
         return false;
       }
-      if (const auto other = violatedLine(*relaxation, network, key)) {
-        cache.last_failing_line = *other;
+      if (const auto other = violatedLine(*solver, network, key)) {
+        last_failing_line = *other;
         return false;
       }
     }
   }
   // Every line certified without an LP: the verdict still needs a point of the relaxation.
-  if (!relaxation) return feasible(lpRelaxationFor(network, key, capacity_rows, cache));
+  if (!solver) return feasible(relaxationFor(key));
   return true;
 }
 

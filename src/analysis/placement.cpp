@@ -37,19 +37,6 @@ std::string cedRefusal(const Network& network, const KeyLineSet& key, BusIndex b
 
 }  // namespace
 
-const char* toString(Placement placement) {
-  return placement == Placement::Asymmetric ? "asymmetric" : "symmetric";
-}
-
-const char* toString(PlacementPolicy policy) {
-  switch (policy) {
-    case PlacementPolicy::Auto: return "auto";
-    case PlacementPolicy::Asymmetric: return "asymmetric";
-    case PlacementPolicy::Symmetric: return "symmetric";
-  }
-  return "?";
-}
-
 // Definitions 6.2, 6.6
 std::vector<DeployOption> deployOptions(const Network& network, const KeyLineSet& key, LineIndex line,
                                         PlacementPolicy policy) {

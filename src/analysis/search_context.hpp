@@ -22,10 +22,11 @@
 #include "analysis/search_bits.hpp"
 #include "cedplan/analysis/flow_bounds.hpp"
 #include "cedplan/analysis/key_line_search.hpp"
+#include "cedplan/model/worker_pool.hpp"
 
 namespace cedplan::search {
 
-// The time limit, the work budget (SearchOptions::work_limit) and the caller's stop request
+// The time limit, the work budget (SearchOptions::search_budget) and the caller's stop request
 // (SearchOptions::progress), which end a search the same way. Work is counted in Theorem 5.1
 // tests plus hitting-set branch-and-bound nodes. So that a budget stop does not depend on the
 // thread count, the work done so far is recorded (settle) only by the sequential code between
@@ -48,10 +49,10 @@ class Deadline {
     return interrupted() || overBudget(own_work) || elapsed() > limit_s_;
   }
   [[nodiscard]] bool interrupted() const { return progress_.stopRequested(); }
-  // Why passed() said so, for the result note (after a settle covering all work done).
-  [[nodiscard]] const char* stopReason() const {
-    if (interrupted()) return "an interrupt";
-    return overBudget() ? "the work budget" : "the time limit";
+  // Why passed() said so (after a settle covering all work done).
+  [[nodiscard]] SearchStop stopReason() const {
+    if (interrupted()) return SearchStop::Interrupted;
+    return overBudget() ? SearchStop::WorkBudget : SearchStop::TimeLimit;
   }
 
  private:
@@ -63,38 +64,8 @@ class Deadline {
 };
 
 // The wall-clock limit of a scalable search: --time-limit, else none with a work budget (the
-// budget alone bounds the search, reproducibly), else options.default_time_limit_s.
+// budget alone bounds the search, reproducibly), else options.default_time_limit.
 [[nodiscard]] double wallClockLimit(const SearchOptions& options);
-
-// Fixed pool of threads; the caller is worker 0 and takes part in every batch. Tasks are
-// indexed and write their results by index, so results never depend on the thread count.
-class WorkerPool {
- public:
-  explicit WorkerPool(std::size_t threads);
-  ~WorkerPool();
-  WorkerPool(const WorkerPool&) = delete;
-  WorkerPool& operator=(const WorkerPool&) = delete;
-
-  [[nodiscard]] std::size_t size() const { return threads_.size() + 1; }
-  // task(i, worker) for every i in [0, count); returns when all ran; rethrows a task's exception.
-  void run(std::size_t count, const std::function<void(std::size_t, std::size_t)>& task);
-
- private:
-  void drain(std::size_t worker);
-  void loop(std::size_t worker);
-
-  std::vector<std::jthread> threads_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
-  std::condition_variable done_;
-  const std::function<void(std::size_t, std::size_t)>* task_ = nullptr;
-  std::size_t count_ = 0;
-  std::atomic<std::size_t> next_{0};
-  std::size_t generation_ = 0;
-  std::size_t active_ = 0;
-  bool stop_ = false;
-  std::exception_ptr error_;
-};
 
 // The monotone relaxation Q of a method (see the file comment).
 [[nodiscard]] BoundMethod relaxationOf(BoundMethod method);
@@ -117,7 +88,7 @@ class SetTester {
   [[nodiscard]] bool cyclesMustBeHit() const { return cycles_; }
   [[nodiscard]] std::uint64_t tested() const { return tested_.load(); }
 
-  // P and Q on one set, run by `worker` with that worker's workspace.
+  // P and Q on one set, run by `worker` with that worker's evaluators.
   [[nodiscard]] bool target(const LineBits& set, std::size_t worker);
   [[nodiscard]] bool relaxed(const LineBits& set, std::size_t worker);
   // Batches over the pool; result i is the verdict on sets[i].
@@ -125,17 +96,16 @@ class SetTester {
   [[nodiscard]] std::vector<char> relaxedBatch(const std::vector<LineBits>& sets);
 
  private:
-  [[nodiscard]] bool run(const LineBits& set, BoundMethod method, std::size_t worker);
+  [[nodiscard]] bool count();
 
   const Network& network_;
-  bool capacity_rows_ = true;
-  BoundMethod method_;
-  BoundMethod relaxation_;
   bool deployable_;
   bool target_is_relaxation_;
   bool cycles_;
   WorkerPool& pool_;
-  std::vector<BoundsWorkspace> workspaces_;  // one per worker
+  // Per worker: the target test's evaluator and, when Q differs from P's method, Q's.
+  std::vector<FlowBoundEvaluator> target_;
+  std::vector<FlowBoundEvaluator> relaxed_;
   std::atomic<std::uint64_t> tested_{0};
   Progress progress_;  // told every kProgressStride tests
 };

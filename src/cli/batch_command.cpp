@@ -2,22 +2,22 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <chrono>
-#include <condition_variable>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <mutex>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/io/network_loader.hpp"
+#include "cedplan/model/enum_names.hpp"
+#include "cedplan/model/worker_pool.hpp"
 #include "cedplan/report/json_report.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "interrupt.hpp"
+#include "option_binding.hpp"
 #include "progress_line.hpp"
 
 namespace cedplan::cli {
@@ -26,13 +26,7 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-// Work budget of each network's key line search (--search-budget; tests + branch-and-bound
-// nodes) when neither it nor --time-limit is given: what a stopped search of a generated 30-bus
-// network (3 chords) did in the former 0.1 s default (4000-9000 on the loaded 2-core dev machine,
-// median 8800), and the same lines on any machine (docs/batch.md).
-constexpr std::uint64_t kBatchSearchBudget = 10000;
-
-std::vector<std::string> inputsOf(const BatchCommandOptions& options) {
+std::vector<std::string> inputsOf(const BatchCommand& options) {
   std::vector<std::string> inputs = options.files;
   if (options.list) {
     std::ifstream in(*options.list);
@@ -81,33 +75,52 @@ std::set<std::string> finishedFiles(const std::string& output) {
   return done;
 }
 
-// One network: never throws; the line says what happened.
-std::string designLine(const std::string& path, const DesignCommandOptions& command) {
+struct BatchRow {
+  BatchStatus status = BatchStatus::InternalError;
+  std::string line;  // the JSON line written for it
+};
+
+int exitCodeOf(BatchStatus status) {
+  switch (status) {
+    case BatchStatus::Ok: return kDone;
+    case BatchStatus::NoValidConfiguration: return kNoValidConfiguration;
+    case BatchStatus::InvalidInput: return kBadInput;
+    case BatchStatus::InternalError: break;
+  }
+  return kInternalError;
+}
+
+// One network: never throws; the row says what happened.
+BatchRow designRow(const std::string& path, const GlobalOptions& global, const DesignOptions& design_options) {
   json row;
   row["file"] = path;
+  BatchStatus status = BatchStatus::InternalError;
+  json result;
+  json errors = json::array();
   try {
-    const Network network = loadNetwork(path, command.common.limits);
-    const DesignOptions options = designOptions(network, command);
+    const Network network = loadNetwork(path, global.limits);
+    const DesignOptions options = checkedDesignOptions(network, design_options, std::nullopt);
     const Design design = designConfiguration(network, options);
-    row["status"] = design.valid ? "ok" : "no_valid_configuration";
-    row["exit_code"] = design.valid ? kDone : kNoValidConfiguration;
-    row["result"] = designReport(network, options, design);
+    status = design.valid ? BatchStatus::Ok : BatchStatus::NoValidConfiguration;
+    result = designReport(network, options, design);
   } catch (const InputError& e) {
-    row["status"] = "invalid_input";
-    row["exit_code"] = kBadInput;
-    json errors = json::array();
+    status = BatchStatus::InvalidInput;
     for (const Diagnostic& d : e.diagnostics()) errors.push_back(d.format());
-    row["errors"] = std::move(errors);
   } catch (const UsageError& e) {
-    row["status"] = "invalid_input";
-    row["exit_code"] = kBadInput;
-    row["errors"] = json::array({e.what()});
+    status = BatchStatus::InvalidInput;
+    errors.push_back(e.what());
   } catch (const std::exception& e) {
-    row["status"] = "internal_error";
-    row["exit_code"] = kInternalError;
-    row["errors"] = json::array({e.what()});
+    status = BatchStatus::InternalError;
+    errors.push_back(e.what());
   }
-  return row.dump() + "\n";
+  row["status"] = toString(status);
+  row["exit_code"] = exitCodeOf(status);
+  if (result.is_null()) {
+    row["errors"] = std::move(errors);
+  } else {
+    row["result"] = std::move(result);
+  }
+  return {status, row.dump() + "\n"};
 }
 
 // Appends whole lines with one write each, so a kill can cut at most the line being written.
@@ -134,12 +147,9 @@ class LineAppender {
 
 }  // namespace
 
-int runBatch(const BatchCommandOptions& options_in) {
-  BatchCommandOptions options = options_in;
-  // A sweep cannot afford the interactive 50 s search per network; a work budget (not a wall
-  // clock) keeps its output the same on a busy or a faster machine.
-  if (!options.design.time_limit && !options.design.search_budget) options.design.search_budget = kBatchSearchBudget;
+int runBatch(const GlobalOptions& global, const BatchCommand& options) {
   if (options.jobs == 0) throw UsageError("-j: must be at least 1");
+  throwOnProblems(optionProblems(options.design));
   const std::vector<std::string> all = shardOf(inputsOf(options), options.shard);
   const std::set<std::string> done = finishedFiles(options.output);
   std::vector<std::string> todo;
@@ -147,55 +157,35 @@ int runBatch(const BatchCommandOptions& options_in) {
     if (done.count(f) == 0) todo.push_back(f);
   LineAppender out(options.output);
 
-  // Workers design networks in any order; lines are written in input order. On an interrupt no
-  // further network is started, the ones started are finished and written, and the batch stops
-  // on a line boundary (a rerun continues with the rest).
+  // The workers of the pool design networks in any order; rows are written in input order, by
+  // whichever worker completes the next one. On an interrupt no further network is started, the
+  // ones started are finished, and the output ends on a line boundary after the last row of the
+  // unbroken prefix (a rerun continues with the rest).
   const InterruptScope interrupts;
-  ProgressLine progress(progressWanted(options.quiet));
-  std::vector<std::optional<std::string>> lines(todo.size());
-  std::size_t started = 0;  // under `mutex`: networks handed to a worker, todo[0, started)
-  bool closed = false;      // under `mutex`: start no more (interrupted)
-  std::mutex mutex;
-  std::condition_variable ready;
-  const auto work = [&] {
-    for (;;) {
-      std::size_t i = 0;
-      {
-        const std::lock_guard lock(mutex);
-        if (closed || started == todo.size() || progress.stopRequested()) return;
-        i = started++;
-      }
-      std::string line = designLine(todo[i], options.design);
-      {
-        const std::lock_guard lock(mutex);
-        lines[i] = std::move(line);
-      }
-      ready.notify_one();
-    }
-  };
-  std::vector<std::jthread> workers;
-  const unsigned threads = std::min<unsigned>(options.jobs, static_cast<unsigned>(std::max<std::size_t>(todo.size(), 1)));
-  for (unsigned t = 0; t < threads; ++t) workers.emplace_back(work);
+  ProgressLine progress(progressWanted(global.quiet));
+  std::vector<std::optional<BatchRow>> rows(todo.size());
+  std::vector<char> skipped(todo.size(), 0);
+  std::mutex mutex;        // guards rows, written, failed
+  std::size_t written = 0;  // rows [0, written) are in the output
   std::size_t failed = 0;
-  std::size_t written = 0;
   progress.advance(ProgressStage::Batch, 0, todo.size());
-  while (written < todo.size()) {
-    std::unique_lock lock(mutex);
-    // A signal handler cannot notify a condition variable: look at the interrupt flag a few
-    // times a second while waiting.
-    while (!lines[written] && !(closed && written >= started)) {
-      if (progress.stopRequested()) closed = true;
-      ready.wait_for(lock, std::chrono::milliseconds(100));
+  WorkerPool pool(std::min<std::size_t>(options.jobs, std::max<std::size_t>(todo.size(), 1)));
+  pool.run(todo.size(), [&](std::size_t i, std::size_t) {
+    if (progress.stopRequested()) {
+      skipped[i] = 1;
+      return;
     }
-    if (!lines[written]) break;  // interrupted, and every started network is written
-    const std::string line = std::move(*lines[written]);
-    lines[written].reset();
-    lock.unlock();
-    out.append(line);
-    if (line.find("\"status\":\"ok\"") == std::string::npos) ++failed;
-    ++written;
-    progress.advance(ProgressStage::Batch, written, todo.size());
-  }
+    BatchRow row = designRow(todo[i], global, options.design);
+    const std::lock_guard lock(mutex);
+    rows[i] = std::move(row);
+    while (written < rows.size() && rows[written]) {
+      out.append(rows[written]->line);
+      if (rows[written]->status != BatchStatus::Ok) ++failed;
+      rows[written].reset();
+      ++written;
+      progress.advance(ProgressStage::Batch, written, todo.size());
+    }
+  });
   progress.finish();
   if (written < todo.size()) {
     std::cerr << "cedplan batch: interrupted: " << written << " of " << todo.size() << " designed and written to "

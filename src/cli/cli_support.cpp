@@ -84,8 +84,6 @@ std::size_t parseByteSize(const std::string& option, const std::string& text) {
   return static_cast<std::size_t>(value << shift);
 }
 
-Network loadNetworkOrThrow(const std::string& path) { return loadNetwork(path); }
-
 void emit(const nlohmann::ordered_json& document, const std::optional<std::string>& output) {
   const std::string text = toJsonText(document);
   if (output) {

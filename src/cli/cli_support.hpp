@@ -30,9 +30,6 @@ void parseBusValues(const Network& network, const std::string& option, const std
 // "1048576", "64K", "64MiB", "1G" (binary units) -> bytes, for --max-input-size.
 [[nodiscard]] std::size_t parseByteSize(const std::string& option, const std::string& text);
 
-// Load the network or throw the formatted diagnostics as UsageError-like InputError.
-[[nodiscard]] Network loadNetworkOrThrow(const std::string& path);
-
 // Print to stdout, or write atomically to `output` when it is set.
 void emit(const nlohmann::ordered_json& document, const std::optional<std::string>& output);
 

@@ -51,7 +51,7 @@ void stripSeries(nlohmann::ordered_json& run_report) {
       if (scenario.contains(control) && scenario[control].is_object()) scenario[control].erase("series");
 }
 
-int runReportCommand(const ReportCommandOptions& options) {
+int runReportCommand(const ReportCommand& options) {
   const nlohmann::ordered_json report = readRunReport(options.input);
   if (!runReportHasSeries(report))
     std::cerr << "cedplan report: " << options.input

@@ -8,22 +8,6 @@
 
 namespace cedplan {
 
-std::optional<CigreDerVariant> parseCigreDerVariant(std::string_view text) {
-  if (text == "none") return CigreDerVariant::None;
-  if (text == "pv_wind") return CigreDerVariant::PvWind;
-  if (text == "all") return CigreDerVariant::All;
-  return std::nullopt;
-}
-
-const char* toString(CigreDerVariant variant) {
-  switch (variant) {
-    case CigreDerVariant::None: return "none";
-    case CigreDerVariant::PvWind: return "pv_wind";
-    case CigreDerVariant::All: return "all";
-  }
-  return "?";
-}
-
 ImportResult importCigreDirectory(const std::filesystem::path& directory, const CigreImportOptions& options) {
   const std::string display_name = directory.string();
   return io::detail::guardedImport(display_name, options.common, [&] {

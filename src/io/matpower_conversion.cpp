@@ -371,8 +371,8 @@ class Converter {
   std::size_t negative_loads_ = 0;
 };
 
-Diagnostic optionProblem(const std::string& flag, double value, const std::string& rule) {
-  return {"command line", 0, 0, flag + " = " + numberText(value), flag, rule};
+Diagnostic optionProblem(const std::string& flag, const std::string& value, const std::string& rule) {
+  return {"command line", 0, 0, flag + " = " + value, flag, rule};
 }
 
 }  // namespace
@@ -383,23 +383,10 @@ ConvertedNetwork convertPowerCase(const PowerCase& power_case, const ImportOptio
 
 std::vector<Diagnostic> checkImportOptions(const ImportOptions& o) {
   std::vector<Diagnostic> problems;
-  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
-  const auto fraction = [](double v) { return std::isfinite(v) && v > 0.0 && v < 1.0; };
-  if (!(std::isfinite(o.load_range) && o.load_range >= 0.0)) {
-    problems.push_back(optionProblem("--load-range", o.load_range, "a finite factor >= 0"));
-  }
-  if (!positive(o.droop_gain)) problems.push_back(optionProblem("--droop-gain", o.droop_gain, "R > 0 rad/s per p.u."));
-  if (!(std::isfinite(o.inverter_load_damping) && o.inverter_load_damping >= 0.0)) {
-    problems.push_back(optionProblem("--inverter-d-load", o.inverter_load_damping, "D' >= 0"));
-  }
-  if (!positive(o.network_load_damping)) {
-    problems.push_back(optionProblem("--network-d-load", o.network_load_damping, "D' > 0 at network buses"));
-  }
-  if (!fraction(o.unrated_pmax_fraction)) {
-    problems.push_back(optionProblem("--unrated-pmax-fraction", o.unrated_pmax_fraction, "0 < fraction < 1"));
-  }
-  if (!fraction(o.pmax_clamp_fraction)) {
-    problems.push_back(optionProblem("--pmax-clamp-fraction", o.pmax_clamp_fraction, "0 < fraction < 1"));
+  for (const OptionProblem& p : optionProblems(o)) {
+    std::string flag = "--" + p.option;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    problems.push_back(optionProblem(flag, p.value, p.rule));
   }
   return problems;
 }

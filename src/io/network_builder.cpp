@@ -31,11 +31,7 @@ double numberOr(const json& object, const char* key, double fallback) {
 std::optional<BusKind> kindOf(const json& bus) {
   const auto it = bus.find("kind");
   if (it == bus.end() || !it->is_string()) return std::nullopt;
-  const std::string kind = it->get<std::string>();
-  if (kind == "inverter") return BusKind::Inverter;
-  if (kind == "network") return BusKind::Network;
-  if (kind == "infinite") return BusKind::Infinite;
-  return std::nullopt;
+  return parseEnum<BusKind>(it->get<std::string>());
 }
 
 const json* member(const json& object, const char* key) {

@@ -4,15 +4,6 @@
 
 namespace cedplan {
 
-const char* toString(BusKind kind) {
-  switch (kind) {
-    case BusKind::Inverter: return "inverter";
-    case BusKind::Network: return "network";
-    case BusKind::Infinite: return "infinite";
-  }
-  return "?";
-}
-
 double damping(const Bus& bus) {
   switch (bus.kind) {
     case BusKind::Inverter: return 1.0 / bus.droop_gain + bus.load_damping;

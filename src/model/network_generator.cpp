@@ -7,18 +7,16 @@
 
 namespace cedplan {
 
-std::vector<std::string> generatorOptionProblems(const NetworkGeneratorOptions& o) {
-  std::vector<std::string> problems;
-  if (o.buses < 2) problems.push_back("--buses must be at least 2");
+std::vector<OptionProblem> generatorOptionProblems(const NetworkGeneratorOptions& o) {
+  std::vector<OptionProblem> problems = optionProblems(o);
   const std::size_t chords = o.buses < 2 ? 0 : o.buses * (o.buses - 1) / 2 - (o.buses - 1);
   if (o.extra_lines > chords)
-    problems.push_back("--extra-lines " + std::to_string(o.extra_lines) + " exceeds the " + std::to_string(chords) +
-                       " a simple graph on " + std::to_string(o.buses) + " buses allows");
-  if (!(o.network_bus_fraction >= 0.0 && o.network_bus_fraction < 1.0))
-    problems.push_back("--network-fraction must lie in [0, 1)");
-  if (!(o.droop_gain > 0.0 && std::isfinite(o.droop_gain))) problems.push_back("--droop-gain must be > 0");
-  if (!(o.pmax_fraction_min > 0.0 && o.pmax_fraction_min <= o.pmax_fraction_max && o.pmax_fraction_max < 1.0))
-    problems.push_back("pmax fractions must satisfy 0 < min <= max < 1 (Lemma 3.4: pmax < B*V*V)");
+    problems.push_back({"extra_lines", std::to_string(o.extra_lines),
+                        "extra_lines <= " + std::to_string(chords) + " (a simple graph on " + std::to_string(o.buses) +
+                            " buses)"});
+  if (o.pmax_fraction_min > o.pmax_fraction_max)
+    problems.push_back({"pmax_fraction_min", optionValueText(o.pmax_fraction_min),
+                        "pmax_fraction_min <= pmax_fraction_max = " + optionValueText(o.pmax_fraction_max)});
   return problems;
 }
 

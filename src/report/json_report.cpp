@@ -6,6 +6,8 @@
 #include <system_error>
 #include <unistd.h>
 
+#include "cedplan/report/outcome_text.hpp"
+
 namespace cedplan {
 
 using json = nlohmann::ordered_json;
@@ -84,25 +86,27 @@ json searchReport(const Network& network, const SearchOptions& options, const Se
   doc["command"] = "search";
   doc["network"] = network.name();
   doc["mode"] = toString(options.mode);
-  doc["method"] = toString(options.method);
+  doc["method"] = toString(options.bounds.method);
   if (options.deployable) doc["deployable"] = true;
-  doc["complete"] = result.complete;
-  if (result.interrupted) doc["interrupted"] = true;
-  doc["tested"] = result.tested;
-  doc["satisficing_count"] = result.satisficing.size();
-  doc["satisficing"] = setsJson(network, result.satisficing);
-  doc["irreducible"] = setsJson(network, result.irreducible);
-  doc["minimal"] = setsJson(network, result.minimal);
-  doc["minimum_size"] = result.minimum_size ? json(*result.minimum_size) : json(nullptr);
-  if (options.mode != SearchMode::All) {
-    const auto optionalSize = [](const std::optional<std::size_t>& x) { return x ? json(*x) : json(nullptr); };
-    doc["proven"] = result.proven;
-    doc["lower_bound"] = optionalSize(result.lower_bound);
-    doc["upper_bound"] = optionalSize(result.upper_bound);
-    doc["gap"] = optionalSize(result.gap);
-    doc["forced"] = lineIdsJson(network, result.forced);
+  doc["complete"] = result.complete();
+  doc["stopped_by"] = toString(result.summary.stopped_by);
+  if (result.interrupted()) doc["interrupted"] = true;
+  doc["tested"] = result.tested();
+  const std::vector<KeyLineSet> satisficing = result.satisficing();
+  doc["satisficing_count"] = satisficing.size();
+  doc["satisficing"] = setsJson(network, satisficing);
+  doc["irreducible"] = setsJson(network, result.irreducible());
+  doc["minimal"] = setsJson(network, result.minimal());
+  const auto optionalSize = [](const std::optional<std::size_t>& x) { return x ? json(*x) : json(nullptr); };
+  doc["minimum_size"] = optionalSize(result.minimumSize());
+  if (const SizeBounds* size = result.sizeBounds()) {
+    doc["proven"] = size->proven;
+    doc["lower_bound"] = optionalSize(size->lower_bound);
+    doc["upper_bound"] = optionalSize(result.upperBound());
+    doc["gap"] = optionalSize(result.gap());
+    doc["forced"] = lineIdsJson(network, size->forced);
     json proofs = json::array();
-    for (const IrreducibilityProof& p : result.proofs) {
+    for (const IrreducibilityProof& p : result.proofs()) {
       json removals = json::array();
       for (const RemovalCheck& r : p.removals)
         removals.push_back({{"line", network.line(r.line).id}, {"satisficing", r.satisficing}});
@@ -110,7 +114,7 @@ json searchReport(const Network& network, const SearchOptions& options, const Se
     }
     doc["proofs"] = std::move(proofs);
   }
-  if (!result.note.empty()) doc["note"] = result.note;
+  doc["note"] = searchNote(options, result);
   return doc;
 }
 
@@ -144,12 +148,12 @@ json designReport(const Network& network, const DesignOptions& options, const De
   doc["command"] = "design";
   doc["network"] = network.name();
   doc["valid"] = design.valid;
-  if (!design.reason.empty()) doc["reason"] = design.reason;
-  doc["method"] = toString(options.method);
-  if (options.method == BoundMethod::Lp) doc["capacity_rows"] = options.capacity_rows;
+  if (!design.valid) doc["reason"] = designReason(network, design);
+  doc["method"] = toString(options.bounds().method);
+  if (options.bounds().method == BoundMethod::Lp) doc["capacity_rows"] = options.bounds().capacity_rows;
   doc["placement_policy"] = toString(options.placement);
   doc["key_lines"] = lineIdsJson(network, design.key);
-  doc["key_source"] = design.key_source;
+  doc["key_source"] = toString(design.key_source);
   json ced = json::array();
   for (const CedDesign& d : design.ced) {
     ced.push_back({{"bus", network.bus(d.assignment.bus).id},
@@ -174,21 +178,23 @@ json designReport(const Network& network, const DesignOptions& options, const De
   for (const BusIndex b : design.droop_buses) droop.push_back(network.bus(b).id);
   doc["droop_buses"] = std::move(droop);
   json checks = json::array();
-  for (const DesignCheck& c : design.checks) checks.push_back({{"name", c.name}, {"pass", c.pass}, {"detail", c.detail}});
+  for (const DesignCheck& c : design.checks)
+    checks.push_back({{"name", toString(c.id)}, {"pass", c.pass}, {"detail", checkDetail(network, design, c)}});
   doc["checks"] = std::move(checks);
-  doc["gamma_margin"] = jsonNumber(options.gamma_margin, "gamma_margin");
+  doc["gamma_margin"] = jsonNumber(design.gamma_margin, "gamma_margin");
   if (design.bounds.status == BoundsStatus::Ok)
-    doc["bounds"] = boundsReport(network, design.key, options.method, design.bounds)["lines"];
+    doc["bounds"] = boundsReport(network, design.key, options.bounds().method, design.bounds)["lines"];
   else if (!design.bounds.message.empty())
     doc["bounds_message"] = design.bounds.message;
   if (design.search) {
     doc["search"] = {{"mode", toString(options.search.mode)},
-                     {"proven", design.search->proven},
-                     {"complete", design.search->complete},
-                     {"tested", design.search->tested},
-                     {"satisficing_count", design.search->satisficing.size()},
-                     {"minimal", setsJson(network, design.search->minimal)}};
-    if (!design.search->note.empty()) doc["search"]["note"] = design.search->note;
+                     {"proven", design.search->proven()},
+                     {"complete", design.search->complete()},
+                     {"stopped_by", toString(design.search->summary.stopped_by)},
+                     {"tested", design.search->tested()},
+                     {"satisficing_count", design.search->satisficing().size()},
+                     {"minimal", setsJson(network, design.search->minimal())}};
+    doc["search"]["note"] = designSearchNote(options, design);
   }
   return doc;
 }

@@ -95,17 +95,6 @@ void legend(SvgWriter& svg, double top, double width, bool with_cut) {
 
 }  // namespace
 
-const char* toString(DiagramBusKind kind) {
-  switch (kind) {
-    case DiagramBusKind::Inverter: return "inverter";
-    case DiagramBusKind::Storage: return "storage";
-    case DiagramBusKind::Load: return "load";
-    case DiagramBusKind::Passive: return "passive";
-    case DiagramBusKind::Infinite: return "infinite";
-  }
-  return "?";
-}
-
 DiagramBusKind diagramBusKind(const std::string& file_kind, double pg_min, double pl_max) {
   if (file_kind == "infinite") return DiagramBusKind::Infinite;
   if (file_kind == "network") return pl_max > 0.0 ? DiagramBusKind::Load : DiagramBusKind::Passive;

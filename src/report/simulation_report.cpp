@@ -1,5 +1,7 @@
 #include "cedplan/report/simulation_report.hpp"
 
+#include "cedplan/report/outcome_text.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -183,7 +185,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   doc["network"] = network.name();
   if (job.interrupted) doc["interrupted"] = true;
   json reasons = json::array();
-  for (const std::string& r : job.reasons) reasons.push_back(r);
+  for (const std::string& r : verdictReasons(network, job)) reasons.push_back(r);
   doc["verdict"] = {
       {"status", toString(job.verdict)},
       {"valid", job.verdict == Verdict::Valid},
@@ -287,8 +289,9 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
   if (network.isRadial())
     out << "; Theorem 3.1 (exact on this radial network) disagreed in " << v.prediction_mismatches;
   out << "\n  verdict: " << toString(job.verdict) << "\n";
-  for (std::size_t i = 0; i < job.reasons.size() && i < 5; ++i) out << "    - " << job.reasons[i] << "\n";
-  if (job.reasons.size() > 5) out << "    - ... and " << job.reasons.size() - 5 << " more in the report\n";
+  const std::vector<std::string> reasons = verdictReasons(network, job);
+  for (std::size_t i = 0; i < reasons.size() && i < 5; ++i) out << "    - " << reasons[i] << "\n";
+  if (reasons.size() > 5) out << "    - ... and " << reasons.size() - 5 << " more in the report\n";
   return out.str();
 }
 

@@ -135,19 +135,15 @@ bool searchLine(const Network& network, const std::vector<RangePoint>& points,
 
 }  // namespace
 
-std::vector<std::string> ratingOptionProblems(const RatingOptions& options) {
-  std::vector<std::string> problems;
-  if (options.epsilons.empty())
-    problems.push_back("rating.epsilons is empty. Violated constraint: at least one candidate");
+std::vector<OptionProblem> ratingOptionProblems(const RatingOptions& options) {
+  std::vector<OptionProblem> problems;
+  if (options.epsilons.empty()) problems.push_back({"epsilons", "[]", "at least one candidate"});
+  constexpr OptionRule kRamp = OptionRule::openInterval(0.0, 1.0);
   for (std::size_t i = 0; i < options.epsilons.size(); ++i) {
-    const double e = options.epsilons[i];
-    if (!(e > 0.0 && e < 1.0))
-      problems.push_back("rating.epsilons[" + std::to_string(i) + "] = " + rating_detail::formatPower(e) +
-                         ". Violated constraint: 0 < epsilon < 1");
+    const std::string name = "epsilons[" + std::to_string(i) + "]";
+    if (!kRamp.accepts(options.epsilons[i]))
+      problems.push_back({name, optionValueText(options.epsilons[i]), kRamp.describe(name)});
   }
-  if (!(options.gamma_margin >= 1.0 && std::isfinite(options.gamma_margin)))
-    problems.push_back("rating.gamma_margin = " + rating_detail::formatPower(options.gamma_margin) +
-                       ". Violated constraint: 1 <= gamma_margin < inf");
   return problems;
 }
 
@@ -156,11 +152,11 @@ RatingResult rateCedInverters(const Network& network, const Design& design,
                               const std::vector<RangePoint>& points, const RatingOptions& options) {
   RatingResult result;
   result.control = controlFromDesign(design);
-  const std::vector<std::string> option_problems = ratingOptionProblems(options);
-  result.problems = option_problems;
-  if (!design.valid) result.problems.push_back("the design is not valid: " + design.reason);
+  const std::vector<OptionProblem> option_problems = ratingOptionProblems(options);
+  for (const OptionProblem& p : option_problems) result.problems.push_back(p.message());
+  if (!design.valid) result.problems.push_back("the design is not valid");
   for (std::size_t j = 0; j < design.ced.size(); ++j)
-    result.control.ced[j].gamma_max = std::max(1.0, design.ced[j].gamma_max_required * options.gamma_margin);
+    result.control.ced[j].gamma_max = std::max(1.0, design.ced[j].gamma_max_required * design.gamma_margin);
   const std::vector<std::string> control_problems = controlProblems(network, result.control);
   result.problems.insert(result.problems.end(), control_problems.begin(), control_problems.end());
   if (!option_problems.empty() || !control_problems.empty()) return result;
@@ -189,7 +185,7 @@ RatingResult rateCedInverters(const Network& network, const Design& design,
                                              ced,
                                              group.design_epsilon,
                                              design.ced[j].gamma_max_required,
-                                             options.gamma_margin,
+                                             design.gamma_margin,
                                              candidates.back(),
                                              std::max(candidates.front(), group.design_epsilon),
                                              group.violation_at_design,

@@ -1,9 +1,5 @@
 #include "cedplan/simulation/control.hpp"
 
-#include <cmath>
-#include <set>
-
-#include "cedplan/analysis/design.hpp"
 
 namespace cedplan {
 
@@ -19,47 +15,6 @@ double boundedGainSlope(double abs_flow, double pmax, double gamma_max, double e
   const double ramp_start = (1.0 - epsilon) * pmax;
   if (abs_flow < ramp_start || abs_flow >= pmax) return 0.0;
   return (gamma_max - 1.0) / (epsilon * pmax);
-}
-
-ControlConfiguration controlFromDesign(const Design& design) {
-  ControlConfiguration control;
-  control.ced.reserve(design.ced.size());
-  for (const CedDesign& ced : design.ced)
-    control.ced.push_back({ced.assignment.bus, ced.assignment.line, ced.gamma_max, ced.epsilon});
-  return control;
-}
-
-std::vector<std::string> controlProblems(const Network& network, const ControlConfiguration& control) {
-  std::vector<std::string> problems;
-  std::set<std::size_t> seen;
-  for (std::size_t i = 0; i < control.ced.size(); ++i) {
-    const CedControl& ced = control.ced[i];
-    const std::string where = "ced[" + std::to_string(i) + "]";
-    const bool bus_ok = ced.bus.value() < network.numBuses();
-    const bool line_ok = ced.line.value() < network.numLines();
-    if (!bus_ok) problems.push_back(where + ".bus = " + std::to_string(ced.bus.value()) +
-                                    ". Violated constraint: bus index < " +
-                                    std::to_string(network.numBuses()));
-    if (!line_ok) problems.push_back(where + ".line = " + std::to_string(ced.line.value()) +
-                                     ". Violated constraint: line index < " +
-                                     std::to_string(network.numLines()));
-    if (bus_ok && network.bus(ced.bus).kind != BusKind::Inverter)
-      problems.push_back(where + ".bus = " + network.bus(ced.bus).id +
-                         ". Violated constraint: a CED bus is an inverter");
-    if (bus_ok && line_ok && network.line(ced.line).from != ced.bus && network.line(ced.line).to != ced.bus)
-      problems.push_back(where + ".line = " + network.line(ced.line).id +
-                         ". Violated constraint: the line is incident to bus " + network.bus(ced.bus).id);
-    if (bus_ok && !seen.insert(ced.bus.value()).second)
-      problems.push_back(where + ".bus = " + network.bus(ced.bus).id +
-                         ". Violated constraint: a CED inverter enforces exactly one line");
-    if (!(ced.gamma_max >= 1.0) || !std::isfinite(ced.gamma_max))
-      problems.push_back(where + ".gamma_max = " + std::to_string(ced.gamma_max) +
-                         ". Violated constraint: 1 <= gamma_max < inf");
-    if (!(ced.epsilon > 0.0 && ced.epsilon < 1.0))
-      problems.push_back(where + ".epsilon = " + std::to_string(ced.epsilon) +
-                         ". Violated constraint: 0 < epsilon < 1");
-  }
-  return problems;
 }
 
 }  // namespace cedplan

@@ -12,15 +12,6 @@ namespace cedplan {
 
 namespace tol = simulation_tolerance;
 
-const char* toString(EquilibriumStatus status) {
-  switch (status) {
-    case EquilibriumStatus::Converged: return "converged";
-    case EquilibriumStatus::NoConvergence: return "no_convergence";
-    case EquilibriumStatus::OutsidePrincipalRegion: return "outside_principal_region";
-  }
-  return "?";
-}
-
 namespace {
 
 // Unknowns: every state angle but the reference, plus the common frequency when there is no

@@ -25,43 +25,40 @@ std::vector<RangePoint> ratingPoints(const Network& network, const VerificationP
   return points;
 }
 
-void judge(const Network& network, MainJob& job) {
+void judge(MainJob& job) {
   const Verification& v = job.verification;
-  if (job.interrupted)
-    job.reasons.push_back("interrupted after " + std::to_string(v.scenarios.size()) + " of " +
-                          std::to_string(v.planned) + " scenarios: the verdict is not known");
-  if (!job.design.valid) job.reasons.push_back("design: " + job.design.reason);
+  const auto reason = [&](VerdictReasonKind kind) -> VerdictReason& {
+    job.reasons.push_back({kind, 0, LineIndex{0}, 0, 0});
+    return job.reasons.back();
+  };
+  if (job.interrupted) reason(VerdictReasonKind::Interrupted);
+  if (!job.design.valid) reason(VerdictReasonKind::DesignInvalid);
   bool failed = !job.design.valid;
-  for (const ScenarioVerification& sv : v.scenarios) {
+  for (std::size_t i = 0; i < v.scenarios.size(); ++i) {
+    const ScenarioVerification& sv = v.scenarios[i];
     if (sv.ced.status != SimulationStatus::Ok) {
-      job.reasons.push_back("scenario '" + sv.scenario.name + "' under CED: " + toString(sv.ced.status) + ": " +
-                            sv.ced.message);
+      reason(VerdictReasonKind::CedRunFailed).scenario = i;
       failed = true;
     } else if (!sv.ced.synchronized) {
-      job.reasons.push_back("scenario '" + sv.scenario.name + "' under CED did not synchronize");
+      reason(VerdictReasonKind::CedNotSynchronized).scenario = i;
       failed = true;
     }
     for (const LineIndex l : sv.ced_violations) {
-      job.reasons.push_back("scenario '" + sv.scenario.name + "' under CED: line " + network.line(l).id +
-                            " exceeded pmax (max |P| = " + fixed(sv.ced.lines[l.value()].max_abs_flow) + " > " +
-                            fixed(network.line(l).pmax) + ")");
+      VerdictReason& r = reason(VerdictReasonKind::CedLineExceeded);
+      r.scenario = i;
+      r.line = l;
       failed = true;
     }
   }
-  for (const std::string& p : v.problems) {
-    job.reasons.push_back(p);
+  for (std::size_t p = 0; p < v.problems.size(); ++p) {
+    reason(VerdictReasonKind::VerificationProblem).problem = p;
     failed = true;
   }
   bool under_rated = false;
-  for (const CedRatingChoice& c : job.rating.choices) {
-    if (c.within_rating) continue;
+  for (std::size_t c = 0; c < job.rating.choices.size(); ++c) {
+    if (job.rating.choices[c].within_rating) continue;
     under_rated = true;
-    const Bus& bus = network.bus(c.bus);
-    job.reasons.push_back("CED inverter at bus " + bus.id + " (line " + network.line(c.line).id +
-                          ") needs a rating of [" + fixed(c.rating_min) + ", " + fixed(c.rating_max) +
-                          "] p.u. instead of [" + fixed(bus.pg_min) + ", " + fixed(bus.pg_max) +
-                          "] (no epsilon candidate keeps it inside; epsilon = " + fixed(c.epsilon) +
-                          " needs the least extra; see configuration[].epsilon_reason)");
+    reason(VerdictReasonKind::CedUnderRated).choice = c;
   }
   job.verdict = job.interrupted ? Verdict::Interrupted
                 : failed        ? Verdict::Invalid
@@ -71,32 +68,21 @@ void judge(const Network& network, MainJob& job) {
 
 }  // namespace
 
-const char* toString(Verdict verdict) {
-  switch (verdict) {
-    case Verdict::Valid: return "valid";
-    case Verdict::NeedsLargerCedRating: return "needs_larger_ced_rating";
-    case Verdict::Invalid: return "invalid";
-    case Verdict::Interrupted: return "interrupted";
-  }
-  return "?";
-}
-
 MainJob runMainJob(const Network& network, const MainJobOptions& options) {
   MainJob job;
   DesignOptions design_options = options.design;
   design_options.search.progress = options.progress;
+  if (options.epsilon) design_options.epsilon = *options.epsilon;  // fixed: the design starts there too
   job.design = designConfiguration(network, design_options);
   RatingOptions rating_options;
-  rating_options.gamma_margin = options.design.gamma_margin;
-  rating_options.epsilons = options.fixed_epsilon ? std::vector<double>{*options.fixed_epsilon}
-                                                  : RatingOptions{}.epsilons;
+  if (options.epsilon) rating_options.epsilons = {*options.epsilon};
   rating_options.progress = options.progress;
   VerificationOptions verification_options = options.verification;
   verification_options.progress = options.progress;
   const VerificationPoints generated = verificationPoints(network, verification_options);
   // Each stage ends early on a stop request; the later ones are then skipped.
   const auto interrupted = [&] {
-    return options.progress.stopRequested() || (job.design.search && job.design.search->interrupted);
+    return options.progress.stopRequested() || (job.design.search && job.design.search->interrupted());
   };
   if (job.design.valid && !interrupted()) {
     job.rating = rateCedInverters(network, job.design, ratingPoints(network, generated), rating_options);
@@ -110,7 +96,7 @@ MainJob runMainJob(const Network& network, const MainJobOptions& options) {
     job.verification = verifyConfiguration(network, job.rating.control, verification_options, generated);
     job.interrupted = job.verification.interrupted;
   }
-  judge(network, job);
+  judge(job);
   return job;
 }
 

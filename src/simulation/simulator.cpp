@@ -12,36 +12,6 @@
 
 namespace cedplan {
 
-const char* toString(SimulationStatus status) {
-  switch (status) {
-    case SimulationStatus::Ok: return "ok";
-    case SimulationStatus::InvalidInput: return "invalid_input";
-    case SimulationStatus::NoInitialEquilibrium: return "no_initial_equilibrium";
-    case SimulationStatus::IntegratorFailure: return "integrator_failure";
-    case SimulationStatus::NonFinite: return "non_finite";
-  }
-  return "?";
-}
-
-std::vector<std::string> simulationOptionProblems(const SimulationOptions& options) {
-  std::vector<std::string> problems;
-  const auto positive = [&](const char* key, double value) {
-    if (!(value > 0.0) || !std::isfinite(value)) {
-      std::ostringstream msg;
-      msg << "sim." << key << " = " << value << ". Violated constraint: 0 < sim." << key << " < inf";
-      problems.push_back(msg.str());
-    }
-  };
-  positive("rtol", options.rtol);
-  positive("atol", options.atol);
-  if (options.max_samples == 1)
-    problems.push_back("sim.max_samples = 1. Violated constraint: sim.max_samples = 0 or >= 2");
-  if (options.max_steps <= 0)
-    problems.push_back("sim.max_steps = " + std::to_string(options.max_steps) +
-                       ". Violated constraint: sim.max_steps > 0");
-  return problems;
-}
-
 namespace {
 
 std::string joined(const std::vector<std::string>& problems) {
@@ -98,7 +68,7 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
                      std::vector<double> initial_state, const SimulationOptions& options,
                      SimulationResult result) {
   DroopDynamics dynamics(network, control);
-  detail::RunMonitor monitor(dynamics, control, scenario.duration, options.max_samples);
+  detail::RunMonitor monitor(dynamics, control, scenario.duration, options.seriesSamples());
   std::vector<double> y = std::move(initial_state);
   try {
     detail::CvodeIntegrator integrator(dynamics, options.rtol, options.atol, options.max_steps);
@@ -147,7 +117,8 @@ SimulationResult invalid(std::string message) {
 // Checks shared by both entry points; empty when the run can start.
 std::string inputProblems(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
                           const SimulationOptions& options) {
-  std::vector<std::string> problems = simulationOptionProblems(options);
+  std::vector<std::string> problems;
+  for (const OptionProblem& p : optionProblems(options)) problems.push_back(p.message());
   const std::vector<std::string> control_problems = controlProblems(network, control);
   problems.insert(problems.end(), control_problems.begin(), control_problems.end());
   if (const std::string s = scenarioProblems(network, scenario); !s.empty()) problems.push_back(s);

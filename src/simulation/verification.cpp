@@ -58,24 +58,12 @@ std::vector<std::size_t> underRated(const Network& network, const ControlConfigu
 
 }  // namespace
 
-std::vector<std::string> verificationOptionProblems(const VerificationOptions& options) {
-  std::vector<std::string> problems = simulationOptionProblems(options.simulation);
-  if (!(options.step_time > 0.0 && std::isfinite(options.step_time)))
-    problems.push_back("step time must be a positive number of seconds");
-  if (options.duration && !(*options.duration > options.step_time && std::isfinite(*options.duration)))
-    problems.push_back("duration must be a finite number of seconds after the step time");
-  if (!(options.flow_tolerance >= 0.0 && options.flow_tolerance < 1.0))
-    problems.push_back("flow tolerance must lie in [0, 1)");
+std::vector<OptionProblem> verificationOptionProblems(const VerificationOptions& options) {
+  std::vector<OptionProblem> problems = optionProblems(options);
+  if (options.duration && std::isfinite(options.step_time) && !(*options.duration > options.step_time))
+    problems.push_back({"duration", optionValueText(*options.duration),
+                        "duration > step_time = " + optionValueText(options.step_time)});
   return problems;
-}
-
-const char* toString(ScenarioOrigin origin) {
-  switch (origin) {
-    case ScenarioOrigin::File: return "file";
-    case ScenarioOrigin::Stress: return "stress";
-    case ScenarioOrigin::Sample: return "sample";
-  }
-  return "?";
 }
 
 bool ScenarioVerification::cedHolds() const {
@@ -86,18 +74,12 @@ bool ScenarioVerification::cedHolds() const {
 DroopPrediction predictDroop(const Network& network, const Scenario& scenario) {
   DroopPrediction prediction;
   prediction.exact = network.isRadial();
-  prediction.loadability = INFINITY;
-  std::vector<double> starts{0.0};
-  for (const ScenarioStep& step : scenario.steps) starts.push_back(step.at);
-  for (const double at : starts) {
-    const CutCheck check = checkCuts(network, inputsAt(scenario, network.numBuses(), at));
-    prediction.equilibrium_excluded = prediction.equilibrium_excluded || check.equilibrium_excluded;
-    if (check.loadability < prediction.loadability) {
-      prediction.loadability = check.loadability;
-      prediction.at = at;
-      prediction.critical_cut = check.critical_cut;
-    }
-  }
+  const ScenarioCutCheck cuts = checkScenarioCuts(network, scenario);
+  const PieceCutCheck& worst = cuts.pieces[cuts.worst];
+  prediction.equilibrium_excluded = cuts.equilibriumExcluded();
+  prediction.loadability = worst.check.loadability;
+  prediction.at = worst.at;
+  prediction.critical_cut = worst.check.critical_cut;
   return prediction;
 }
 

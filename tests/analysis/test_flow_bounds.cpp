@@ -68,9 +68,9 @@ bool notLooser(double tightened, double faithful, bool upper) {
 }  // namespace
 
 TEST_CASE("bound method names parse and print", "[bounds]") {
-  CHECK(parseBoundMethod("faithful") == BoundMethod::Faithful);
-  CHECK(parseBoundMethod("tightened") == BoundMethod::Tightened);
-  CHECK_FALSE(parseBoundMethod("lp-ish").has_value());
+  CHECK(parseEnum<BoundMethod>("faithful") == BoundMethod::Faithful);
+  CHECK(parseEnum<BoundMethod>("tightened") == BoundMethod::Tightened);
+  CHECK_FALSE(parseEnum<BoundMethod>("lp-ish").has_value());
   CHECK(std::string(toString(BoundMethod::Faithful)) == "faithful");
   CHECK(std::string(toString(BoundMethod::Tightened)) == "tightened");
 }

@@ -21,7 +21,7 @@ namespace {
 std::vector<BoundMethod> allMethods() {
   std::vector<BoundMethod> methods;
   for (const char* name : {"faithful", "tightened", "lp"})
-    if (const auto m = parseBoundMethod(name)) methods.push_back(*m);
+    if (const auto m = parseEnum<BoundMethod>(name)) methods.push_back(*m);
   return methods;
 }
 

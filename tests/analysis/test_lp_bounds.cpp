@@ -145,7 +145,7 @@ std::optional<FlowBounds> lpBounds(const Network& net, const KeyLineSet& key, bo
 }  // namespace
 
 TEST_CASE("lp parses and prints; its rows carry no sourcing/sinking split", "[lp-bounds]") {
-  CHECK(parseBoundMethod("lp") == BoundMethod::Lp);
+  CHECK(parseEnum<BoundMethod>("lp") == BoundMethod::Lp);
   CHECK(std::string(toString(BoundMethod::Lp)) == "lp");
   const Network net = sixBusRadial();
   const FlowBounds fb = boundLineFlows(net, KeyLineSet(net.numLines()), BoundMethod::Lp);

@@ -1,4 +1,5 @@
 #pragma once
+#include "cedplan/model/enum_names.hpp"
 #include <optional>
 #include <string_view>
 
@@ -11,7 +12,9 @@ enum class BoundMethod {
   Lp,         // exact optimum of the flow relaxation (CLP): never looser, monotone
 };
 
-[[nodiscard]] const char* toString(BoundMethod method);
-[[nodiscard]] std::optional<BoundMethod> parseBoundMethod(std::string_view text);
+template <>
+struct EnumNames<BoundMethod> {
+  static constexpr std::array<EnumName<BoundMethod>, 3> entries{{{BoundMethod::Faithful, "faithful"}, {BoundMethod::Tightened, "tightened"}, {BoundMethod::Lp, "lp"}}};
+};
 
 }  // namespace cedplan

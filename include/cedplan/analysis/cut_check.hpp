@@ -37,4 +37,18 @@ struct CutCheck {
 // no exceptions for such a network, see CutCheck::finite_inputs for inputs it cannot judge.
 [[nodiscard]] CutCheck checkCuts(const Network& network, const Injections& inputs);
 
+// Theorem 3.1 at one piece of a piecewise-constant scenario (from its start `at`).
+struct PieceCutCheck {
+  double at = 0.0;
+  CutCheck check;
+};
+
+// Theorem 3.1 over every piece of `scenario` (t = 0, then each step), and the least loadable.
+struct ScenarioCutCheck {
+  std::vector<PieceCutCheck> pieces;
+  std::size_t worst = 0;  // index of the piece with the least loadability (the first among equals)
+  [[nodiscard]] bool equilibriumExcluded() const;  // in some piece
+};
+[[nodiscard]] ScenarioCutCheck checkScenarioCuts(const Network& network, const Scenario& scenario);
+
 }  // namespace cedplan

@@ -7,6 +7,7 @@
 #include "cedplan/model/ids.hpp"
 #include "cedplan/model/key_line_set.hpp"
 #include "cedplan/model/network.hpp"
+#include "cedplan/model/options.hpp"
 
 namespace cedplan {
 
@@ -40,66 +41,66 @@ struct FlowBounds {
   std::vector<LineFlowBounds> lines;  // per line, empty when UnboundedCycle
 };
 
-// How to bound: the method, and for BoundMethod::Lp whether the per-line capacity rows
-// |P| <= B*V*V are in the relaxation (SPEC §5; `--no-capacity-rows` drops them). Ignored
-// by faithful and tightened.
+// How to bound (SPEC §5): the method, and for BoundMethod::Lp whether the per-line capacity
+// rows |P| <= B*V*V are in the relaxation. Ignored by faithful and tightened.
 struct BoundOptions {
   BoundMethod method = BoundMethod::Faithful;
   bool capacity_rows = true;
+
+  BoundOptions() = default;
+  BoundOptions(BoundMethod m, bool rows = true) : method(m), capacity_rows(rows) {}  // NOLINT: implicit on purpose
+
+  template <class Self, class Visitor>
+  static void forEachOption(Self& self, Visitor&& visit) {
+    visit(OptionInfo{"method", "How line flows are bounded (SPEC §5)"}, self.method);
+    visit(OptionInfo{"capacity_rows", "lp: the |P| <= B*V*V row of every line (on by default)"}, self.capacity_rows);
+  }
 };
 
 struct HalfEdgeBuffers;  // private, src/analysis/half_edge_bounds.hpp
-struct LpBoundsCache;    // private, src/analysis/lp_bounds.hpp
+struct LpBoundsEngine;   // private, src/analysis/lp_bounds.hpp
 
-// Reusable buffers for Procedure 5.1: callers that bound many key line sets (Procedure 5.2,
-// benchmarks) keep one workspace so that repeated calls allocate nothing. For BoundMethod::Lp
-// it also keeps one CLP model per network, warm-started across key line sets. Not
-// thread-safe: one workspace per thread.
-class BoundsWorkspace {
+// Procedure 5.1 / the LP bounds of one network, for any number of key line sets: it owns the
+// half-edge buffers and, for BoundMethod::Lp, one CLP model of the network, warm-started from
+// the last basis across key line sets (so repeated calls allocate nothing and re-solve little).
+// `network` must outlive the evaluator. Not thread-safe: one evaluator per thread.
+class FlowBoundEvaluator {
  public:
-  BoundsWorkspace();
-  ~BoundsWorkspace();
-  BoundsWorkspace(BoundsWorkspace&&) noexcept;
-  BoundsWorkspace& operator=(BoundsWorkspace&&) noexcept;
-  BoundsWorkspace(const BoundsWorkspace&) = delete;
-  BoundsWorkspace& operator=(const BoundsWorkspace&) = delete;
+  FlowBoundEvaluator(const Network& network, BoundOptions options);
+  ~FlowBoundEvaluator();
+  FlowBoundEvaluator(FlowBoundEvaluator&&) noexcept;
+  FlowBoundEvaluator& operator=(FlowBoundEvaluator&&) noexcept;
+  FlowBoundEvaluator(const FlowBoundEvaluator&) = delete;
+  FlowBoundEvaluator& operator=(const FlowBoundEvaluator&) = delete;
 
-  [[nodiscard]] HalfEdgeBuffers& buffers() { return *buffers_; }
-  [[nodiscard]] LpBoundsCache& lpCache() { return *lp_; }
+  [[nodiscard]] const Network& network() const { return *network_; }
+  [[nodiscard]] const BoundOptions& options() const { return options_; }
+
+  // Procedure 5.1, eqs. (104)-(123): bounds on every line flow given the key line set.
+  // Faithful fails (UnboundedCycle) exactly when the non-key lines contain a cycle; so does
+  // tightened (a key line on a cycle caps it: see src/analysis/half_edge_bounds.hpp).
+  // Lp (docs/lp-method.md) never fails that way: with the capacity rows every bound is finite;
+  // without them a key-free cycle gives +-inf on its lines (status Ok). When no point of the
+  // range satisfies the key line limits the status is Infeasible, not satisficing (lines
+  // empty). Lp throws LpSolveError (flow_relaxation.hpp) only when CLP itself fails.
+  [[nodiscard]] FlowBounds bounds(const KeyLineSet& key);
+
+  // Theorem 5.1 test only (same verdict as bounds(key).satisficing; faithful and lp stop at the
+  // first failing line).
+  [[nodiscard]] bool isSatisficing(const KeyLineSet& key);
 
  private:
+  const Network* network_;
+  BoundOptions options_;
   std::unique_ptr<HalfEdgeBuffers> buffers_;
-  std::unique_ptr<LpBoundsCache> lp_;
+  std::unique_ptr<LpBoundsEngine> lp_;  // BoundMethod::Lp only
 };
 
-// Procedure 5.1, eqs. (104)-(123): bounds on every line flow given the key line set.
-// Faithful fails (UnboundedCycle) exactly when the non-key lines contain a cycle; so does
-// tightened (a key line on a cycle caps it: see docs in src/analysis/half_edge_bounds.hpp).
-// Lp (docs/lp-method.md) never fails that way: with the capacity rows every bound is finite;
-// without them a key-free cycle gives +-inf on its lines (status Ok). When no point of the
-// range satisfies the key line limits the status is Infeasible, not satisficing (lines
-// empty). Lp throws LpSolveError (flow_relaxation.hpp) only when CLP itself fails.
-// The BoundMethod overloads use BoundOptions{method}.
+// One-off forms of the evaluator's calls (a fresh evaluator each).
 [[nodiscard]] FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key,
-                                        BoundMethod method);
-[[nodiscard]] FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key,
-                                        BoundMethod method, BoundsWorkspace& workspace);
-
-[[nodiscard]] FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key,
-                                        const BoundOptions& options);
-[[nodiscard]] FlowBounds boundLineFlows(const Network& network, const KeyLineSet& key,
-                                        const BoundOptions& options, BoundsWorkspace& workspace);
-
-// Theorem 5.1 test only (same computation, no per-line output kept; faithful and lp stop at
-// the first failing line).
+                                        const BoundOptions& options = {});
 [[nodiscard]] bool isConstraintSatisficing(const Network& network, const KeyLineSet& key,
-                                           BoundMethod method);
-[[nodiscard]] bool isConstraintSatisficing(const Network& network, const KeyLineSet& key,
-                                           BoundMethod method, BoundsWorkspace& workspace);
-[[nodiscard]] bool isConstraintSatisficing(const Network& network, const KeyLineSet& key,
-                                           const BoundOptions& options);
-[[nodiscard]] bool isConstraintSatisficing(const Network& network, const KeyLineSet& key,
-                                           const BoundOptions& options, BoundsWorkspace& workspace);
+                                           const BoundOptions& options = {});
 
 // Directed bounds UB(tail -> other end) / LB(tail -> other end) of line l (SPEC §8).
 [[nodiscard]] double directedUpper(const Network& network, const FlowBounds& bounds, LineIndex l,

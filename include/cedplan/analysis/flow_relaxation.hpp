@@ -1,4 +1,5 @@
 #pragma once
+#include "cedplan/model/enum_names.hpp"
 #include <memory>
 #include <optional>
 #include <span>
@@ -21,7 +22,10 @@ enum class LpStatus {
   Failed,      // the solver gave up; the message says how
 };
 
-[[nodiscard]] const char* toString(LpStatus status);
+template <>
+struct EnumNames<LpStatus> {
+  static constexpr std::array<EnumName<LpStatus>, 4> entries{{{LpStatus::Optimal, "optimal"}, {LpStatus::Unbounded, "unbounded"}, {LpStatus::Infeasible, "infeasible"}, {LpStatus::Failed, "failed"}}};
+};
 
 // The LP could not be solved (CLP gave up, or the range admits no balanced operating point);
 // the message names the failing call.

@@ -1,4 +1,5 @@
 #pragma once
+#include "cedplan/model/enum_names.hpp"
 #include <string>
 #include <vector>
 
@@ -16,8 +17,14 @@ enum class Placement {
 
 enum class PlacementPolicy { Auto, Asymmetric, Symmetric };
 
-[[nodiscard]] const char* toString(Placement placement);
-[[nodiscard]] const char* toString(PlacementPolicy policy);
+template <>
+struct EnumNames<Placement> {
+  static constexpr std::array<EnumName<Placement>, 2> entries{{{Placement::Asymmetric, "asymmetric"}, {Placement::Symmetric, "symmetric"}}};
+};
+template <>
+struct EnumNames<PlacementPolicy> {
+  static constexpr std::array<EnumName<PlacementPolicy>, 3> entries{{{PlacementPolicy::Auto, "auto"}, {PlacementPolicy::Asymmetric, "asymmetric"}, {PlacementPolicy::Symmetric, "symmetric"}}};
+};
 
 // One CED inverter: bus k with sigma(k) = partner, enforcing `line`.
 struct CedAssignment {

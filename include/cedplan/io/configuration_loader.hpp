@@ -5,7 +5,7 @@
 
 #include "cedplan/io/diagnostic.hpp"
 #include "cedplan/model/network.hpp"
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/control_configuration.hpp"
 
 namespace cedplan {
 

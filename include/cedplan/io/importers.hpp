@@ -3,6 +3,7 @@
 // Each returns the YAML text (with a comment header recording the source, the conventions
 // and every default applied), notes on what was changed, and, on failure, every problem as
 // a Diagnostic located in the source file. No exception escapes these functions.
+#include "cedplan/model/enum_names.hpp"
 #include <cstddef>
 #include <filesystem>
 #include <optional>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "cedplan/io/diagnostic.hpp"
+#include "cedplan/model/options.hpp"
 
 namespace cedplan {
 
@@ -35,23 +37,54 @@ struct ImportOptions {
   // range [-F*Pd, F*Pd] instead of being a passive network bus (0 = off). Designing CED placement
   // for a new microgrid needs inverters where key lines end (Definition 6.6).
   double storage_at_loads = 0.0;
+
+  template <class Self, class Visitor>
+  static void forEachOption(Self& self, Visitor&& visit) {
+    visit(OptionInfo{"include_out_of_service", "Also status-0 branches / open switches"}, self.include_out_of_service);
+    visit(OptionInfo{"load_range", "pl_max = factor x load", OptionRule::atLeast(0.0)}, self.load_range);
+    visit(OptionInfo{"slack_as_infinite", "Reference bus / external grid becomes an infinite bus"},
+          self.slack_as_infinite);
+    visit(OptionInfo{"droop_gain", "R at every inverter, rad/s per p.u.", OptionRule::positive()}, self.droop_gain);
+    visit(OptionInfo{"inverter_d_load", "D' at inverter buses", OptionRule::atLeast(0.0)}, self.inverter_load_damping);
+    visit(OptionInfo{"network_d_load", "D' at network buses (> 0)", OptionRule::positive()}, self.network_load_damping);
+    visit(OptionInfo{"unrated_pmax_fraction", "pmax / C for unrated branches", OptionRule::openInterval(0.0, 1.0)},
+          self.unrated_pmax_fraction);
+    visit(OptionInfo{"pmax_clamp_fraction", "pmax / C where the rating is >= C", OptionRule::openInterval(0.0, 1.0)},
+          self.pmax_clamp_fraction);
+    visit(OptionInfo{"storage_at_loads", "MATPOWER: load buses get a storage inverter of range +-F*Pd (0 = passive)",
+                     OptionRule::atLeast(0.0)},
+          self.storage_at_loads);
+  }
 };
 
 struct MatpowerImportOptions {
   ImportOptions common;
   bool voltage_from_case = false;  // --use-case-voltage: V = Vm of the case instead of 1.0
+
+  template <class Self, class Visitor>
+  static void forEachOption(Self& self, Visitor&& visit) {
+    visit(OptionInfo{"use_case_voltage", "MATPOWER: V = Vm of the case instead of 1.0"}, self.voltage_from_case);
+  }
 };
 
 // Which distributed energy resources of the CIGRE MV network become inverters
 // (pandapower's create_cigre_network_mv(with_der=...)); LV has none.
 enum class CigreDerVariant { None, PvWind, All };
-[[nodiscard]] std::optional<CigreDerVariant> parseCigreDerVariant(std::string_view text);  // none|pv_wind|all
-[[nodiscard]] const char* toString(CigreDerVariant variant);
+template <>
+struct EnumNames<CigreDerVariant> {
+  static constexpr std::array<EnumName<CigreDerVariant>, 3> entries{{{CigreDerVariant::None, "none"}, {CigreDerVariant::PvWind, "pv_wind"}, {CigreDerVariant::All, "all"}}};
+};
 
 struct CigreImportOptions {
   ImportOptions common;
   double base_mva = 1.0;                        // --base-mva: S_base of the per-unit system (> 0)
   CigreDerVariant der = CigreDerVariant::All;   // --der none|pv_wind|all
+
+  template <class Self, class Visitor>
+  static void forEachOption(Self& self, Visitor&& visit) {
+    visit(OptionInfo{"base_mva", "CIGRE: per-unit base power, MVA", OptionRule::positive()}, self.base_mva);
+    visit(OptionInfo{"der", "CIGRE MV: which distributed energy resources become inverters"}, self.der);
+  }
 };
 
 // One thing the importer did that the user should know (a merge, a dropped island, a clamp).

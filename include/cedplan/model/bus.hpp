@@ -1,4 +1,5 @@
 #pragma once
+#include "cedplan/model/enum_names.hpp"
 #include <string>
 
 namespace cedplan {
@@ -10,7 +11,10 @@ enum class BusKind {
   Infinite,  // stiff grid: fixed angle and frequency, D = infinity
 };
 
-[[nodiscard]] const char* toString(BusKind kind);
+template <>
+struct EnumNames<BusKind> {
+  static constexpr std::array<EnumName<BusKind>, 3> entries{{{BusKind::Inverter, "inverter"}, {BusKind::Network, "network"}, {BusKind::Infinite, "infinite"}}};
+};
 
 // One bus with its parameters and its part of the expected operating range (Definition 5.1).
 // Units: p.u. for powers, rad/s per p.u. for R, p.u. per rad/s for D'.

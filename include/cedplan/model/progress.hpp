@@ -4,6 +4,7 @@
 // stop with a consistent partial result, whether it should; it never reads a terminal or a signal
 // itself. Options structs hold a `Progress`; the default one reports nothing and never stops, so
 // callers that do not care are unchanged.
+#include "cedplan/model/enum_names.hpp"
 #include <cstdint>
 
 namespace cedplan {
@@ -15,7 +16,10 @@ enum class ProgressStage {
   Batch,         // network files designed
 };
 
-[[nodiscard]] const char* toString(ProgressStage stage);
+template <>
+struct EnumNames<ProgressStage> {
+  static constexpr std::array<EnumName<ProgressStage>, 4> entries{{{ProgressStage::Search, "search"}, {ProgressStage::Rating, "rating"}, {ProgressStage::Verification, "verify"}, {ProgressStage::Batch, "batch"}}};
+};
 
 // Implemented by whoever shows progress (the CLI's terminal line, a test). Both functions may be
 // called from any thread of a search's worker pool, concurrently: implementations must be

@@ -4,6 +4,7 @@
 // optionally the critical cut of Theorem 3.1 (the shaded side V_C, the cut lines dashed).
 // Layout: Boost.Graph's Kamada-Kawai spring layout started from a circle (deterministic), per
 // connected component.
+#include "cedplan/model/enum_names.hpp"
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,7 +12,10 @@
 namespace cedplan {
 
 enum class DiagramBusKind { Inverter, Storage, Load, Passive, Infinite };
-[[nodiscard]] const char* toString(DiagramBusKind kind);
+template <>
+struct EnumNames<DiagramBusKind> {
+  static constexpr std::array<EnumName<DiagramBusKind>, 5> entries{{{DiagramBusKind::Inverter, "inverter"}, {DiagramBusKind::Storage, "storage"}, {DiagramBusKind::Load, "load"}, {DiagramBusKind::Passive, "passive"}, {DiagramBusKind::Infinite, "infinite"}}};
+};
 
 struct DiagramBus {
   std::string id;

@@ -12,6 +12,7 @@
 #include "cedplan/analysis/range_points.hpp"
 #include "cedplan/model/ids.hpp"
 #include "cedplan/model/network.hpp"
+#include "cedplan/model/options.hpp"
 #include "cedplan/model/progress.hpp"
 #include "cedplan/simulation/control.hpp"
 
@@ -67,7 +68,7 @@ struct CedRatingChoice {
 
 struct RatingOptions {
   std::vector<double> epsilons = {0.2, 0.15, 0.1, 0.07, 0.05, 0.03, 0.02, 0.01};  // each in (0, 1)
-  double gamma_margin = 1.1;  // gamma_max = eq. (157) bound * margin, margin >= 1
+  // gamma_max = eq. (157) bound x Design::gamma_margin (the margin the design was sized with)
   // Duty evaluations over all points (stage Rating, total unknown); a stop request ends the
   // epsilon search with the candidates chosen so far.
   Progress progress;
@@ -81,8 +82,8 @@ struct RatingResult {
   std::vector<std::string> problems;     // unsolved points under `control`, invalid input
 };
 
-// Every problem with the options ("rating.epsilons[2] = 1.5. Violated constraint: 0 < epsilon < 1").
-[[nodiscard]] std::vector<std::string> ratingOptionProblems(const RatingOptions& options);
+// Every problem with the options ("epsilons[2] = 1.5: must satisfy 0 < epsilons[2] < 1").
+[[nodiscard]] std::vector<OptionProblem> ratingOptionProblems(const RatingOptions& options);
 
 // Steady-state duty of each CED inverter of `control` over `points`: the equilibrium of each
 // point's inputs under the Definition 6.7 configuration with the gain of eq. (138). Points

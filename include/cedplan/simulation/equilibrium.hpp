@@ -1,6 +1,7 @@
 #pragma once
 // Steady state of the droop / CED dynamics for constant inputs: every bus at one common
 // frequency offset (0 with an infinite bus), found by a damped Newton method.
+#include "cedplan/model/enum_names.hpp"
 #include <string>
 #include <vector>
 
@@ -16,7 +17,10 @@ enum class EquilibriumStatus {
   OutsidePrincipalRegion,  // a solution with some |theta_line| >= pi/2 (not accepted)
 };
 
-[[nodiscard]] const char* toString(EquilibriumStatus status);
+template <>
+struct EnumNames<EquilibriumStatus> {
+  static constexpr std::array<EnumName<EquilibriumStatus>, 3> entries{{{EquilibriumStatus::Converged, "converged"}, {EquilibriumStatus::NoConvergence, "no_convergence"}, {EquilibriumStatus::OutsidePrincipalRegion, "outside_principal_region"}}};
+};
 
 struct Equilibrium {
   EquilibriumStatus status = EquilibriumStatus::NoConvergence;

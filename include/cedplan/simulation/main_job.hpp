@@ -2,7 +2,9 @@
 // The main job of `cedplan run`: design (Theorem 5.1, Definitions 6.6/6.7), rating-aware choice
 // of epsilon (SPEC §9 'Rating'), then verification of every scenario under the configuration and
 // under plain droop, and one verdict.
+#include "cedplan/model/enum_names.hpp"
 #include <optional>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -13,12 +15,23 @@
 namespace cedplan {
 
 struct MainJobOptions {
-  DesignOptions design;
+  DesignOptions design;  // design.epsilon is the design's starting ramp width (see epsilon)
   VerificationOptions verification;
-  std::optional<double> fixed_epsilon;  // use this epsilon instead of the rating-aware search
+  std::optional<double> epsilon;  // a fixed ramp width for every CED line, instead of the rating-aware search
   // Reported to and asked by every stage (it replaces design.search.progress and
   // verification.progress); a stop request ends the job after the current step, interrupted.
   Progress progress;
+
+  template <class Self, class Visitor>
+  static void forEachOption(Self& self, Visitor&& visit) {
+    DesignOptions::forEachOption(self.design, [&](const OptionInfo& info, auto& value) {
+      if (std::string_view(info.name) != "epsilon") visit(info, value);  // run's --epsilon is the one below
+    });
+    visit(OptionInfo{"epsilon", "Fix the ramp width of eq. (138) (default: the largest candidate within rating)",
+                     OptionRule::openInterval(0.0, 1.0)},
+          self.epsilon);
+    VerificationOptions::forEachOption(self.verification, visit);
+  }
 };
 
 enum class Verdict {
@@ -27,15 +40,37 @@ enum class Verdict {
   Invalid,               // no valid design, or some scenario failed under CED
   Interrupted,           // stopped on request before every scenario was verified: not known
 };
-[[nodiscard]] const char* toString(Verdict verdict);
+template <>
+struct EnumNames<Verdict> {
+  static constexpr std::array<EnumName<Verdict>, 4> entries{{{Verdict::Valid, "valid"}, {Verdict::NeedsLargerCedRating, "needs_larger_ced_rating"}, {Verdict::Invalid, "invalid"}, {Verdict::Interrupted, "interrupted"}}};
+};
+
+// One reason why the verdict is not Valid; the words are made by report/ (verdictReasons).
+enum class VerdictReasonKind {
+  Interrupted,       // stopped before every scenario was verified
+  DesignInvalid,     // the design is not valid (Design::checks, Design::selection)
+  CedRunFailed,      // scenario `scenario` under CED: the simulation failed (its status, message)
+  CedNotSynchronized,
+  CedLineExceeded,   // scenario `scenario` under CED: `line` exceeded pmax
+  VerificationProblem,  // Verification::problems[problem]
+  CedUnderRated,     // RatingResult::choices[choice] is not within rating
+};
+
+struct VerdictReason {
+  VerdictReasonKind kind = VerdictReasonKind::DesignInvalid;
+  std::size_t scenario = 0;  // index into Verification::scenarios
+  LineIndex line;
+  std::size_t problem = 0;   // index into Verification::problems
+  std::size_t choice = 0;    // index into RatingResult::choices
+};
 
 struct MainJob {
   Design design;
   RatingResult rating;           // epsilon and gamma_max per CED inverter, duties, ratings needed
   Verification verification;
   Verdict verdict = Verdict::Invalid;
-  std::vector<std::string> reasons;  // why the verdict is not Valid
-  bool interrupted = false;          // stopped by options.progress; verification.scenarios is a prefix
+  std::vector<VerdictReason> reasons;  // why the verdict is not Valid, in the order found
+  bool interrupted = false;            // stopped by options.progress; verification.scenarios is a prefix
 };
 
 [[nodiscard]] MainJob runMainJob(const Network& network, const MainJobOptions& options);

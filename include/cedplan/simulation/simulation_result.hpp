@@ -1,5 +1,6 @@
 #pragma once
 // Plain result data of one verification simulation (SPEC §9). Units: p.u., rad, rad/s, s.
+#include "cedplan/model/enum_names.hpp"
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -18,7 +19,10 @@ enum class SimulationStatus {
   NonFinite,             // the state or its derivative became NaN / infinite
 };
 
-[[nodiscard]] const char* toString(SimulationStatus status);
+template <>
+struct EnumNames<SimulationStatus> {
+  static constexpr std::array<EnumName<SimulationStatus>, 5> entries{{{SimulationStatus::Ok, "ok"}, {SimulationStatus::InvalidInput, "invalid_input"}, {SimulationStatus::NoInitialEquilibrium, "no_initial_equilibrium"}, {SimulationStatus::IntegratorFailure, "integrator_failure"}, {SimulationStatus::NonFinite, "non_finite"}}};
+};
 
 struct LineResult {
   double max_abs_flow = 0.0;  // max over time of max(|P(from,to)|, |P(to,from)|)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cedplan/model/network.hpp"
+#include "cedplan/model/options.hpp"
 #include "cedplan/model/scenario.hpp"
 #include "cedplan/simulation/control.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
@@ -14,14 +15,24 @@
 namespace cedplan {
 
 struct SimulationOptions {
-  double rtol = 1e-8;             // CVODE relative tolerance, > 0
-  double atol = 1e-10;            // CVODE absolute tolerance on angles (rad), > 0
-  std::size_t max_samples = 0;    // time-series samples kept (0 = no series; else >= 2)
-  long max_steps = 2'000'000;     // internal steps over the whole run, > 0
-};
+  double rtol = 1e-8;                // CVODE relative tolerance
+  double atol = 1e-10;               // CVODE absolute tolerance on angles, rad
+  bool series = false;               // keep a downsampled time series
+  std::size_t series_samples = 500;  // samples per series when `series`
+  long max_steps = 2'000'000;        // internal steps over the whole run
 
-// Every problem with the options, e.g. "sim.rtol = -0.001. Violated constraint: sim.rtol > 0".
-[[nodiscard]] std::vector<std::string> simulationOptionProblems(const SimulationOptions& options);
+  [[nodiscard]] std::size_t seriesSamples() const { return series ? series_samples : 0; }
+
+  template <class Self, class Visitor>
+  static void forEachOption(Self& self, Visitor&& visit) {
+    visit(OptionInfo{"rtol", "CVODE relative tolerance", OptionRule::positive()}, self.rtol);
+    visit(OptionInfo{"atol", "CVODE absolute tolerance, rad", OptionRule::positive()}, self.atol);
+    visit(OptionInfo{"series", "Include downsampled time series (t, dw, P_line, P_G, gamma)"}, self.series);
+    visit(OptionInfo{"series_samples", "Samples per series", OptionRule::atLeast(2)}, self.series_samples);
+    visit(OptionInfo{"max_steps", "CVODE internal steps over the whole run", OptionRule::atLeast(1), false},
+          self.max_steps);
+  }
+};
 
 // Simulates `scenario` from the steady state of its initial inputs. Preconditions:
 // checkNetwork(network) is empty and the scenario's bus indices are in range. Never throws for

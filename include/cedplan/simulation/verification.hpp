@@ -2,6 +2,7 @@
 // The main job's verification (SPEC §9): every scenario of the file, the per-line stress
 // extremes and seeded random points of the range, each simulated under the designed CED
 // configuration and under plain droop, with Theorem 3.1's prediction for the droop run.
+#include "cedplan/model/enum_names.hpp"
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -23,16 +24,37 @@ struct VerificationOptions {
   std::size_t samples = 50;           // seeded random balanced points of the range
   std::uint64_t seed = 1;
   double step_time = 1.0;             // generated scenarios step from mid-range at this time, s
-  std::optional<double> duration;     // generated scenarios' length; default from each target's slowest mode
+  std::optional<double> duration;     // generated scenarios' length, s (> step_time); default from each target's slowest mode
   double flow_tolerance = 1e-3;       // relative excess of max |P| over pmax counted as a violation
   Progress progress;                  // scenario k of n (stage Verification); a stop request ends
                                       // the run after the current scenario, marked interrupted
+
+  template <class Self, class Visitor>
+  static void forEachOption(Self& self, Visitor&& visit) {
+    SimulationOptions::forEachOption(self.simulation, visit);
+    visit(OptionInfo{"samples", "Random points of the range to verify"}, self.samples);
+    visit(OptionInfo{"seed", "Seed of the random points"}, self.seed);
+    visit(OptionInfo{"stress", "The per-line stress extremes of the range (on by default)"}, self.stress);
+    visit(OptionInfo{"duration", "Length of generated scenarios, s (default: from the slowest mode)",
+                     OptionRule::positive()},
+          self.duration);
+    visit(OptionInfo{"step_time", "Generated scenarios step from mid-range at this time, s", OptionRule::positive(),
+                     false},
+          self.step_time);
+    visit(OptionInfo{"flow_tolerance", "Relative excess of max |P| over pmax counted as a violation",
+                     OptionRule::halfOpen(0.0, 1.0), false},
+          self.flow_tolerance);
+  }
 };
 
-[[nodiscard]] std::vector<std::string> verificationOptionProblems(const VerificationOptions& options);
+// optionProblems(options) and the rule between two of them (duration > step_time).
+[[nodiscard]] std::vector<OptionProblem> verificationOptionProblems(const VerificationOptions& options);
 
 enum class ScenarioOrigin { File, Stress, Sample };
-[[nodiscard]] const char* toString(ScenarioOrigin origin);
+template <>
+struct EnumNames<ScenarioOrigin> {
+  static constexpr std::array<EnumName<ScenarioOrigin>, 3> entries{{{ScenarioOrigin::File, "file"}, {ScenarioOrigin::Stress, "stress"}, {ScenarioOrigin::Sample, "sample"}}};
+};
 
 // Theorem 3.1 over the pieces of a piecewise-constant scenario.
 struct DroopPrediction {

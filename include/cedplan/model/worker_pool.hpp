@@ -1,0 +1,45 @@
+#pragma once
+// The one thread pool of the library and the CLI (key line searches, batch designs): a fixed
+// set of threads; the caller is worker 0 and takes part in every batch. Tasks are indexed and
+// write their results by index, so results never depend on the thread count.
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace cedplan {
+
+class WorkerPool {
+ public:
+  explicit WorkerPool(std::size_t threads);  // threads >= 1 (0 is read as 1)
+  ~WorkerPool();
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  [[nodiscard]] std::size_t size() const { return threads_.size() + 1; }
+  // task(i, worker) for every i in [0, count), indices handed out in increasing order; returns
+  // when all ran; rethrows the first exception a task threw.
+  void run(std::size_t count, const std::function<void(std::size_t, std::size_t)>& task);
+
+ private:
+  void drain(std::size_t worker);
+  void loop(std::size_t worker);
+
+  std::vector<std::jthread> threads_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable done_;
+  const std::function<void(std::size_t, std::size_t)>* task_ = nullptr;
+  std::size_t count_ = 0;
+  std::atomic<std::size_t> next_{0};
+  std::size_t generation_ = 0;
+  std::size_t active_ = 0;
+  bool stop_ = false;
+  std::exception_ptr error_;
+};
+
+}  // namespace cedplan

@@ -1,0 +1,28 @@
+#include "cedplan/model/options.hpp"
+
+#include <charconv>
+
+namespace cedplan {
+
+std::string optionValueText(double value) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return ec == std::errc() ? std::string(buffer, end) : std::to_string(value);
+}
+
+std::string OptionRule::describe(const std::string& name) const {
+  const bool has_lower = std::isfinite(lower);
+  const bool has_upper = std::isfinite(upper);
+  if (!has_lower && !has_upper) return finite ? name + " finite" : name + " any number";
+  std::string text;
+  if (has_lower) text = optionValueText(lower) + (lower_open ? " < " : " <= ");
+  else if (finite) text = "-inf < ";
+  text += name;
+  if (has_upper) text += (upper_open ? " < " : " <= ") + optionValueText(upper);
+  else if (finite) text += " < inf";
+  return text;
+}
+
+}  // namespace cedplan
