@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "cedplan/analysis/design.hpp"
+#include "cedplan/report/outcome_text.hpp"
 #include "support/example_networks.hpp"
 
 using namespace cedplan;
@@ -13,17 +14,17 @@ using cedplan::testing::lineId;
 namespace {
 const double kD = 10.0 / std::numbers::pi + 0.001;
 
-const DesignCheck& check(const Design& d, const std::string& name) {
+const DesignCheck& check(const Design& d, DesignCheckId id) {
   for (const DesignCheck& c : d.checks)
-    if (c.name == name) return c;
-  FAIL("no check named " << name);
+    if (c.id == id) return c;
+  FAIL("no check " << toString(id));
   return d.checks.front();
 }
 
 void requireAllChecksPass(const Design& d) {
   REQUIRE(d.checks.size() == 5);
   for (const DesignCheck& c : d.checks) {
-    INFO(c.name << ": " << c.detail);
+    INFO(toString(c.id));
     CHECK(c.pass);
   }
 }
@@ -36,7 +37,8 @@ TEST_CASE("six-bus radial, asymmetric: the search picks {3-4}, CED at bus 3, gam
   const Design d = designConfiguration(net, options);
   REQUIRE(d.valid);
   requireAllChecksPass(d);
-  CHECK(d.key_source == "search");
+  CHECK(d.key_source == KeySource::Search);
+  CHECK(d.selection == KeySelectionOutcome::Chosen);
   CHECK(d.key.lines() == std::vector<LineIndex>{lineId(net, "3-4")});
   REQUIRE(d.ced.size() == 1);
   CHECK(d.ced[0].assignment.bus == busId(net, "3"));  // both ends need 9: the from end is kept
@@ -48,8 +50,9 @@ TEST_CASE("six-bus radial, asymmetric: the search picks {3-4}, CED at bus 3, gam
   CHECK(d.ced[0].epsilon == 0.2);
   CHECK(d.droop_buses.size() == 5);
   REQUIRE(d.search.has_value());
-  CHECK(d.search->proven);  // the deployable minimal search proves {3-4} smallest
-  CHECK(d.search->minimum_size == 1u);
+  CHECK(d.search->proven());  // the deployable minimal search proves {3-4} smallest
+  CHECK(d.search->minimumSize() == 1u);
+  CHECK(d.search->summary.stopped_by == SearchStop::None);
 }
 
 TEST_CASE("design with the dissertation's Procedure 5.2 (mode all) picks the same set", "[design]") {
@@ -59,7 +62,7 @@ TEST_CASE("design with the dissertation's Procedure 5.2 (mode all) picks the sam
   const Design d = designConfiguration(net, options);
   REQUIRE(d.valid);
   REQUIRE(d.search.has_value());
-  CHECK(d.search->satisficing.size() == 16);
+  CHECK(d.search->satisficing().size() == 16);
   CHECK(d.key.lines() == std::vector<LineIndex>{lineId(net, "3-4")});
 }
 
@@ -98,7 +101,7 @@ TEST_CASE("six-bus radial, symmetric placement: CED at both ends, gamma_max 5", 
 TEST_CASE("grid-tied, faithful: key 2-4 enforced at bus 2 against the infinite bus", "[design]") {
   const Network net = cedplan::testing::gridTied3();
   DesignOptions options;
-  options.method = BoundMethod::Faithful;
+  options.search.bounds.method = BoundMethod::Faithful;
   const Design d = designConfiguration(net, options);
   REQUIRE(d.valid);
   requireAllChecksPass(d);
@@ -145,14 +148,15 @@ TEST_CASE("meshed: the only cycle runs through network buses, so no configuratio
   const Network net = cedplan::testing::sixBusMeshed();
   const Design d = designConfiguration(net, DesignOptions{});
   CHECK_FALSE(d.valid);
-  CHECK_THAT(d.reason, Catch::Contains("admits a Definition 6.6 placement"));
+  CHECK(d.selection == KeySelectionOutcome::NoneDeployable);
+  CHECK_THAT(designReason(net, d), Catch::Contains("admits a Definition 6.6 placement"));
   REQUIRE(d.search.has_value());
-  CHECK(d.search->proven);  // proven: no deployable satisficing set exists
+  CHECK(d.search->proven());  // proven: no deployable satisficing set exists
   // The smallest satisficing set is reported: it passes Theorem 5.1 but has a line between two
   // network buses (every satisficing set must break the cycle 4-5-6 of network buses).
-  CHECK(check(d, "theorem_5_1").pass);
-  CHECK_FALSE(check(d, "key_lines_deployable").pass);
-  CHECK_THAT(check(d, "key_lines_deployable").detail, Catch::Contains("is a network bus"));
+  CHECK(check(d, DesignCheckId::Theorem51).pass);
+  CHECK_FALSE(check(d, DesignCheckId::KeyLinesDeployable).pass);
+  CHECK_THAT(checkDetail(net, d, check(d, DesignCheckId::KeyLinesDeployable)), Catch::Contains("is a network bus"));
 }
 
 TEST_CASE("a given key line at a network bus is reported undeployable", "[design]") {
@@ -163,11 +167,12 @@ TEST_CASE("a given key line at a network bus is reported undeployable", "[design
   options.key = key;
   const Design d = designConfiguration(net, options);
   CHECK_FALSE(d.valid);
-  CHECK(d.key_source == "given");
-  CHECK(check(d, "theorem_5_1").pass);
-  CHECK_FALSE(check(d, "key_lines_deployable").pass);
-  CHECK_FALSE(check(d, "definition_6_6").pass);
-  CHECK_THAT(d.reason, Catch::Contains("bus 1 is a network bus"));
+  CHECK(d.key_source == KeySource::Given);
+  CHECK(check(d, DesignCheckId::Theorem51).pass);
+  CHECK_FALSE(check(d, DesignCheckId::KeyLinesDeployable).pass);
+  CHECK(check(d, DesignCheckId::KeyLinesDeployable).lines == std::vector<LineIndex>{lineId(net, "1-2")});
+  CHECK_FALSE(check(d, DesignCheckId::Definition66).pass);
+  CHECK_THAT(designReason(net, d), Catch::Contains("bus 1 is a network bus"));
 }
 
 TEST_CASE("a given key set that is not satisficing fails Theorem 5.1", "[design]") {
@@ -178,14 +183,52 @@ TEST_CASE("a given key set that is not satisficing fails Theorem 5.1", "[design]
   options.key = key;
   const Design d = designConfiguration(net, options);
   CHECK_FALSE(d.valid);
-  CHECK_FALSE(check(d, "theorem_5_1").pass);
-  CHECK_THAT(check(d, "theorem_5_1").detail, Catch::Contains("3-4"));
+  CHECK_FALSE(check(d, DesignCheckId::Theorem51).pass);
+  CHECK(check(d, DesignCheckId::Theorem51).lines == std::vector<LineIndex>{lineId(net, "3-4")});
+  CHECK(checkDetail(net, d, check(d, DesignCheckId::Theorem51)) == "bounds exceed pmax on 3-4");
+  CHECK(designReason(net, d) == "theorem_5_1: bounds exceed pmax on 3-4");
 }
 
 TEST_CASE("design options are validated", "[design]") {
   DesignOptions options;
-  CHECK(designOptionProblems(options).empty());
+  CHECK(optionProblems(options).empty());
   options.gamma_margin = 0.9;
   options.epsilon = 1.0;
-  CHECK(designOptionProblems(options).size() == 2);
+  const std::vector<OptionProblem> problems = optionProblems(options);
+  REQUIRE(problems.size() == 2);
+  CHECK(problems[0].message() == "gamma_margin = 0.9: must satisfy 1 <= gamma_margin < inf");
+  CHECK(problems[1].message() == "epsilon = 1: must satisfy 0 < epsilon < 1");
+  options = DesignOptions{};
+  options.search.threads = 0;
+  options.search.time_limit = -1.0;
+  REQUIRE(optionProblems(options).size() == 2);
+  CHECK(optionProblems(options)[0].option == "threads");
+  CHECK(optionProblems(options)[1].option == "time_limit");
+}
+
+TEST_CASE("the design's steps: the chosen key set's deployment is the one checked and reported", "[design]") {
+  // Six-bus radial, symmetric (no infinite bus): {3-4} with CED at 3 and at 4, gamma 5.5 (README).
+  const Network net = cedplan::testing::sixBusRadial();
+  DesignOptions options;
+  const KeySelection selection = selectKeySet(net, options);
+  REQUIRE(selection.outcome == KeySelectionOutcome::Chosen);
+  REQUIRE(selection.deployment.key.lines() == std::vector<LineIndex>{lineId(net, "3-4")});
+  REQUIRE(selection.deployment.placements.size() == 1);
+  CHECK(selection.deployment.placements[0].options.size() == 1);  // auto: the symmetric option only
+  REQUIRE(selection.deployment.ced.size() == 2);
+  CHECK(selection.deployment.worstRequiredGamma() == Approx(5.0).epsilon(1e-9));
+  // The same as the steps run one by one on the chosen set.
+  const KeySetDeployment again = deployKeySet(net, selection.deployment.key, options);
+  CHECK(again.ced.size() == 2);
+  CHECK(again.ced[0].gamma_max_required == selection.deployment.ced[0].gamma_max_required);
+  const Design d = designConfiguration(net, options);
+  REQUIRE(d.valid);
+  CHECK(d.ced[0].gamma_max == Approx(5.5).epsilon(1e-9));
+  CHECK(d.gamma_margin == 1.1);
+  const ControlConfiguration control = controlFromDesign(d);
+  REQUIRE(control.ced.size() == 2);
+  CHECK(control.ced[0].gamma_max == d.ced[0].gamma_max);
+  CHECK(control.ced[1].bus == busId(net, "4"));
+  CHECK(checkDetail(net, d, check(d, DesignCheckId::Definition67)) ==
+        "every gamma_max >= its eq. (157) bound (margin 1.1)");
 }

@@ -109,7 +109,7 @@ TEST_CASE("six-bus meshed, key 4-1: circulations cancel in the exact tau, not in
   const KeyLineSet key = keys(net, {"4-1"});
   const LineIndex line = lineId(net, "4-1");
   const BusIndex k = busId(net, "1");
-  const FlowBounds open_bounds = boundLineFlows(net, key, BoundOptions{.method = BoundMethod::Lp, .capacity_rows = false});
+  const FlowBounds open_bounds = boundLineFlows(net, key, BoundOptions{BoundMethod::Lp, false});
   const TensionBounds open_sum = tensionBounds(net, open_bounds, line, k);
   CHECK(open_sum.tau_max == kInf);
   CHECK(open_sum.tau_min == -kInf);
@@ -134,7 +134,7 @@ TEST_CASE("exact tau is finite on every key line, even without rows; off the key
     const Network net = randomNetwork({4 + seed % 8, 2 + seed % 4, 0.2, seed % 3 == 0}, 9500 + seed);
     KeyLineSet key = randomKeySet(net.numLines(), 0.3, rng);
     if (key.empty()) key.insert(LineIndex{0});
-    if (boundLineFlows(net, key, BoundOptions{.method = BoundMethod::Lp, .capacity_rows = false}).status !=
+    if (boundLineFlows(net, key, BoundOptions{BoundMethod::Lp, false}).status !=
         BoundsStatus::Ok)
       continue;
     std::optional<ExactTension> exact;
@@ -174,7 +174,7 @@ TEST_CASE("exact tau is never looser than eq. (144)-(145) on random trees and me
     const FlowBounds faithful = boundLineFlows(net, key, BoundMethod::Faithful);
     for (const bool rows : {false, true}) {
       const std::optional<FlowBounds> lp_bounds =
-          boundLineFlows(net, key, BoundOptions{.method = BoundMethod::Lp, .capacity_rows = rows});
+          boundLineFlows(net, key, BoundOptions{BoundMethod::Lp, rows});
       if (lp_bounds->status != BoundsStatus::Ok) continue;  // no point of the range fits the key limits
       ExactTension exact(net, key, rowsOption(rows));
       for (const LineIndex line : key.lines()) {

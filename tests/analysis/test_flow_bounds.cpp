@@ -321,13 +321,13 @@ TEST_CASE("the tightened test and bounds are monotone in the key line set", "[bo
 
 TEST_CASE("isConstraintSatisficing agrees with boundLineFlows", "[bounds][property]") {
   std::mt19937_64 rng(3);
-  BoundsWorkspace workspace;
   for (std::uint64_t seed = 0; seed < 60; ++seed) {
     const Network net = randomNetwork({3 + seed % 10, seed % 4, 0.2, seed % 3 == 0}, 2000 + seed);
     const KeyLineSet key = randomKeySet(net.numLines(), 0.6, rng);
-    for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened})
-      CHECK(isConstraintSatisficing(net, key, method, workspace) ==
-            boundLineFlows(net, key, method, workspace).satisficing);
+    for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened}) {
+      FlowBoundEvaluator evaluator(net, method);
+      CHECK(evaluator.isSatisficing(key) == evaluator.bounds(key).satisficing);
+    }
   }
 }
 
@@ -367,14 +367,14 @@ TEST_CASE("Procedure 5.1 on 10,000 lines with key lines is fast", "[bounds][scal
   for (const std::size_t extra : {std::size_t{0}, std::size_t{500}}) {
     const Network net = randomNetwork({10001 - extra, extra, 0.2, true}, 4242 + extra);
     const KeyLineSet key = breakAllCycles(net, randomKeySet(net.numLines(), 0.1, rng));
-    BoundsWorkspace workspace;
     for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened}) {
-      (void)boundLineFlows(net, key, method, workspace);  // warm the workspace
+      FlowBoundEvaluator workspace(net, method);
+      (void)workspace.bounds(key);  // warm the evaluator
       constexpr int kRepeats = 20;
       const auto start = std::chrono::steady_clock::now();
       bool status_ok = true;
       for (int i = 0; i < kRepeats; ++i)
-        status_ok = status_ok && boundLineFlows(net, key, method, workspace).status == BoundsStatus::Ok;
+        status_ok = status_ok && workspace.bounds(key).status == BoundsStatus::Ok;
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kRepeats;
       WARN("Procedure 5.1 (" << toString(method) << "), " << net.numLines() << " lines, " << key.size()

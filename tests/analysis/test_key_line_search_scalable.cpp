@@ -53,13 +53,13 @@ std::vector<Network> smallNetworks(std::size_t count, std::size_t max_lines, std
 // of bruteForceSearch's fresh model per set; still every one of the 2^L subsets.
 BruteForceSearch lpBruteForce(const Network& net, BoundMethod method) {
   const std::size_t num_lines = net.numLines();
-  BoundsWorkspace workspace;
+  FlowBoundEvaluator evaluator(net, method);
   std::vector<KeyLineSet> satisficing;
   for (std::size_t mask = 0; mask < (std::size_t{1} << num_lines); ++mask) {
     KeyLineSet set(num_lines);
     for (std::size_t l = 0; l < num_lines; ++l)
       if ((mask >> l) & 1U) set.insert(LineIndex{l});
-    if (isConstraintSatisficing(net, set, method, workspace)) satisficing.push_back(set);
+    if (evaluator.isSatisficing(set)) satisficing.push_back(set);
   }
   BruteForceSearch brute;
   for (const KeyLineSet& s : satisficing) {
@@ -96,13 +96,15 @@ std::optional<std::size_t> smallestSize(const std::vector<KeyLineSet>& sets) {
 }
 
 void checkProofIndependently(const Network& net, const SearchResult& result, BoundMethod method) {
-  REQUIRE(result.proofs.size() == result.irreducible.size());
-  for (std::size_t i = 0; i < result.irreducible.size(); ++i) {
-    const KeyLineSet& set = result.irreducible[i];
-    CHECK(result.proofs[i].set == set);
+  const std::vector<KeyLineSet> irreducible = result.irreducible();
+  const std::vector<IrreducibilityProof> proofs = result.proofs();
+  REQUIRE(proofs.size() == irreducible.size());
+  for (std::size_t i = 0; i < irreducible.size(); ++i) {
+    const KeyLineSet& set = irreducible[i];
+    CHECK(proofs[i].set == set);
     CHECK(satisfices(net, set, method));
-    REQUIRE(result.proofs[i].removals.size() == set.size());
-    for (const RemovalCheck& check : result.proofs[i].removals) {
+    REQUIRE(proofs[i].removals.size() == set.size());
+    for (const RemovalCheck& check : proofs[i].removals) {
       CHECK(set.contains(check.line));
       CHECK_FALSE(check.satisficing);
       KeyLineSet smaller = set;
@@ -115,7 +117,7 @@ void checkProofIndependently(const Network& net, const SearchResult& result, Bou
 SearchOptions scalable(SearchMode mode, BoundMethod method) {
   SearchOptions options;
   options.mode = mode;
-  options.method = method;
+  options.bounds.method = method;
   return options;
 }
 
@@ -136,25 +138,25 @@ TEST_CASE("minimal equals brute force on random networks, every method", "[searc
       ++compared;
       const BruteForceSearch& brute = *maybe_brute;
       const SearchResult result = searchKeyLineSets(net, scalable(SearchMode::Minimal, method));
-      REQUIRE(result.complete);
-      REQUIRE(result.proven);
+      REQUIRE(result.complete());
+      REQUIRE(result.proven());
       const auto brute_min = smallestSize(brute.satisficing);
       if (!brute_min) {
-        CHECK(result.minimal.empty());
+        CHECK(result.minimal().empty());
         continue;
       }
       ++solved;
-      REQUIRE(result.minimal.size() == 1);
-      const KeyLineSet& best = result.minimal.front();
+      REQUIRE(result.minimal().size() == 1);
+      const KeyLineSet best = result.minimal().front();
       CHECK(best.size() == *brute_min);
-      CHECK(result.minimum_size == brute_min);
-      CHECK(result.lower_bound == brute_min);
-      CHECK(result.gap == std::optional<std::size_t>{0});
+      CHECK(result.minimumSize() == brute_min);
+      CHECK(result.sizeBounds()->lower_bound == brute_min);
+      CHECK(result.gap() == std::optional<std::size_t>{0});
       CHECK(std::find(brute.satisficing.begin(), brute.satisficing.end(), best) != brute.satisficing.end());
       CHECK(std::find(brute.minimal.begin(), brute.minimal.end(), best) != brute.minimal.end());
       checkProofIndependently(net, result, method);
       // Forced lines lie in every satisficing set.
-      for (const LineIndex l : result.forced) {
+      for (const LineIndex l : result.sizeBounds()->forced) {
         ++forced_seen;
         for (const KeyLineSet& s : brute.satisficing) CHECK(s.contains(l));
       }
@@ -174,17 +176,17 @@ TEST_CASE("irreducible results are irreducible, checked independently", "[search
       const auto maybe_brute = tryBruteForce(net, method);
       if (!maybe_brute) continue;
       const SearchResult result = searchKeyLineSets(net, scalable(SearchMode::Irreducible, method));
-      CHECK(result.complete);
+      CHECK(result.complete());
       if (maybe_brute->satisficing.empty()) {  // lp: E itself can fail (no point within the limits)
-        CHECK(result.irreducible.empty());
+        CHECK(result.irreducible().empty());
         continue;
       }
-      REQUIRE_FALSE(result.irreducible.empty());  // E satisfices, so a descent ends somewhere
+      REQUIRE_FALSE(result.irreducible().empty());  // E satisfices, so a descent ends somewhere
       checkProofIndependently(net, result, method);
-      CHECK(result.lower_bound.value() <= result.upper_bound.value());
+      CHECK(result.sizeBounds()->lower_bound.value() <= result.upperBound().value());
       if (method != BoundMethod::Faithful) {  // monotone: no satisficing proper subset at all
         const BruteForceSearch& brute = *maybe_brute;
-        for (const KeyLineSet& set : result.irreducible)
+        for (const KeyLineSet& set : result.irreducible())
           CHECK(std::find(brute.irreducible.begin(), brute.irreducible.end(), set) != brute.irreducible.end());
       }
     }
@@ -210,16 +212,16 @@ TEST_CASE("deployable minimal equals brute force over deployable satisficing set
       SearchOptions options = scalable(SearchMode::Minimal, method);
       options.deployable = true;
       const SearchResult result = searchKeyLineSets(net, options);
-      REQUIRE(result.proven);
+      REQUIRE(result.proven());
       const auto smallest = smallestSize(ok);
       if (!smallest) {
-        CHECK(result.minimal.empty());
+        CHECK(result.minimal().empty());
         continue;
       }
       ++compared;
-      REQUIRE(result.minimal.size() == 1);
-      CHECK(result.minimal.front().size() == *smallest);
-      CHECK(std::find(ok.begin(), ok.end(), result.minimal.front()) != ok.end());
+      REQUIRE(result.minimal().size() == 1);
+      CHECK(result.minimal().front().size() == *smallest);
+      CHECK(std::find(ok.begin(), ok.end(), result.minimal().front()) != ok.end());
     }
   }
   CHECK(compared >= 10);
@@ -233,12 +235,12 @@ TEST_CASE("six-bus radial: minimal and irreducible are {3-4} for every method", 
     INFO(toString(method));
     for (const SearchMode mode : {SearchMode::Minimal, SearchMode::Irreducible}) {
       const SearchResult result = searchKeyLineSets(net, scalable(mode, method));
-      CHECK(result.complete);
-      CHECK(result.proven);
-      CHECK(result.minimal == std::vector<KeyLineSet>{only_3_4});
-      CHECK(result.irreducible == std::vector<KeyLineSet>{only_3_4});
-      CHECK(result.minimum_size == std::optional<std::size_t>{1});
-      CHECK(result.forced == std::vector<LineIndex>{lineId(net, "3-4")});
+      CHECK(result.complete());
+      CHECK(result.proven());
+      CHECK(result.minimal() == std::vector<KeyLineSet>{only_3_4});
+      CHECK(result.irreducible() == std::vector<KeyLineSet>{only_3_4});
+      CHECK(result.minimumSize() == std::optional<std::size_t>{1});
+      CHECK(result.sizeBounds()->forced == std::vector<LineIndex>{lineId(net, "3-4")});
     }
   }
 }
@@ -249,20 +251,20 @@ TEST_CASE("one and two threads give identical results", "[search][scalable]") {
     for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened}) {
       for (const SearchMode mode : {SearchMode::Minimal, SearchMode::Irreducible}) {
         SearchOptions options = scalable(mode, method);
-        options.time_limit_s = 30.0;
+        options.time_limit = 30.0;
         options.threads = 1;
         const SearchResult one = searchKeyLineSets(net, options);
         options.threads = 2;
         const SearchResult two = searchKeyLineSets(net, options);
         INFO(toString(method) << " seed " << seed);
-        CHECK(one.complete);  // not stopped by the clock, else the comparison is moot
-        if (mode == SearchMode::Minimal) CHECK(one.proven);
-        CHECK(one.minimal == two.minimal);
-        CHECK(one.irreducible == two.irreducible);
-        CHECK(one.forced == two.forced);
-        CHECK(one.lower_bound == two.lower_bound);
-        CHECK(one.tested == two.tested);
-        CHECK(one.proven == two.proven);
+        CHECK(one.complete());  // not stopped by the clock, else the comparison is moot
+        if (mode == SearchMode::Minimal) CHECK(one.proven());
+        CHECK(one.minimal() == two.minimal());
+        CHECK(one.irreducible() == two.irreducible());
+        CHECK(one.sizeBounds()->forced == two.sizeBounds()->forced);
+        CHECK(one.sizeBounds()->lower_bound == two.sizeBounds()->lower_bound);
+        CHECK(one.tested() == two.tested());
+        CHECK(one.proven() == two.proven());
       }
     }
   }
@@ -271,17 +273,17 @@ TEST_CASE("one and two threads give identical results", "[search][scalable]") {
 TEST_CASE("a tiny time limit returns the best set, a lower bound and the gap", "[search][scalable]") {
   const Network net = randomNetwork({250, 150, 0.2, false}, 4242);
   SearchOptions options = scalable(SearchMode::Minimal, BoundMethod::Tightened);
-  options.time_limit_s = 1e-3;
+  options.time_limit = 1e-3;
   const SearchResult result = searchKeyLineSets(net, options);
-  CHECK_FALSE(result.complete);
-  CHECK_FALSE(result.proven);
-  CHECK_FALSE(result.minimum_size.has_value());
-  REQUIRE(result.lower_bound.has_value());
-  CHECK(result.note.find("time limit") != std::string::npos);
-  if (!result.minimal.empty()) {
-    CHECK(*result.lower_bound <= result.minimal.front().size());
-    CHECK(result.gap == result.minimal.front().size() - *result.lower_bound);
-    CHECK(satisfices(net, result.minimal.front(), BoundMethod::Tightened));
+  CHECK_FALSE(result.complete());
+  CHECK_FALSE(result.proven());
+  CHECK_FALSE(result.minimumSize().has_value());
+  REQUIRE(result.sizeBounds()->lower_bound.has_value());
+  CHECK(result.summary.stopped_by == SearchStop::TimeLimit);
+  if (!result.minimal().empty()) {
+    CHECK(*result.sizeBounds()->lower_bound <= result.minimal().front().size());
+    CHECK(result.gap() == result.minimal().front().size() - *result.sizeBounds()->lower_bound);
+    CHECK(satisfices(net, result.minimal().front(), BoundMethod::Tightened));
   }
 }
 
@@ -290,17 +292,17 @@ TEST_CASE("400-line network: minimal tightened and faithful end with a proof or 
   REQUIRE(net.numLines() == 399);
   for (const BoundMethod method : {BoundMethod::Tightened, BoundMethod::Faithful}) {
     SearchOptions options = scalable(SearchMode::Minimal, method);
-    options.time_limit_s = 20.0;
+    options.time_limit = 20.0;
     const auto start = std::chrono::steady_clock::now();
     const SearchResult result = searchKeyLineSets(net, options);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::cout << "[search timing] 399 lines, " << toString(method) << ": " << seconds << " s, proven "
-              << result.proven << ", size " << (result.minimal.empty() ? 0 : result.minimal.front().size())
-              << ", lower bound " << result.lower_bound.value_or(0) << ", tested " << result.tested << "\n";
+              << result.proven() << ", size " << (result.minimal().empty() ? 0 : result.minimal().front().size())
+              << ", lower bound " << result.sizeBounds()->lower_bound.value_or(0) << ", tested " << result.tested() << "\n";
     CHECK(seconds < 25.0);
-    REQUIRE(result.minimal.size() == 1);
-    CHECK(satisfices(net, result.minimal.front(), method));
-    CHECK(*result.lower_bound <= result.minimal.front().size());
+    REQUIRE(result.minimal().size() == 1);
+    CHECK(satisfices(net, result.minimal().front(), method));
+    CHECK(*result.sizeBounds()->lower_bound <= result.minimal().front().size());
   }
 }
 
@@ -309,17 +311,17 @@ TEST_CASE("faithful on a 299-line radial network: stopped at the limit with a pr
   // tightened but fails faithful excludes only itself, so large gaps close slowly.
   const Network net = randomNetwork({300, 0, 0.2, false}, 1);
   SearchOptions options = scalable(SearchMode::Minimal, BoundMethod::Faithful);
-  options.time_limit_s = 2.0;
+  options.time_limit = 2.0;
   const SearchResult result = searchKeyLineSets(net, options);
-  REQUIRE(result.minimal.size() == 1);
-  const KeyLineSet& best = result.minimal.front();
+  REQUIRE(result.minimal().size() == 1);
+  const KeyLineSet best = result.minimal().front();
   CHECK(satisfices(net, best, BoundMethod::Faithful));
-  REQUIRE(result.lower_bound.has_value());
-  CHECK(*result.lower_bound <= best.size());
-  CHECK(result.gap == best.size() - *result.lower_bound);
-  CHECK(result.proven == (result.gap == std::optional<std::size_t>{0}));
-  CHECK(result.complete == result.proven);
-  for (const LineIndex l : result.forced) CHECK(best.contains(l));
+  REQUIRE(result.sizeBounds()->lower_bound.has_value());
+  CHECK(*result.sizeBounds()->lower_bound <= best.size());
+  CHECK(result.gap() == best.size() - *result.sizeBounds()->lower_bound);
+  CHECK(result.proven() == (result.gap() == std::optional<std::size_t>{0}));
+  CHECK(result.complete() == result.proven());
+  for (const LineIndex l : result.sizeBounds()->forced) CHECK(best.contains(l));
   std::cout << "[search timing] 299-line radial, faithful, 2 s limit: size " << best.size() << ", lower bound "
-            << *result.lower_bound << ", proven " << result.proven << "\n";
+            << *result.sizeBounds()->lower_bound << ", proven " << result.proven() << "\n";
 }

@@ -23,7 +23,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kLpSlack = 1e-9;  // p.u., LP vs exact values and vs Procedure 5.1
 
-BoundOptions lp(bool capacity_rows) { return BoundOptions{.method = BoundMethod::Lp, .capacity_rows = capacity_rows}; }
+BoundOptions lp(bool capacity_rows) { return BoundOptions{BoundMethod::Lp, capacity_rows}; }
 
 KeyLineSet keys(const Network& net, std::initializer_list<const char*> ids) {
   KeyLineSet set(net.numLines());
@@ -131,8 +131,8 @@ std::optional<Interval> hoffmanFlowRange(const Network& net, const KeyLineSet& k
 }
 
 // LP bounds, or nullopt when the relaxation is infeasible.
-std::optional<FlowBounds> lpBounds(const Network& net, const KeyLineSet& key, bool rows, BoundsWorkspace& ws) {
-  FlowBounds fb = boundLineFlows(net, key, lp(rows), ws);
+std::optional<FlowBounds> lpBounds(const Network& net, const KeyLineSet& key, bool rows) {
+  FlowBounds fb = boundLineFlows(net, key, lp(rows));
   if (fb.status == BoundsStatus::Infeasible) {
     CHECK_FALSE(fb.satisficing);
     CHECK(fb.lines.empty());
@@ -246,7 +246,6 @@ TEST_CASE("capacity rows bound key-free meshes: six-bus meshed with E_Key empty"
 
 TEST_CASE("lp is never looser than Procedure 5.1 on random trees and meshes", "[lp-bounds][property]") {
   std::mt19937_64 rng(17);
-  BoundsWorkspace ws;
   std::size_t compared = 0;
   std::size_t networks = 0;
   std::size_t strictly_tighter = 0;
@@ -258,7 +257,7 @@ TEST_CASE("lp is never looser than Procedure 5.1 on random trees and meshes", "[
     const FlowBounds t = boundLineFlows(net, key, BoundMethod::Tightened);
     REQUIRE(f.status == BoundsStatus::Ok);
     for (const bool rows : {false, true}) {
-      const auto l = lpBounds(net, key, rows, ws);
+      const auto l = lpBounds(net, key, rows);
       if (!l) continue;  // range admits no balanced point (checked against Hoffman below)
       ++networks;
       for (std::size_t i = 0; i < net.numLines(); ++i) {
@@ -281,13 +280,12 @@ TEST_CASE("lp is never looser than Procedure 5.1 on random trees and meshes", "[
 }
 
 TEST_CASE("lp equals Procedure 5.1 on key-free random trees (no capacity rows)", "[lp-bounds][property]") {
-  BoundsWorkspace ws;
   std::size_t compared = 0;
   for (std::uint64_t seed = 0; seed < 60; ++seed) {
     const Network net = randomNetwork({2 + seed % 20, 0, 0.25, seed % 3 == 0}, 4200 + seed);
     const KeyLineSet none(net.numLines());
     const FlowBounds f = boundLineFlows(net, none, BoundMethod::Faithful);
-    const auto l = lpBounds(net, none, false, ws);
+    const auto l = lpBounds(net, none, false);
     if (!l) continue;
     for (std::size_t i = 0; i < net.numLines(); ++i) {
       INFO("seed " << seed << " line " << i);
@@ -302,14 +300,13 @@ TEST_CASE("lp equals Procedure 5.1 on key-free random trees (no capacity rows)",
 
 TEST_CASE("lp on trees equals the subtree export intervals (keys, rows, infinite bus)", "[lp-bounds][oracle]") {
   std::mt19937_64 rng(23);
-  BoundsWorkspace ws;
   std::size_t compared = 0;
   std::size_t infeasible = 0;
   for (std::uint64_t seed = 0; seed < 80; ++seed) {
     const Network net = randomNetwork({2 + seed % 25, 0, 0.25, seed % 3 == 0}, 5300 + seed);
     const KeyLineSet key = randomKeySet(net.numLines(), 0.4, rng);
     for (const bool rows : {false, true}) {
-      const auto l = lpBounds(net, key, rows, ws);
+      const auto l = lpBounds(net, key, rows);
       for (std::size_t i = 0; i < net.numLines(); ++i) {
         const auto range = treeFlowRange(net, key, rows, LineIndex{i});
         INFO("seed " << seed << " rows " << rows << " line " << i);
@@ -328,14 +325,13 @@ TEST_CASE("lp on trees equals the subtree export intervals (keys, rows, infinite
 
 TEST_CASE("lp on small meshes equals Hoffman's circulation theorem", "[lp-bounds][oracle]") {
   std::mt19937_64 rng(29);
-  BoundsWorkspace ws;
   std::size_t compared = 0;
   std::size_t unbounded = 0;
   for (std::uint64_t seed = 0; seed < 60; ++seed) {
     const Network net = randomNetwork({3 + seed % 6, 1 + seed % 5, 0.25, seed % 4 == 0}, 6400 + seed);
     const KeyLineSet key = randomKeySet(net.numLines(), 0.35, rng);
     for (const bool rows : {false, true}) {
-      const auto l = lpBounds(net, key, rows, ws);
+      const auto l = lpBounds(net, key, rows);
       for (std::size_t i = 0; i < net.numLines(); ++i) {
         const auto range = hoffmanFlowRange(net, key, rows, LineIndex{i});
         INFO("seed " << seed << " rows " << rows << " line " << i);
@@ -355,16 +351,16 @@ TEST_CASE("lp on small meshes equals Hoffman's circulation theorem", "[lp-bounds
 
 TEST_CASE("the lp test agrees with the lp bounds and is monotone in the key line set", "[lp-bounds][property]") {
   std::mt19937_64 rng(31);
-  BoundsWorkspace ws;
   std::size_t satisficing_cases = 0;
   std::size_t supersets = 0;
   for (std::uint64_t seed = 0; seed < 60; ++seed) {
     const Network net = randomNetwork({5 + seed % 8, 1 + seed % 6, 0.2, seed % 5 == 0}, 7500 + seed);
     const KeyLineSet key = randomKeySet(net.numLines(), seed % 2 == 0 ? 0.5 : 0.85, rng);
     for (const bool rows : {true, false}) {
-      const auto base = lpBounds(net, key, rows, ws);
+      FlowBoundEvaluator evaluator(net, lp(rows));  // warm-started across the supersets
+      const auto base = lpBounds(net, key, rows);
       if (!base) continue;
-      const bool ok = isConstraintSatisficing(net, key, lp(rows), ws);
+      const bool ok = evaluator.isSatisficing(key);
       CHECK(ok == base->satisficing);
       satisficing_cases += ok ? 1 : 0;
       for (std::size_t e = 0; e < net.numLines(); ++e) {
@@ -372,10 +368,10 @@ TEST_CASE("the lp test agrees with the lp bounds and is monotone in the key line
         KeyLineSet bigger = key;
         bigger.insert(LineIndex{e});
         INFO("seed " << seed << " rows " << rows << " adding line " << e);
-        const auto more = lpBounds(net, bigger, rows, ws);
+        const auto more = lpBounds(net, bigger, rows);
         if (!more) continue;
         ++supersets;
-        const bool more_ok = isConstraintSatisficing(net, bigger, lp(rows), ws);
+        const bool more_ok = evaluator.isSatisficing(bigger);
         CHECK(more_ok == more->satisficing);
         if (ok) CHECK(more_ok);
         for (std::size_t i = 0; i < net.numLines(); ++i) {
@@ -389,21 +385,23 @@ TEST_CASE("the lp test agrees with the lp bounds and is monotone in the key line
   CHECK(supersets >= 200);
 }
 
-TEST_CASE("one workspace serves different networks and key sets", "[lp-bounds]") {
-  BoundsWorkspace shared;
+TEST_CASE("one evaluator per network serves many key sets, warm, as fresh ones do", "[lp-bounds]") {
   std::mt19937_64 rng(37);
   for (std::uint64_t round = 0; round < 30; ++round) {
     const Network net = randomNetwork({4 + round % 7, round % 3, 0.2, round % 4 == 0}, 8600 + round % 5);
-    const KeyLineSet key = randomKeySet(net.numLines(), 0.5, rng);
     for (const bool rows : {true, false}) {
+      FlowBoundEvaluator evaluator(net, lp(rows));
+      for (int set = 0; set < 4; ++set) {
+      const KeyLineSet key = randomKeySet(net.numLines(), 0.5, rng);
       const FlowBounds fresh = boundLineFlows(net, key, lp(rows));
-      const FlowBounds reused = boundLineFlows(net, key, lp(rows), shared);
+      const FlowBounds reused = evaluator.bounds(key);
       REQUIRE(fresh.status == reused.status);
-      CHECK(isConstraintSatisficing(net, key, lp(rows), shared) == fresh.satisficing);
+      CHECK(evaluator.isSatisficing(key) == fresh.satisficing);
       if (fresh.status != BoundsStatus::Ok) continue;
       for (std::size_t i = 0; i < net.numLines(); ++i) {
         CHECK(same(reused.lines[i].ub, fresh.lines[i].ub));
         CHECK(same(reused.lines[i].lb, fresh.lines[i].lb));
+      }
       }
     }
   }
@@ -474,23 +472,23 @@ TEST_CASE("lp bounds and test timings on 100- and 400-line meshes", "[.lp-benchm
   for (const auto& [buses, extra] : {std::pair<std::size_t, std::size_t>{80, 21}, {300, 101}}) {
     const Network net = benign(randomNetwork({buses, extra, 0.2, false}, 99));
     std::mt19937_64 rng(41);
-    BoundsWorkspace ws;
+    FlowBoundEvaluator ws(net, lp(true));
     const KeyLineSet key = randomKeySet(net.numLines(), 0.3, rng);
     auto start = std::chrono::steady_clock::now();
-    const FlowBounds fb = boundLineFlows(net, key, lp(true), ws);
+    const FlowBounds fb = ws.bounds(key);
     const double first = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     start = std::chrono::steady_clock::now();
     constexpr int kSets = 20;
     int satisficing = 0;
     for (int i = 0; i < kSets; ++i)
-      satisficing += boundLineFlows(net, randomKeySet(net.numLines(), 0.5, rng), lp(true), ws).satisficing;
+      satisficing += ws.bounds(randomKeySet(net.numLines(), 0.5, rng)).satisficing;
     const double warm =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kSets;
     start = std::chrono::steady_clock::now();
     constexpr int kTests = 200;
     int passed = 0;
     for (int i = 0; i < kTests; ++i)
-      passed += isConstraintSatisficing(net, randomKeySet(net.numLines(), i % 2 == 0 ? 0.5 : 0.95, rng), lp(true), ws);
+      passed += ws.isSatisficing(randomKeySet(net.numLines(), i % 2 == 0 ? 0.5 : 0.95, rng));
     const double test =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / kTests;
     // The tests near the answer of a search: one set, then one line removed at a time.
@@ -500,7 +498,7 @@ TEST_CASE("lp bounds and test timings on 100- and 400-line meshes", "[.lp-benchm
     for (std::size_t e = 0; e < net.numLines(); ++e) {
       KeyLineSet s = all;
       s.erase(LineIndex{e});
-      passed_all += isConstraintSatisficing(net, s, lp(true), ws);
+      passed_all += ws.isSatisficing(s);
     }
     const double near_all =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count() / net.numLines();

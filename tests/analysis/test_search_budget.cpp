@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <string>
 
+#include "cedplan/report/outcome_text.hpp"
 #include "cedplan/analysis/key_line_search.hpp"
 #include "cedplan/model/network_generator.hpp"
 #include "cedplan/report/json_report.hpp"
@@ -18,8 +19,8 @@ namespace {
 SearchOptions budgeted(SearchMode mode, BoundMethod method, std::optional<std::uint64_t> budget, std::size_t threads) {
   SearchOptions options;
   options.mode = mode;
-  options.method = method;
-  options.work_limit = budget;
+  options.bounds.method = method;
+  options.search_budget = budget;
   options.threads = threads;
   return options;
 }
@@ -54,10 +55,10 @@ TEST_CASE("a work budget that cuts the search gives byte-identical JSON for 1 an
         return o;
       };
       const SearchResult cut = searchKeyLineSets(*c.net, options(1));
-      REQUIRE_FALSE(cut.complete);  // the budget stopped it, else the comparison is moot
-      CHECK_FALSE(cut.proven);
-      CHECK_FALSE(cut.interrupted);
-      CHECK(cut.note.find("stopped by the work budget") != std::string::npos);
+      REQUIRE_FALSE(cut.complete());  // the budget stopped it, else the comparison is moot
+      CHECK_FALSE(cut.proven());
+      CHECK_FALSE(cut.interrupted());
+      CHECK(cut.summary.stopped_by == SearchStop::WorkBudget);
       const std::string one = searchJson(*c.net, options(1));
       CHECK(one == searchJson(*c.net, options(2)));
       CHECK(one == searchJson(*c.net, options(2)));
@@ -71,14 +72,15 @@ TEST_CASE("mode all stops after exactly the budgeted number of tests", "[search]
   const Network net = generateNetwork({9, 4}, 77);
   REQUIRE(net.numLines() == 12);
   const SearchResult full = searchKeyLineSets(net, budgeted(SearchMode::All, BoundMethod::Tightened, std::nullopt, 1));
-  REQUIRE(full.complete);
-  REQUIRE(full.tested > 100);
+  REQUIRE(full.complete());
+  REQUIRE(full.tested() > 100);
   const SearchResult cut = searchKeyLineSets(net, budgeted(SearchMode::All, BoundMethod::Tightened, 100, 1));
-  CHECK_FALSE(cut.complete);
-  CHECK(cut.tested == 100);  // one unit per test, checked before each test
-  CHECK(cut.note.find("stopped by the work budget after 100 tests") != std::string::npos);
+  CHECK_FALSE(cut.complete());
+  CHECK(cut.tested() == 100);  // one unit per test, checked before each test
+  CHECK(cut.summary.stopped_by == SearchStop::WorkBudget);
+  CHECK(searchNote(budgeted(SearchMode::All, BoundMethod::Tightened, 100, 1), cut).find("stopped by the work budget after 100 tests") != std::string::npos);
   // A budget one above the full search's test count is never reached.
-  const auto exact = budgeted(SearchMode::All, BoundMethod::Tightened, full.tested + 1, 1);
+  const auto exact = budgeted(SearchMode::All, BoundMethod::Tightened, full.tested() + 1, 1);
   CHECK(searchJson(net, exact) == searchJson(net, budgeted(SearchMode::All, BoundMethod::Tightened, std::nullopt, 1)));
 }
 
@@ -89,7 +91,7 @@ TEST_CASE("a budget the search does not reach gives the same JSON as no budget",
       for (const SearchMode mode : {SearchMode::Minimal, SearchMode::Irreducible}) {
         INFO(toString(method) << ' ' << toString(mode) << " seed " << seed);
         const SearchResult free = searchKeyLineSets(net, budgeted(mode, method, std::nullopt, 2));
-        REQUIRE(free.complete);  // within the default 50 s wall-clock limit
+        REQUIRE(free.complete());  // within the default 50 s wall-clock limit
         const std::string unbudgeted = searchJson(net, budgeted(mode, method, std::nullopt, 2));
         CHECK(searchJson(net, budgeted(mode, method, std::uint64_t{1} << 40, 2)) == unbudgeted);
         CHECK(searchJson(net, budgeted(mode, method, std::uint64_t{1} << 40, 1)) == unbudgeted);

@@ -5,6 +5,7 @@
 #include <mutex>
 #include <vector>
 
+#include "cedplan/report/outcome_text.hpp"
 #include "cedplan/analysis/key_line_search.hpp"
 #include "cedplan/model/network_generator.hpp"
 #include "support/example_networks.hpp"
@@ -49,15 +50,15 @@ Network radial(std::size_t buses) {
 TEST_CASE("search --mode all reports k of 2^L sets and, watched or not, finds the same sets", "[search][progress]") {
   const Network net = radial(11);  // 10 lines: at most 1024 sets
   SearchOptions options;
-  options.method = BoundMethod::Tightened;
+  options.bounds.method = BoundMethod::Tightened;
   const SearchResult plain = searchKeyLineSets(net, options);
   Recorder recorder;
   options.progress = Progress(recorder);
   const SearchResult watched = searchKeyLineSets(net, options);
-  CHECK(watched.complete);
-  CHECK_FALSE(watched.interrupted);
-  CHECK(watched.satisficing == plain.satisficing);
-  CHECK(watched.irreducible == plain.irreducible);
+  CHECK(watched.complete());
+  CHECK_FALSE(watched.interrupted());
+  CHECK(watched.satisficing() == plain.satisficing());
+  CHECK(watched.irreducible() == plain.irreducible());
   REQUIRE(!recorder.reports.empty());
   std::uint64_t previous = 0;
   for (const auto& r : recorder.reports) {
@@ -65,7 +66,7 @@ TEST_CASE("search --mode all reports k of 2^L sets and, watched or not, finds th
     CHECK(r.total == 1024);
     CHECK(r.done % 16 == 0);  // once per clock stride of 16 tests
     CHECK(r.done >= previous);
-    CHECK(r.done <= plain.tested);
+    CHECK(r.done <= plain.tested());
     previous = r.done;
   }
 }
@@ -73,15 +74,16 @@ TEST_CASE("search --mode all reports k of 2^L sets and, watched or not, finds th
 TEST_CASE("a stop request ends search --mode all at the next stride, marked interrupted", "[search][progress]") {
   const Network net = radial(21);  // 2^20 sets, > 200000 satisficing: seconds without a stop
   SearchOptions options;
-  options.method = BoundMethod::Tightened;
+  options.bounds.method = BoundMethod::Tightened;
   options.force = true;
   Recorder recorder(64);
   options.progress = Progress(recorder);
   const SearchResult result = searchKeyLineSets(net, options);
-  CHECK(result.interrupted);
-  CHECK_FALSE(result.complete);
-  CHECK(result.tested == 64);  // the request is seen where it is made: at 64 tests, not one more
-  CHECK_THAT(result.note, Catch::Contains("stopped by an interrupt after 64 tests"));
+  CHECK(result.interrupted());
+  CHECK_FALSE(result.complete());
+  CHECK(result.tested() == 64);  // the request is seen where it is made: at 64 tests, not one more
+  CHECK(result.summary.stopped_by == SearchStop::Interrupted);
+  CHECK_THAT(searchNote(options, result), Catch::Contains("stopped by an interrupt after 64 tests"));
 }
 
 TEST_CASE("a stop request ends the scalable searches unproven, marked interrupted", "[search][progress]") {
@@ -90,19 +92,19 @@ TEST_CASE("a stop request ends the scalable searches unproven, marked interrupte
     INFO(toString(mode));
     SearchOptions options;
     options.mode = mode;
-    options.method = BoundMethod::Tightened;
-    options.time_limit_s = 10.0;
+    options.bounds.method = BoundMethod::Tightened;
+    options.time_limit = 10.0;
     Recorder stop_now(0);  // stops before the first test of a descent
     options.progress = Progress(stop_now);
     const SearchResult result = searchKeyLineSets(net, options);
-    CHECK(result.interrupted);
-    CHECK_FALSE(result.complete);
-    CHECK_FALSE(result.proven);
-    CHECK_THAT(result.note, Catch::Contains("stopped by an interrupt"));
+    CHECK(result.interrupted());
+    CHECK_FALSE(result.complete());
+    CHECK_FALSE(result.proven());
+    CHECK(result.summary.stopped_by == SearchStop::Interrupted);
     // Unwatched, the same search ends with a result, not interrupted.
     options.progress = Progress{};
     const SearchResult free = searchKeyLineSets(net, options);
-    CHECK_FALSE(free.interrupted);
-    CHECK(free.tested > result.tested);
+    CHECK_FALSE(free.interrupted());
+    CHECK(free.tested() > result.tested());
   }
 }

@@ -140,7 +140,9 @@ TEST_CASE("usage errors exit 2 with a message naming the problem", "[cli]") {
   const std::vector<Case> cases{
       {{"bounds", kRadial, "--key", "3-9"}, "no line with id '3-9'"},
       {{"bounds", kRadial, "--method", "exact"}, "'exact' is not one of"},
-      {{"design", kRadial, "--gamma-margin", "0.5"}, "must be a finite number >= 1"},
+      {{"design", kRadial, "--gamma-margin", "0.5"}, "--gamma-margin = 0.5: must satisfy 1 <= gamma_margin < inf"},
+      {{"design", kRadial, "--threads", "0"}, "--threads = 0: must satisfy 1 <= threads < inf"},
+      {{"search", kRadial, "--time-limit", "-1"}, "--time-limit = -1: must satisfy 0 < time_limit < inf"},
       {{"design", kRadial, "--epsilon", "1.5"}, "0 < epsilon < 1"},
       {{"design", kRadial, "--placement", "left"}, "'left' is not one of"},
       {{"cuts", kRadial}, "give --scenario"},

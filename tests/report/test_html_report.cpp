@@ -22,7 +22,8 @@ json sixBusRunReport(bool series) {
   MainJobOptions options;
   options.verification.samples = 0;
   options.verification.stress = false;
-  if (series) options.verification.simulation.max_samples = 200;
+  options.verification.simulation.series = series;
+  options.verification.simulation.series_samples = 200;
   const MainJob job = runMainJob(network, options);
   return runReport(network, options.design, job, series);
 }

@@ -37,10 +37,10 @@ TEST_CASE("bounds, search, cuts and design outputs follow their schemas", "[repo
         const KeyLineSet all = KeyLineSet::all(net.numLines());
         requireValid(boundsReport(net, all, method, boundLineFlows(net, all, method)), "bounds.schema.json");
         SearchOptions search;
-        search.method = method;
+        search.bounds.method = method;
         requireValid(searchReport(net, search, searchKeyLineSets(net, search)), "search.schema.json");
         DesignOptions design;
-        design.method = method;
+        design.search.bounds.method = method;
         requireValid(designReport(net, design, designConfiguration(net, design)), "design.schema.json");
       }
       Injections zero{std::vector<double>(net.numBuses(), 0.0), std::vector<double>(net.numBuses(), 0.0)};

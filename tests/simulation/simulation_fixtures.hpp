@@ -49,7 +49,8 @@ inline SimulationOptions accurateOptions(std::size_t samples = 0) {
   SimulationOptions o;
   o.rtol = 1e-10;
   o.atol = 1e-12;
-  o.max_samples = samples;
+  o.series = samples > 0;
+  if (samples > 0) o.series_samples = samples;
   return o;
 }
 

@@ -62,10 +62,11 @@ TEST_CASE("Flow maxima are found between samples and internal steps", "[accuracy
   }
 }
 
-TEST_CASE("Time series keeps at most max_samples uniform samples", "[accuracy]") {
+TEST_CASE("Time series keeps at most series_samples uniform samples", "[accuracy]") {
   const Network six = sixBusRadial();
   SimulationOptions options;
-  options.max_samples = 50;
+  options.series = true;
+  options.series_samples = 50;
   const SimulationResult r = simulate(six, {{cedAt(six, "3", "3-4", 9.9, 0.2)}}, six.scenarios()[0], options);
   REQUIRE(r.status == SimulationStatus::Ok);
   REQUIRE(r.series.time.size() == 50);

@@ -135,7 +135,7 @@ const std::vector<double> kCandidates = RatingOptions{}.epsilons;
 // lp with the exact tension LP, gives a smaller gamma_max on grid-tied3: see test_design).
 DesignOptions faithfulOptions() {
   DesignOptions options;
-  options.method = BoundMethod::Faithful;
+  options.search.bounds.method = BoundMethod::Faithful;
   return options;
 }
 
@@ -414,16 +414,19 @@ TEST_CASE("CED rating: points without a steady state are problems, not crashes",
 
 TEST_CASE("CED rating: invalid options and configurations are reported", "[rating]") {
   RatingOptions bad;
-  bad.epsilons = {0.2, 1.5};
-  bad.gamma_margin = 0.5;
-  const std::vector<std::string> problems = ratingOptionProblems(bad);
+  bad.epsilons = {0.2, 1.5, 0.0};
+  const std::vector<OptionProblem> problems = ratingOptionProblems(bad);
   REQUIRE(problems.size() == 2);
-  CHECK(problems[0] == "rating.epsilons[1] = 1.5. Violated constraint: 0 < epsilon < 1");
-  CHECK_THAT(problems[1], Catch::Contains("rating.gamma_margin = 0.5"));
+  CHECK(problems[0].message() == "epsilons[1] = 1.5: must satisfy 0 < epsilons[1] < 1");
+  CHECK(problems[1].message() == "epsilons[2] = 0: must satisfy 0 < epsilons[2] < 1");
+  bad.epsilons.clear();
+  REQUIRE(ratingOptionProblems(bad).size() == 1);
+  CHECK(ratingOptionProblems(bad)[0].option == "epsilons");
   CHECK(ratingOptionProblems(RatingOptions{}).empty());
 
   const Network net = sixBusRadial();
   const Design design = sixBusAsymmetric(net);
+  bad.epsilons = {0.2, 1.5, 0.0};
   const RatingResult r = rateCedInverters(net, design, {}, bad);
   CHECK_FALSE(r.all_within_rating);
   CHECK(r.problems.size() == 2);

@@ -12,15 +12,15 @@ TEST_CASE("Non-positive tolerances are rejected with the key, value and rule", "
   SimulationOptions bad;
   bad.rtol = -0.001;
   bad.atol = 0.0;
-  const auto problems = simulationOptionProblems(bad);
+  const auto problems = optionProblems(bad);
   REQUIRE(problems.size() == 2);
-  CHECK(problems[0] == "sim.rtol = -0.001. Violated constraint: 0 < sim.rtol < inf");
-  CHECK(problems[1] == "sim.atol = 0. Violated constraint: 0 < sim.atol < inf");
+  CHECK(problems[0].message() == "rtol = -0.001: must satisfy 0 < rtol < inf");
+  CHECK(problems[1].message() == "atol = 0: must satisfy 0 < atol < inf");
   const Network net = sixBusRadial();
   const SimulationResult r = simulate(net, {}, net.scenarios()[0], bad);
   CHECK(r.status == SimulationStatus::InvalidInput);
-  CHECK(r.message.find("sim.rtol = -0.001") != std::string::npos);
-  CHECK(simulationOptionProblems(SimulationOptions{}).empty());
+  CHECK(r.message.find("rtol = -0.001") != std::string::npos);
+  CHECK(optionProblems(SimulationOptions{}).empty());
 }
 
 TEST_CASE("Inputs without an equilibrium give no_initial_equilibrium", "[failure]") {

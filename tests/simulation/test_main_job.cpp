@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+#include "cedplan/report/outcome_text.hpp"
 #include "cedplan/simulation/main_job.hpp"
 #include "support/example_networks.hpp"
 
@@ -63,16 +64,18 @@ TEST_CASE("star: no key line, plain droop is safe everywhere, so the verdict is 
 TEST_CASE("meshed: no deployable key set, so the verdict is invalid with the design's reason", "[main-job]") {
   MainJobOptions options;
   options.verification.samples = 2;
-  const MainJob job = runMainJob(cedplan::testing::sixBusMeshed(), options);
+  const Network net = cedplan::testing::sixBusMeshed();
+  const MainJob job = runMainJob(net, options);
   CHECK(job.verdict == Verdict::Invalid);
   REQUIRE_FALSE(job.reasons.empty());
-  CHECK_THAT(job.reasons.front(), Catch::Contains("Definition 6.6"));
+  CHECK(job.reasons.front().kind == VerdictReasonKind::DesignInvalid);
+  CHECK_THAT(verdictReasons(net, job).front(), Catch::Contains("Definition 6.6"));
 }
 
 TEST_CASE("a fixed epsilon is used as given", "[main-job]") {
   MainJobOptions options;
   options.verification.samples = 5;
-  options.fixed_epsilon = 0.2;
+  options.epsilon = 0.2;
   const MainJob job = runMainJob(cedplan::testing::gridTied3(), options);
   REQUIRE(job.rating.control.ced.size() == 1);
   CHECK(job.rating.control.ced.front().epsilon == 0.2);

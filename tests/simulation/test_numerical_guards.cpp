@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "cedplan/report/outcome_text.hpp"
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/flow_bounds.hpp"
 #include "cedplan/io/network_loader.hpp"
@@ -89,7 +90,7 @@ TEST_CASE("guards: tolerances below machine precision are a CVODE failure naming
   SimulationOptions options;
   options.rtol = 1e-300;
   options.atol = 1e-300;
-  REQUIRE(simulationOptionProblems(options).empty());  // positive, so accepted up front
+  REQUIRE(optionProblems(options).empty());  // positive, so accepted up front
   const SimulationResult r = simulate(net, {}, net.scenarios()[0], options);
   CHECK(r.status == SimulationStatus::IntegratorFailure);
   CHECK(r.message.find("CV_TOO_MUCH_ACC") != std::string::npos);
@@ -160,7 +161,7 @@ TEST_CASE("guards: an empty LP relaxation is status infeasible, with no bounds a
   const Design design = designConfiguration(net, options);
   CHECK_FALSE(design.valid);
   CHECK(design.bounds.status == BoundsStatus::Infeasible);
-  CHECK_FALSE(design.reason.empty());
+  CHECK_FALSE(designReason(net, design).empty());
 }
 
 TEST_CASE("guards: an unbounded LP direction is +-inf and not ok, never a large number", "[guards]") {

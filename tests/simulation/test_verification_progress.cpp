@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "cedplan/report/outcome_text.hpp"
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/simulation/main_job.hpp"
 #include "cedplan/simulation/verification.hpp"
@@ -77,7 +78,8 @@ TEST_CASE("the main job stopped during verification is interrupted, not judged",
   CHECK(std::string(toString(job.verdict)) == "interrupted");
   CHECK(job.verification.scenarios.size() == 2);
   REQUIRE_FALSE(job.reasons.empty());
-  CHECK(job.reasons.front() == "interrupted after 2 of 16 scenarios: the verdict is not known");
+  CHECK(job.reasons.front().kind == VerdictReasonKind::Interrupted);
+  CHECK(verdictReasons(net, job).front() == "interrupted after 2 of 16 scenarios: the verdict is not known");
   // Rating reported its duty evaluations before the verification began.
   bool rating_seen = false;
   for (const auto& r : recorder.reports) rating_seen = rating_seen || r.stage == ProgressStage::Rating;

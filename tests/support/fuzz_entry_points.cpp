@@ -8,6 +8,7 @@
 #include "cedplan/io/importers.hpp"
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/report/json_report.hpp"
+#include "cedplan/report/outcome_text.hpp"
 
 namespace cedplan::fuzzing {
 
@@ -63,12 +64,12 @@ Outcome designLoaded(const LoadResult& loaded) {
   if (network.numBuses() > kDesignMaxBuses || network.numLines() > kDesignMaxLines) return Outcome::Skipped;
 
   DesignOptions options;
-  options.search.time_limit_s = kDesignSearchTimeLimitS;
+  options.search.time_limit = kDesignSearchTimeLimitS;
   options.search.threads = 1;
-  if (!designOptionProblems(options).empty()) throw InvariantViolation("the default design options are refused");
-  if (searchRefusal(network, options.search)) return Outcome::Skipped;
+  if (!optionProblems(options).empty()) throw InvariantViolation("the default design options are refused");
+  if (searchIsHopeless(network, options.search)) return Outcome::Skipped;
   const Design design = designConfiguration(network, options);
-  if (!design.valid && design.reason.empty()) throw InvariantViolation("invalid design without a reason");
+  if (!design.valid && designReason(network, design).empty()) throw InvariantViolation("invalid design without a reason");
   try {
     static_cast<void>(toJsonText(designReport(network, options, design)));
   } catch (const NumericalError&) {
