@@ -34,10 +34,10 @@ const Case& tenThousandLines() {
 
 void boundsBenchmark(benchmark::State& state, BoundMethod method) {
   const Case& c = tenThousandLines();
-  BoundsWorkspace workspace;
+  FlowBoundEvaluator evaluator(c.network, method);
   std::size_t ok = 0;
   for (auto _ : state) {
-    const FlowBounds bounds = boundLineFlows(c.network, c.key, method, workspace);
+    const FlowBounds bounds = evaluator.bounds(c.key);
     benchmark::DoNotOptimize(bounds.lines.data());
     ok += bounds.status == BoundsStatus::Ok ? 1 : 0;
   }
@@ -51,8 +51,8 @@ void BM_Procedure51_Tightened_10k(benchmark::State& state) { boundsBenchmark(sta
 
 void BM_Theorem51Test_Faithful_10k(benchmark::State& state) {
   const Case& c = tenThousandLines();
-  BoundsWorkspace workspace;
-  for (auto _ : state) benchmark::DoNotOptimize(isConstraintSatisficing(c.network, c.key, BoundMethod::Faithful, workspace));
+  FlowBoundEvaluator evaluator(c.network, BoundMethod::Faithful);
+  for (auto _ : state) benchmark::DoNotOptimize(evaluator.isSatisficing(c.key));
 }
 
 }  // namespace

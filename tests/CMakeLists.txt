@@ -43,3 +43,40 @@ if(CEDPLAN_CHROMIUM AND NOT CEDPLAN_SANITIZE)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties("${browser_test}" PROPERTIES ENVIRONMENT "CHROMIUM=${CEDPLAN_CHROMIUM}" TIMEOUT 900)
 endif()
+
+# The layers of docs/architecture.md. For every pair of layers, a probe target linked like the
+# layer (PRIVATE cedplan::<layer>) includes one header of the other layer: it must build when
+# the layer may use the other and fail with "No such file or directory" when it may not. The
+# probes are EXCLUDE_FROM_ALL; the test builds each one (tests/architecture/check_layers.cmake),
+# and also checks every #include in src/ and include/ against the same table.
+set(layer_uses_model model)
+set(layer_uses_io io model)
+set(layer_uses_analysis analysis model)
+set(layer_uses_simulation simulation analysis model)
+set(layer_uses_report report simulation analysis model)
+set(layer_probe_model cedplan/model/ids.hpp)
+set(layer_probe_io cedplan/io/input_limits.hpp)
+set(layer_probe_analysis cedplan/analysis/bound_method.hpp)
+set(layer_probe_simulation cedplan/simulation/tolerances.hpp)
+set(layer_probe_report cedplan/report/plot_axes.hpp)
+set(layer_probes_allowed "")
+set(layer_probes_refused "")
+foreach(layer model io analysis simulation report)
+  foreach(other model io analysis simulation report)
+    set(probe layer_probe_${layer}_uses_${other})
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/layer_probes/${probe}.cpp "#include \"${layer_probe_${other}}\"\n")
+    add_library(${probe} OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_BINARY_DIR}/layer_probes/${probe}.cpp)
+    target_link_libraries(${probe} PRIVATE cedplan::${layer})
+    if(other IN_LIST layer_uses_${layer})
+      list(APPEND layer_probes_allowed ${probe})
+    else()
+      list(APPEND layer_probes_refused ${probe})
+    endif()
+  endforeach()
+endforeach()
+string(REPLACE ";" "," layer_probes_allowed "${layer_probes_allowed}")
+string(REPLACE ";" "," layer_probes_refused "${layer_probes_refused}")
+add_test(NAME "architecture: every layer includes only the layers below it, and the build refuses a wrong-way include"
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DALLOWED=${layer_probes_allowed} -DREFUSED=${layer_probes_refused}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.cmake)

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cedplan/analysis/design.hpp"
 #include "cedplan/report/network_diagram.hpp"
+#include "cedplan/report/outcome_text.hpp"
+#include "cedplan/simulation/main_job.hpp"
 #include "cedplan/report/svg_writer.hpp"
 #include "html_diagram_input.hpp"
 #include "html_json_access.hpp"
@@ -50,15 +53,18 @@ const Json* topologyBus(const Json& report, const std::string& id) {
 }
 
 std::string verdictExplanation(const std::string& status) {
-  if (status == "valid")
-    return "Every scenario held under the CED configuration (synchronized, every line within pmax) and every CED "
-           "inverter stayed within its rating.";
-  if (status == "needs_larger_ced_rating")
-    return "Every scenario held under the CED configuration, but a CED inverter must be rated larger than the "
-           "network file says (see “rating needed”).";
-  if (status == "interrupted")
-    return "The run was stopped before every scenario was verified: the verdict is not known; the figures cover the "
-           "scenarios finished.";
+  switch (parseEnum<Verdict>(status).value_or(Verdict::Invalid)) {
+    case Verdict::Valid:
+      return "Every scenario held under the CED configuration (synchronized, every line within pmax) and every CED "
+             "inverter stayed within its rating.";
+    case Verdict::NeedsLargerCedRating:
+      return "Every scenario held under the CED configuration, but a CED inverter must be rated larger than the "
+             "network file says (see “rating needed”).";
+    case Verdict::Interrupted:
+      return "The run was stopped before every scenario was verified: the verdict is not known; the figures cover "
+             "the scenarios finished.";
+    case Verdict::Invalid: break;
+  }
   return "The configuration is not valid: no deployable design exists, or some scenario failed under CED (reasons "
          "below).";
 }
@@ -153,7 +159,8 @@ std::string boundsTable(const Json& design) {
   const bool four = member(bounds[0], "ub_sourcing").is_number() || member(bounds[0], "ub_sourcing").is_string();
   const std::string method = text(design, "method");
   std::string out = "<h3>Bounds on line flows (" +
-                    esc(method == "lp" ? std::string("LP relaxation") : "Procedure 5.1, " + method) +
+                    esc(parseEnum<BoundMethod>(method) == BoundMethod::Lp ? std::string("LP relaxation")
+                                                                          : "Procedure 5.1, " + method) +
                     ") for key lines " + esc(setText(strings(member(design, "key_lines")))) + "</h3>\n<table>\n<tr>"
                     "<th>line</th><th>from</th><th>to</th><th>key</th>";
   if (four) out += "<th>ub sourcing</th><th>ub sinking</th><th>lb sourcing</th><th>lb sinking</th>";
@@ -179,17 +186,24 @@ std::string checksTable(const Json& design) {
   return out + "</table>\n";
 }
 
+// "the work budget" for "work_budget" (the words of outcome_text.hpp), the name itself otherwise.
+std::string stoppedByText(const std::string& name) {
+  const std::optional<SearchStop> stop = parseEnum<SearchStop>(name);
+  return stop ? stopText(*stop, SearchOptions{}) : name;
+}
+
 std::string searchSection(const Json& design) {
   std::string out = "<h3>Key line search</h3>\n";
   const Json& s = member(design, "search");
   if (!s.is_object())
-    return out + "<p>Key lines " + esc(text(design, "key_source") == "given" ? "given with --key" : "as reported") +
+    return out + "<p>Key lines " + esc(parseEnum<KeySource>(text(design, "key_source")) == KeySource::Given ? "given with --key" : "as reported") +
            ": " + esc(setText(strings(member(design, "key_lines")))) + ".</p>\n";
   std::string minimal;
   for (const Json& set : member(s, "minimal")) minimal += (minimal.empty() ? "" : " ") + setText(strings(set));
   out += "<table>\n<tr><th>mode</th><td>" + esc(text(s, "mode")) + "</td></tr>\n<tr><th>proven</th><td>" +
          (flag(s, "proven") ? "yes" : "no") + "</td></tr>\n<tr><th>complete</th><td>" +
-         (flag(s, "complete") ? "yes" : "no") + "</td></tr>\n<tr><th>key sets tested</th><td>" +
+         (flag(s, "complete") ? "yes" : "no (stopped by " + esc(stoppedByText(text(s, "stopped_by"))) + ")") +
+         "</td></tr>\n<tr><th>key sets tested</th><td>" +
          num(number(s, "tested"), 12) + "</td></tr>\n<tr><th>satisficing sets found</th><td>" +
          num(number(s, "satisficing_count"), 12) + "</td></tr>\n<tr><th>minimal sets</th><td>" +
          esc(minimal.empty() ? std::string("none") : minimal) + "</td></tr>\n</table>\n";

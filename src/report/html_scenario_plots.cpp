@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "cedplan/report/line_chart.hpp"
+#include "cedplan/simulation/verification.hpp"
 #include "cedplan/report/svg_writer.hpp"
 #include "html_diagram_input.hpp"
 
@@ -25,7 +26,7 @@ std::string num(double v) { return formatSignificant(std::fabs(v) < 1e-9 ? 0.0 :
 
 bool cedFailed(const Json& scenario) {
   const Json& ced = member(scenario, "ced");
-  if (text(ced, "status") != "ok" || !flag(ced, "synchronized")) return true;
+  if (parseEnum<SimulationStatus>(text(ced, "status")) != SimulationStatus::Ok || !flag(ced, "synchronized")) return true;
   for (const Json& l : member(ced, "lines"))
     if (flag(l, "violated")) return true;
   return false;
@@ -127,7 +128,7 @@ LineChartSpec baseSpec(const std::string& id, const std::string& title, const st
 std::string runFacts(const Json& run, bool ced) {
   const LineLoading loading = worstLoading(run);
   std::string out = "<li>synchronized: <b>" + yesNo(flag(run, "synchronized")) + "</b>";
-  if (text(run, "status", "ok") != "ok") out += " (simulation " + escapeXml(text(run, "status")) + ")";
+  if (parseEnum<SimulationStatus>(text(run, "status", "ok")) != SimulationStatus::Ok) out += " (simulation " + escapeXml(text(run, "status")) + ")";
   out += "</li><li>max |P|/pmax " + formatNumber(loading.ratio, 3) + " on " + escapeXml(loading.line) + "</li>";
   const Json& slip = member(run, "phase_slip");
   if (flag(slip, "detected")) {
@@ -180,7 +181,7 @@ std::vector<PlottedScenario> chooseScenarios(const Json& report, std::size_t lim
   };
   const auto cedLoading = [&](std::size_t i) { return worstLoading(member(scenarios[i], "ced")).ratio; };
   for (std::size_t i = 0; i < n; ++i)
-    if (text(scenarios[i], "origin") == "file") add(i, "from the network file");
+    if (parseEnum<ScenarioOrigin>(text(scenarios[i], "origin")) == ScenarioOrigin::File) add(i, "from the network file");
   std::size_t failures = 0;
   for (const std::size_t i : byScore(cedLoading))
     if (cedFailed(scenarios[i]) && failures++ < 3) add(i, "fails under CED");

@@ -1,5 +1,7 @@
 #include "cedplan/report/network_diagram.hpp"
 
+#include "cedplan/model/bus.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -96,8 +98,9 @@ void legend(SvgWriter& svg, double top, double width, bool with_cut) {
 }  // namespace
 
 DiagramBusKind diagramBusKind(const std::string& file_kind, double pg_min, double pl_max) {
-  if (file_kind == "infinite") return DiagramBusKind::Infinite;
-  if (file_kind == "network") return pl_max > 0.0 ? DiagramBusKind::Load : DiagramBusKind::Passive;
+  const std::optional<BusKind> kind = parseEnum<BusKind>(file_kind);
+  if (kind == BusKind::Infinite) return DiagramBusKind::Infinite;
+  if (kind == BusKind::Network) return pl_max > 0.0 ? DiagramBusKind::Load : DiagramBusKind::Passive;
   return pg_min < 0.0 ? DiagramBusKind::Storage : DiagramBusKind::Inverter;
 }
 

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/scratch_files.hpp"
 #include "support/json_schema.hpp"
 #include "support/run_cli.hpp"
 
@@ -228,6 +229,33 @@ TEST_CASE("validate accepts every example and reports each file", "[cli]") {
   CHECK_THAT(r.out, Catch::Contains("grid_tied3.yaml: ok (4 buses, 3 lines, 1 scenarios)"));
 }
 
+TEST_CASE("why a search stopped is typed in the JSON: work_budget on a 300-bus radial network, none when complete",
+          "[cli][budget]") {
+  const cedplan::testing::ScratchDir dir("stopped-by");
+  const CliResult generated = runCli({"generate", "--buses", "300", "--count", "1", "--seed", "3", "-o", dir.path().string()});
+  REQUIRE(generated.exit_code == 0);
+  const std::string net = (dir.path() / "generated-3.yaml").string();
+  const CliResult cut = runCli({"search", net, "--mode", "minimal", "--deployable", "--search-budget", "5"});
+  REQUIRE(cut.exit_code == 0);
+  const json search = parsedOutput(cut);
+  CHECK(search["stopped_by"] == "work_budget");
+  CHECK(search["complete"] == false);
+  CHECK(search["proven"] == false);
+  CHECK_THAT(search["note"].get<std::string>(), Catch::Contains("stopped by the work budget"));
+  // design embeds the search, with the same typed stop, and says it in its reason (six-bus radial:
+  // one unit of work does not reach {3-4}).
+  const CliResult design = runCli({"design", sourcePath("examples/six_bus_radial.yaml"), "--search-budget", "1"});
+  CHECK(design.exit_code == 1);
+  const json doc = parsedOutput(design);
+  CHECK(doc["search"]["stopped_by"] == "work_budget");
+  CHECK(doc["search"]["complete"] == false);
+  CHECK_THAT(doc["reason"].get<std::string>(), Catch::EndsWith("(the search stopped at its work budget)"));
+  const CliResult complete = runCli({"search", sourcePath("examples/six_bus_radial.yaml"), "--mode", "minimal", "--deployable"});
+  REQUIRE(complete.exit_code == 0);
+  CHECK(parsedOutput(complete)["stopped_by"] == "none");
+  CHECK(parsedOutput(complete)["proven"] == true);
+}
+
 TEST_CASE("cedplan search --search-budget stops after exactly N tests, and N = 2^L is the full search", "[cli][budget]") {
   const std::string net = sourcePath("examples/six_bus_radial.yaml");
   // Five lines: 2^5 = 32 subsets; the 16 satisficing ones are the supersets of {3-4} (Table 5.2).
@@ -235,6 +263,7 @@ TEST_CASE("cedplan search --search-budget stops after exactly N tests, and N = 2
   REQUIRE(cut.exit_code == 0);
   const json partial = parsedOutput(cut);
   CHECK(partial["complete"] == false);
+  CHECK(partial["stopped_by"] == "work_budget");
   CHECK(partial["tested"] == 5);
   CHECK(partial["satisficing_count"].get<int>() <= 5);
   for (const json& set : partial["satisficing"]) {
@@ -246,6 +275,7 @@ TEST_CASE("cedplan search --search-budget stops after exactly N tests, and N = 2
   REQUIRE(full.exit_code == 0);
   const json whole = parsedOutput(full);
   CHECK(whole["complete"] == true);
+  CHECK(whole["stopped_by"] == "none");
   CHECK(whole["tested"] == 32);
   CHECK(whole["satisficing_count"] == 16);
 
