@@ -76,7 +76,7 @@ struct IntegratorStats {
   bool sparse = false;       // KLU on a CSR Jacobian (else dense LU)
 };
 
-// Uniform-in-time samples (at most SimulationOptions::max_samples), flattened row-major:
+// Uniform-in-time samples (at most SimulationOptions::series_samples, when series is set), flattened row-major:
 // entry [i * width + j] of each block is sample i, element j.
 struct TimeSeries {
   std::vector<double> time;
