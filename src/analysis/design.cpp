@@ -54,7 +54,9 @@ class KeyTension {
 // end is an inverter, the far end a droop inverter, an infinite bus or a second CED inverter).
 // With a monotone test (tightened, lp), if keying all such lines is not satisficing then no
 // deployable key set is: every deployable set is a subset of them.
-std::optional<NoDeployableSetProof> noDeployableSetProof(const Network& network, const BoundOptions& bounds) {
+std::optional<NoDeployableSetProof> noDeployableSetProof(FlowBoundEvaluator& evaluator) {
+  const Network& network = evaluator.network();
+  const BoundOptions& bounds = evaluator.options();
   if (bounds.method == BoundMethod::Faithful) return std::nullopt;  // not monotone
   KeyLineSet capable(network.numLines());
   for (std::size_t l = 0; l < network.numLines(); ++l) {
@@ -62,14 +64,15 @@ std::optional<NoDeployableSetProof> noDeployableSetProof(const Network& network,
     if (network.bus(line.from).kind != BusKind::Network && network.bus(line.to).kind != BusKind::Network)
       capable.insert(LineIndex{l});
   }
-  if (isConstraintSatisficing(network, capable, bounds)) return std::nullopt;
+  if (evaluator.isSatisficing(capable)) return std::nullopt;
   return NoDeployableSetProof{capable.size(), bounds.method};
 }
 
 // The smallest satisficing set that admits a Definition 6.6 placement; among equals the one
 // needing the least gamma_max, then the first in search order. Its deployment is kept.
-std::optional<KeySetDeployment> chooseKeySet(const Network& network, const SearchResult& search,
+std::optional<KeySetDeployment> chooseKeySet(FlowBoundEvaluator& evaluator, const SearchResult& search,
                                              const DesignOptions& options) {
+  const Network& network = evaluator.network();
   std::optional<KeySetDeployment> best;
   double best_gamma = kInf;
   for (const KeyLineSet& set : search.candidates()) {
@@ -77,7 +80,7 @@ std::optional<KeySetDeployment> chooseKeySet(const Network& network, const Searc
     const std::vector<KeyLinePlacement> placements = placeKeyLines(network, set, options.placement);
     if (!std::all_of(placements.begin(), placements.end(), [](const KeyLinePlacement& p) { return !p.options.empty(); }))
       continue;
-    KeySetDeployment candidate = deployKeySet(network, set, options);
+    KeySetDeployment candidate = deployKeySet(evaluator, set, options);
     const double gamma = candidate.worstRequiredGamma();
     if (!best || gamma < best_gamma) {
       best = std::move(candidate);
@@ -150,10 +153,11 @@ std::vector<CedDesign> sizeGains(const Network& network, const KeyLineSet& key, 
   return ced;
 }
 
-KeySetDeployment deployKeySet(const Network& network, const KeyLineSet& key, const DesignOptions& options) {
+KeySetDeployment deployKeySet(FlowBoundEvaluator& evaluator, const KeyLineSet& key, const DesignOptions& options) {
+  const Network& network = evaluator.network();
   KeySetDeployment deployment;
   deployment.key = key;
-  deployment.bounds = boundLineFlows(network, key, options.bounds());
+  deployment.bounds = evaluator.bounds(key);
   deployment.placements = placeKeyLines(network, key, options.placement);
   deployment.ced = sizeGains(network, key, deployment.bounds, deployment.placements, options);
   return deployment;
@@ -162,16 +166,17 @@ KeySetDeployment deployKeySet(const Network& network, const KeyLineSet& key, con
 // Theorem 5.1 and Procedure 5.2 (or the scalable searches) for the key set
 KeySelection selectKeySet(const Network& network, const DesignOptions& options) {
   KeySelection selection;
+  FlowBoundEvaluator evaluator(network, options.bounds());
   if (options.key) {
-    selection.deployment = deployKeySet(network, *options.key, options);
+    selection.deployment = deployKeySet(evaluator, *options.key, options);
     return selection;
   }
   const SearchOptions& search = options.search;
-  selection.no_deployable_proof = search.deployable ? noDeployableSetProof(network, search.bounds) : std::nullopt;
+  selection.no_deployable_proof = search.deployable ? noDeployableSetProof(evaluator) : std::nullopt;
   // Proven without a search: reported like a completed search that found nothing.
   selection.search = selection.no_deployable_proof ? SearchResult{} : searchKeyLineSets(network, search);
   if (selection.no_deployable_proof) selection.search->detail.emplace<MinimalSearch>().size.proven = true;
-  if (auto chosen = chooseKeySet(network, *selection.search, options)) {
+  if (auto chosen = chooseKeySet(evaluator, *selection.search, options)) {
     selection.outcome = KeySelectionOutcome::Chosen;
     selection.deployment = std::move(*chosen);
     return selection;
@@ -187,14 +192,14 @@ KeySelection selectKeySet(const Network& network, const DesignOptions& options) 
   for (KeyLineSet& set : shown.satisficing()) found.push_back(std::move(set));
   if (found.empty()) {
     selection.outcome = KeySelectionOutcome::NoneSatisficing;
-    selection.deployment = deployKeySet(network, KeyLineSet(network.numLines()), options);
+    selection.deployment = deployKeySet(evaluator, KeyLineSet(network.numLines()), options);
     return selection;
   }
   // It passes Theorem 5.1 but cannot be deployed.
   selection.outcome = KeySelectionOutcome::NoneDeployable;
   const KeyLineSet smallest = *std::min_element(
       found.begin(), found.end(), [](const KeyLineSet& a, const KeyLineSet& b) { return a.size() < b.size(); });
-  selection.deployment = deployKeySet(network, smallest, options);
+  selection.deployment = deployKeySet(evaluator, smallest, options);
   return selection;
 }
 

@@ -218,7 +218,8 @@ TEST_CASE("the design's steps: the chosen key set's deployment is the one checke
   REQUIRE(selection.deployment.ced.size() == 2);
   CHECK(selection.deployment.worstRequiredGamma() == Approx(5.0).epsilon(1e-9));
   // The same as the steps run one by one on the chosen set.
-  const KeySetDeployment again = deployKeySet(net, selection.deployment.key, options);
+  FlowBoundEvaluator evaluator(net, options.bounds());
+  const KeySetDeployment again = deployKeySet(evaluator, selection.deployment.key, options);
   CHECK(again.ced.size() == 2);
   CHECK(again.ced[0].gamma_max_required == selection.deployment.ced[0].gamma_max_required);
   const Design d = designConfiguration(net, options);

@@ -158,8 +158,10 @@ struct Design {
 [[nodiscard]] std::vector<CedDesign> sizeGains(const Network& network, const KeyLineSet& key, const FlowBounds& bounds,
                                                const std::vector<KeyLinePlacement>& placements,
                                                const DesignOptions& options);
-// Steps 2 and 3 with the bounds, for one key set.
-[[nodiscard]] KeySetDeployment deployKeySet(const Network& network, const KeyLineSet& key, const DesignOptions& options);
+// Steps 2 and 3 with the bounds, for one key set; `evaluator` bounds the design's network with
+// options.bounds() (one per network, reused across the candidate key sets).
+[[nodiscard]] KeySetDeployment deployKeySet(FlowBoundEvaluator& evaluator, const KeyLineSet& key,
+                                            const DesignOptions& options);
 // Step 4: Theorem 5.1, Definitions 6.6 and 6.7, Lemma 3.4 and deployability, on the result.
 [[nodiscard]] std::vector<DesignCheck> checkDesign(const Network& network, const Design& design,
                                                    const std::vector<KeyLinePlacement>& placements);
