@@ -3,26 +3,18 @@
 #include <string>
 #include <utility>
 
+#include "cedplan/model/printable_text.hpp"
+
 namespace cedplan {
 
 namespace {
 
-// The format promises `(key '<key>')` with no quote inside: escape quotes and control
-// characters so that a hostile key cannot break the message's shape.
+// The format promises `(key '<key>')` with no quote inside: escape quotes, and (as in every
+// part of the line) control characters and bidirectional overrides, so that hostile input can
+// neither break the message's shape nor forge a line on the terminal.
 std::string quotedSafe(const std::string& text) {
   std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\'' || byte < 0x20 || byte == 0x7f) {
-      constexpr char kHex[] = "0123456789abcdef";
-      out += "\\x";
-      out += kHex[byte >> 4];
-      out += kHex[byte & 0xf];
-    } else {
-      out += c;
-    }
-  }
+  for (const char c : escapeUnprintable(text)) out += c == '\'' ? std::string("\\x27") : std::string(1, c);
   return out;
 }
 
@@ -38,8 +30,8 @@ std::string joinMessages(const std::vector<Diagnostic>& diagnostics) {
 }  // namespace
 
 std::string Diagnostic::format() const {
-  return file + ':' + std::to_string(line) + ':' + std::to_string(column) + ": error: " + what + " (key '" +
-         quotedSafe(key) + "'): " + expected;
+  return escapeUnprintable(file) + ':' + std::to_string(line) + ':' + std::to_string(column) +
+         ": error: " + escapeUnprintable(what) + " (key '" + quotedSafe(key) + "'): " + escapeUnprintable(expected);
 }
 
 InputError::InputError(std::vector<Diagnostic> diagnostics)

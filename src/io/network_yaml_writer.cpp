@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "cedplan/model/printable_text.hpp"
 #include "io/text_checks.hpp"
 
 namespace cedplan::io {
@@ -22,24 +23,16 @@ std::string number(double value) {
   return text;
 }
 
-// A double-quoted YAML scalar (JSON escapes are valid YAML escapes).
+// A double-quoted YAML scalar (JSON escapes are valid YAML escapes): control characters and
+// bidirectional overrides are written as \uXXXX, never raw (model/printable_text.hpp; the
+// loader then refuses them with their position, so an imported name cannot forge output).
 std::string quoted(const std::string& text) {
   std::string out = "\"";
   for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (byte < 0x20 || byte == 0x7f) {
-      constexpr char kHex[] = "0123456789abcdef";
-      out += "\\u00";
-      out += kHex[byte >> 4];
-      out += kHex[byte & 0xf];
-    } else {
-      out += c;
-    }
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
   }
-  return out + '"';
+  return escapeUnprintable(out) + '"';
 }
 
 // Decimal integers without leading zeros read back as the same id text; anything else is quoted.
@@ -55,12 +48,11 @@ std::string commentText(const std::string& text) {
   std::string out;
   for (std::size_t i = 0; i < text.size();) {
     const std::size_t length = detail::utf8SequenceLength(text, i);
-    const auto byte = static_cast<unsigned char>(text[i]);
     if (length == 0) {
       out += "\xEF\xBF\xBD";
       ++i;
     } else {
-      out += byte < 0x20 || byte == 0x7f ? std::string(1, ' ') : text.substr(i, length);
+      out += isUnprintable(utf8CodePoint(text, i, length)) ? std::string(1, ' ') : text.substr(i, length);
       i += length;
     }
   }

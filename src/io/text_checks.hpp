@@ -4,14 +4,13 @@
 #include <optional>
 #include <string_view>
 
+#include "cedplan/model/printable_text.hpp"
 #include "io/input_limits.hpp"
 #include "io/source_position.hpp"
 
 namespace cedplan::io::detail {
 
-// Length of the UTF-8 sequence starting at text[i], or 0 if it is not well-formed (RFC 3629:
-// overlong forms, surrogates and code points above U+10FFFF are rejected).
-[[nodiscard]] std::size_t utf8SequenceLength(std::string_view text, std::size_t i);
+using cedplan::utf8SequenceLength;  // model/printable_text.hpp
 
 // The first whole-text problem, if any; texts over `max_bytes` are refused.
 [[nodiscard]] std::optional<LocatedProblem> checkText(std::string_view text, std::size_t max_bytes = kMaxInputBytes);

@@ -15,6 +15,7 @@
 
 #include "io/input_limits.hpp"
 #include "io/yaml_scalar.hpp"
+#include "cedplan/model/printable_text.hpp"
 
 namespace cedplan::io::detail {
 
@@ -78,6 +79,14 @@ class TreeBuilder final : public YAML::EventHandler {
                             "a closing quote before the end of the file"}};
     auto node = newNode(YamlNode::Kind::Scalar, mark);
     node->text = value;
+    // After the YAML escapes are decoded ("\e", "\u202e"): names and ids are printable text.
+    if (const auto bad = firstUnprintable(value)) {
+      problems_.push_back({toPosition(mark), "control character " + codePointName(bad->code) + " in a string",
+                           currentPath(),
+                           "printable text: names and ids may not hold control characters, line breaks or "
+                           "bidirectional overrides"});
+      node->text = escapeUnprintable(value);
+    }
     if (const auto error = resolveScalar(*node, tag)) {
       problems_.push_back({toPosition(mark), *error, currentPath(),
                            "plain or quoted scalars (tags !!str, !!int, !!float, !!bool, !!null)"});

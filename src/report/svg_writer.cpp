@@ -1,5 +1,7 @@
 #include "cedplan/report/svg_writer.hpp"
 
+#include "cedplan/model/printable_text.hpp"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -29,7 +31,7 @@ void appendAttributes(std::string& out, const SvgAttributes& attributes) {
 std::string escapeXml(std::string_view text) {
   std::string out;
   out.reserve(text.size());
-  for (const char c : text) {
+  for (const char c : escapeUnprintable(text)) {  // no control character or bidi override reaches the page
     switch (c) {
       case '&': out += "&amp;"; break;
       case '<': out += "&lt;"; break;

@@ -10,7 +10,7 @@ TEST_CASE("Diagnostic::format follows file:line:column: error: what (key 'k'): e
 
 TEST_CASE("Diagnostic::format keeps its shape when the key holds quotes or control characters", "[io][diagnostic]") {
   const cedplan::Diagnostic d{"net.yaml", 1, 1, "unknown key", "it's\nodd", "remove it"};
-  CHECK(d.format() == "net.yaml:1:1: error: unknown key (key 'it\\x27s\\x0aodd'): remove it");
+  CHECK(d.format() == "net.yaml:1:1: error: unknown key (key 'it\\x27s\\u000aodd'): remove it");
 }
 
 TEST_CASE("InputError carries every diagnostic and lists them in what()", "[io][diagnostic]") {

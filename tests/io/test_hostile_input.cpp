@@ -412,3 +412,39 @@ TEST_CASE("hostile: disconnected and cyclic graphs get the errors and statuses o
     CHECK(design.err.find("cedplan design: no valid configuration: ") == 0);
   }
 }
+
+TEST_CASE("hostile: YAML escapes that decode to control characters or bidi overrides are refused where they stand",
+          "[io][hostile][terminal]") {
+  // Issue 15 item 6: the raw bytes are clean, the decoded strings are not.
+  struct Case {
+    std::string from, to, code;
+    int line;
+  };
+  const std::vector<Case> cases{
+      {"name: hostile base", R"(name: "\e[2J\e[HFAKE VERDICT: valid")", "U+001B", 2},
+      {"  - name: s", R"(  - name: "s\r\ncedplan: error: forged")", "U+000D", 11},
+      {"{id: 1, kind: inverter", R"({id: "1\u202e", kind: inverter)", "U+202E", 4},
+      {"name: hostile base", R"(name: "nul\0here")", "U+0000", 2},
+      {"{id: 3, kind: network", R"({id: "3\u2066x", kind: network)", "U+2066", 6},
+  };
+  for (const Case& c : cases) {
+    INFO(c.to);
+    const Diagnostic d = findProblem(problemsOf(edited(c.from, c.to)), "control character " + c.code);
+    CHECK(d.line == c.line);
+    const std::string err = validateRefuses(edited(c.from, c.to), "control character " + c.code + " in a string");
+    // Nothing raw reaches the terminal: no ESC, CR, NUL or bidi bytes in what validate prints.
+    CHECK(err.find('\x1b') == std::string::npos);
+    CHECK(err.find('\r') == std::string::npos);
+    CHECK(err.find('\0') == std::string::npos);
+    CHECK(err.find("\xE2\x80\xAE") == std::string::npos);
+    CHECK(err.find("\xE2\x81\xA6") == std::string::npos);
+    CHECK(err.find("FAKE VERDICT") == std::string::npos);  // refused, the forged text is not echoed raw
+  }
+}
+
+TEST_CASE("hostile: a key holding an escape is reported with the escape written out", "[io][hostile][terminal]") {
+  const std::string err = validateRefuses(edited("name: hostile base", "name: hostile base\n\"x\\e[31m\": 1"),
+                                          "U+001B");
+  CHECK(err.find('\x1b') == std::string::npos);
+  CHECK(err.find("\\u001b") != std::string::npos);
+}

@@ -8,6 +8,7 @@
 #include "cedplan/io/network_yaml_writer.hpp"  // private header of the io module
 #include "cedplan/io/importers.hpp"
 #include "cedplan/io/network_loader.hpp"
+#include "support/example_networks.hpp"
 #include "support/json_schema.hpp"
 
 namespace {
@@ -117,7 +118,7 @@ TEST_CASE("odd ids, voltages, conductances and comments round-trip", "[writer]")
   cedplan::Scenario scenario{"step \"one\"", 5.0, {{{BusIndex{0}, 0.5}}, {{BusIndex{3}, 1.25}}}, {}};
   scenario.steps.push_back({1.0, {{}, {{BusIndex{1}, 0.25}}}});
   scenario.steps.push_back({2.0, {}});
-  const Network network("name with \"quotes\"\nand a line break", buses, lines, {scenario});
+  const Network network("name with \"quotes\" and Δω", buses, lines, {scenario});
   cedplan::io::NetworkYamlAnnotations notes;
   notes.header = {"first line", "", "second\nline # with hash"};
   notes.bus_comments = {"", "comment\nwith newline"};
@@ -125,6 +126,20 @@ TEST_CASE("odd ids, voltages, conductances and comments round-trip", "[writer]")
   const std::string yaml = cedplan::io::writeNetworkYaml(network, notes);
   CHECK(yaml.starts_with("# first line\n#\n# second line # with hash\ncedplan: 1\n"));
   requireSame(network, parsed(yaml));
+}
+
+TEST_CASE("a name holding control characters or a bidi override is written escaped, and refused on reading",
+          "[writer][terminal]") {
+  // Issue 15 item 6: an importer's names come from files the user did not write.
+  const cedplan::Network ok = cedplan::testing::sixBusRadial();
+  const cedplan::Network hostile(std::string("evil\x1b[2J\n") + "\xE2\x80\xAE" + "txt", ok.buses(), ok.lines(), {});
+  const std::string yaml = cedplan::io::writeNetworkYaml(hostile);
+  CHECK(yaml.find("name: \"evil\\u001b[2J\\u000a\\u202etxt\"\n") != std::string::npos);
+  CHECK(yaml.find('\x1b') == std::string::npos);
+  CHECK(yaml.find("\xE2\x80\xAE") == std::string::npos);
+  const cedplan::LoadResult r = cedplan::parseNetwork(yaml, "written.yaml");
+  REQUIRE_FALSE(r.ok());
+  CHECK(std::get<std::vector<cedplan::Diagnostic>>(r.value).front().what == "control character U+001B in a string");
 }
 
 TEST_CASE("an imported case round-trips through the writer", "[writer]") {

@@ -7,9 +7,14 @@
 
 using namespace cedplan;
 
-TEST_CASE("escapeXml replaces the five markup characters and nothing else", "[report][svg]") {
+TEST_CASE("escapeXml replaces the five markup characters and writes out control characters", "[report][svg]") {
   CHECK(escapeXml("a<b & \"c\" 'd'>") == "a&lt;b &amp; &quot;c&quot; &#39;d&#39;&gt;");
   CHECK(escapeXml("Δω γMax ±pmax") == "Δω γMax ±pmax");  // UTF-8 passes through
+  // A hand-edited report (cedplan report) may hold ESC, NUL or a bidi override: written out.
+  CHECK(escapeXml("bus\x1b[2J") == "bus\\u001b[2J");
+  CHECK(escapeXml(std::string("a\0b", 3)) == "a\\u0000b");
+  CHECK(escapeXml("id\xE2\x80\xAE" "evil") == "id\\u202eevil");
+  CHECK(escapeXml("\xFF") == "\\xff");  // an ill-formed byte
   CHECK(escapeXml("") == "");
   CHECK(escapeXml("&amp;") == "&amp;amp;");  // already escaped text is escaped again, not trusted
 }
