@@ -14,6 +14,11 @@ namespace {
 // Read the clock once per this many Theorem 5.1 tests (a test costs microseconds).
 constexpr std::uint64_t kClockStride = 16;
 
+// Memory a line id of a listed set takes in the JSON report (nlohmann node, string, array slot):
+// measured ~100 bytes on the 40-line path of tests/cli/test_cli.cpp (1.1 GB for 310,689 sets of
+// ~35 lines). The mode all search charges it against SearchOptions::memory_cap_bytes.
+constexpr std::size_t kReportBytesPerLine = 100;
+
 // Size first, then lexicographic by line indices: among equal sizes the set holding the
 // smallest line of the symmetric difference comes first.
 bool bySizeThenLines(const KeyLineSet& a, const KeyLineSet& b) {
@@ -87,15 +92,29 @@ SearchResult searchAll(const Network& network, const SearchOptions& options) {
   FlowBoundEvaluator evaluator(network, options.bounds);
   Deadline deadline(options.time_limit, options.search_budget, options.progress, network.numLines());
   std::unordered_map<KeyLineSet, bool> verdicts;
+  // What one tested set may keep: its verdict entry, a copy in the satisficing list and one in
+  // the next level (each a bitset and the container's bookkeeping), and, when satisficing, its
+  // line ids in the report (kReportBytesPerLine each). The search stops at the memory cap like at
+  // its time limit (issue 15: 40 lines with --force used to run the machine out of memory).
+  const std::size_t bytes_per_test =
+      3 * (sizeof(KeyLineSet) + sizeof(std::uint64_t) * ((network.numLines() + 63) / 64) + 4 * sizeof(void*));
+  std::size_t bytes_kept = 0;
   bool stopped = false;
+  bool memory_cap = false;
   const auto test = [&](const KeyLineSet& set) -> std::optional<bool> {
     if (deadline.passed(tested)) {
       stopped = true;
       return std::nullopt;
     }
+    const std::size_t if_satisficing = bytes_per_test + set.size() * kReportBytesPerLine;
+    if (bytes_kept + if_satisficing > options.memory_cap_bytes) {
+      stopped = memory_cap = true;
+      return std::nullopt;
+    }
     ++tested;
     const bool ok = evaluator.isSatisficing(set);
     verdicts.emplace(set, ok);
+    bytes_kept += ok ? if_satisficing : bytes_per_test;
     if (ok) found.satisficing.push_back(set);
     return ok;
   };
@@ -127,7 +146,7 @@ SearchResult searchAll(const Network& network, const SearchOptions& options) {
     next_level.clear();
   }
 
-  if (stopped) result.summary.stopped_by = deadline.stopReason();
+  if (stopped) result.summary.stopped_by = memory_cap ? SearchStop::MemoryCap : deadline.stopReason();
   std::sort(found.satisficing.begin(), found.satisficing.end(), bySizeThenLines);
   std::sort(found.irreducible.begin(), found.irreducible.end(), bySizeThenLines);
   return result;

@@ -126,7 +126,7 @@ struct GenerateCommand {
 [[nodiscard]] int runRun(const GlobalOptions& global, const RunCommand& command);
 [[nodiscard]] int runBatch(const GlobalOptions& global, const BatchCommand& command);
 [[nodiscard]] int runImport(const ImportCommand& command);
-[[nodiscard]] int runGenerate(const GenerateCommand& command);
+[[nodiscard]] int runGenerate(const GlobalOptions& global, const GenerateCommand& command);
 [[nodiscard]] int runReportCommand(const ReportCommand& command);
 
 // report_command.cpp: the HTML of a run report, written atomically; a run report without series.

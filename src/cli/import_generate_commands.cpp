@@ -37,9 +37,16 @@ int runImport(const ImportCommand& command) {
   return kDone;
 }
 
-int runGenerate(const GenerateCommand& command) {
+int runGenerate(const GlobalOptions& global, const GenerateCommand& command) {
   const NetworkGeneratorOptions& generator = command.generator;
   throwOnProblems(generatorOptionProblems(generator));
+  // What is generated must load again: the same network size limits as every input.
+  if (generator.buses > global.limits.max_buses)
+    throw UsageError("--buses = " + std::to_string(generator.buses) + ": more than --max-buses = " +
+                     std::to_string(global.limits.max_buses));
+  if (generator.buses - 1 + generator.extra_lines > global.limits.max_lines)
+    throw UsageError("--buses - 1 + --extra-lines = " + std::to_string(generator.buses - 1 + generator.extra_lines) +
+                     " lines: more than --max-lines = " + std::to_string(global.limits.max_lines));
   if (command.count == 0) throw UsageError("--count must be at least 1");
   std::error_code ec;
   std::filesystem::create_directories(command.output_dir, ec);

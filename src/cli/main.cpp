@@ -139,7 +139,7 @@ int dispatch(int argc, char** argv) {
     return runBatch(global, batch);
   }
   if (import_cmd->parsed()) return runImport(import);
-  if (generate_cmd->parsed()) return runGenerate(generate);
+  if (generate_cmd->parsed()) return runGenerate(global, generate);
   if (report_cmd->parsed()) return runReportCommand(report);
   return kBadInput;
 }

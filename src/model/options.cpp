@@ -8,7 +8,10 @@ std::string optionValueText(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
   char buffer[32];
-  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  // Whole numbers as integers ("100000", not "1e+05"): counts and sizes read as they were typed.
+  const bool whole = std::abs(value) < 1e15 && value == std::floor(value);
+  const auto [end, ec] = whole ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 0)
+                               : std::to_chars(buffer, buffer + sizeof buffer, value);
   return ec == std::errc() ? std::string(buffer, end) : std::to_string(value);
 }
 

@@ -81,7 +81,9 @@ std::string stopText(SearchStop stop, const SearchOptions& options) {
     case SearchStop::None: return "nothing";
     case SearchStop::TimeLimit: return "the time limit";
     case SearchStop::WorkBudget: return "the work budget";
-    case SearchStop::MemoryCap: return "the memory cap (" + std::to_string(options.memory_cap_bytes) + " bytes of cores)";
+    case SearchStop::MemoryCap:
+      return "the memory cap (" + std::to_string(options.memory_cap_bytes) + " bytes of " +
+             (options.mode == SearchMode::All ? "tested sets" : "cores") + ")";
     case SearchStop::Interrupted: return "an interrupt";
   }
   return "?";

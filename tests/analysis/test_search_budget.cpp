@@ -99,3 +99,25 @@ TEST_CASE("a budget the search does not reach gives the same JSON as no budget",
     }
   }
 }
+
+TEST_CASE("mode all stops at the memory cap, with the lists so far", "[search][budget]") {
+  // `cedplan generate --buses 9 --extra-lines 4 --seed 77`: the full walk tests 144 sets.
+  const Network net = generateNetwork({9, 4}, 77);
+  SearchOptions options = budgeted(SearchMode::All, BoundMethod::Tightened, std::nullopt, 1);
+  const SearchResult full = searchKeyLineSets(net, options);
+  REQUIRE(full.complete());
+  // Each tested set is charged 3 x (sizeof(KeyLineSet) + 8 bytes of bits + 4 pointers), and a
+  // satisficing one 100 bytes per line besides (its ids in the report). E (12 lines) passes.
+  const std::size_t per_test = 3 * (sizeof(KeyLineSet) + 8 + 4 * sizeof(void*));
+  options.memory_cap_bytes = per_test + 12 * 100;  // room for E alone
+  const SearchResult capped = searchKeyLineSets(net, options);
+  CHECK(capped.summary.stopped_by == SearchStop::MemoryCap);
+  CHECK(capped.tested() == 1);
+  CHECK(capped.satisficing().size() == 1);
+  options.memory_cap_bytes = 20'000;
+  const SearchResult more = searchKeyLineSets(net, options);
+  CHECK(more.summary.stopped_by == SearchStop::MemoryCap);
+  CHECK(more.tested() > 1);
+  CHECK(more.tested() < full.tested());
+  for (const KeyLineSet& set : more.satisficing()) CHECK(isConstraintSatisficing(net, set, BoundMethod::Tightened));
+}

@@ -144,6 +144,10 @@ TEST_CASE("usage errors exit 2 with a message naming the problem", "[cli]") {
       {{"design", kRadial, "--gamma-margin", "0.5"}, "--gamma-margin = 0.5: must satisfy 1 <= gamma_margin < inf"},
       {{"design", kRadial, "--threads", "0"}, "--threads = 0: must satisfy 1 <= threads < inf"},
       {{"search", kRadial, "--time-limit", "-1"}, "--time-limit = -1: must satisfy 0 < time_limit < inf"},
+      {{"run", kRadial, "--samples", "1000000"}, "--samples = 1000000: must satisfy 0 <= samples <= 100000"},
+      {{"run", kRadial, "--series-samples", "1"}, "--series-samples = 1: must satisfy 2 <= series_samples <= 100000"},
+      {{"generate", "--buses", "100001", "-o", "/nonexistent-cedplan-dir"}, "--buses = 100001: more than --max-buses = 100000"},
+      {{"--max-lines", "10", "generate", "--buses", "12", "-o", "/nonexistent-cedplan-dir"}, "11 lines: more than --max-lines = 10"},
       {{"design", kRadial, "--epsilon", "1.5"}, "0 < epsilon < 1"},
       {{"design", kRadial, "--placement", "left"}, "'left' is not one of"},
       {{"cuts", kRadial}, "give --scenario"},
@@ -187,6 +191,16 @@ TEST_CASE("search refuses --mode all on a network where 2^L is hopeless unless f
   const CliResult forced = runCli({"search", path, "--method", "tightened", "--force", "--time-limit", "0.2"});
   CHECK(forced.exit_code == 0);
   CHECK(parsedOutput(forced)["complete"] == false);
+  CHECK(parsedOutput(forced)["stopped_by"] == "time_limit");
+  // Forced with no limit at all: bounded by the memory cap (64 MiB of tested sets), not by the
+  // machine's memory (issue 15: this ran to 2.8 GB and SIGABRT).
+  const CliResult unlimited = runCli({"search", path, "--method", "tightened", "--force"});
+  CHECK(unlimited.exit_code == 0);
+  const json capped = parsedOutput(unlimited);
+  CHECK(capped["stopped_by"] == "memory_cap");
+  CHECK(capped["complete"] == false);
+  CHECK(capped["tested"].get<std::uint64_t>() < 100'000);
+  CHECK_THAT(capped["note"].get<std::string>(), Catch::Contains("stopped by the memory cap (67108864 bytes of tested sets)"));
   std::filesystem::remove(path);
 }
 

@@ -45,8 +45,9 @@ struct SearchOptions {
   // Wall-clock limit when neither time_limit nor search_budget is set, so that minimal always
   // ends with a proof or a gap.
   double default_time_limit = 50.0;
-  // Cap on what the minimal search stores (its cores, one bitset each); on reaching it the
-  // search stops with the best set and the gap. Nothing else grows with the number of tests.
+  // Cap on what a search stores: the minimal search's cores (one bitset each; on reaching it the
+  // search stops with the best set and the gap) and mode all's tested sets (it stops with the
+  // lists so far). Nothing else grows with the number of tests.
   std::size_t memory_cap_bytes = std::size_t{64} << 20;
   // Sets tested so far (stage Search; total 2^L for mode all, unknown otherwise); a stop request
   // ends the search like the time limit, with the result marked interrupted.

@@ -14,6 +14,10 @@
 
 namespace cedplan {
 
+// Most samples a time series keeps: each holds every bus's frequency and power and every line's
+// flow, so the series of a large network at this count is already hundreds of MB (issue 15).
+inline constexpr double kMaxSeriesSamples = 100'000;
+
 struct SimulationOptions {
   double rtol = 1e-8;                // CVODE relative tolerance
   double atol = 1e-10;               // CVODE absolute tolerance on angles, rad
@@ -28,7 +32,8 @@ struct SimulationOptions {
     visit(OptionInfo{"rtol", "CVODE relative tolerance", OptionRule::positive()}, self.rtol);
     visit(OptionInfo{"atol", "CVODE absolute tolerance, rad", OptionRule::positive()}, self.atol);
     visit(OptionInfo{"series", "Include downsampled time series (t, dw, P_line, P_G, gamma)"}, self.series);
-    visit(OptionInfo{"series_samples", "Samples per series", OptionRule::atLeast(2)}, self.series_samples);
+    visit(OptionInfo{"series_samples", "Samples per series", OptionRule::closedInterval(2, kMaxSeriesSamples)},
+          self.series_samples);
     visit(OptionInfo{"max_steps", "CVODE internal steps over the whole run", OptionRule::atLeast(1), false},
           self.max_steps);
   }

@@ -18,6 +18,10 @@
 
 namespace cedplan {
 
+// Most random points one run verifies (each is two simulations; at ~0.1 s each on a small
+// network this is hours already): a bound on the work a typo can ask for (issue 15).
+inline constexpr double kMaxVerificationSamples = 100'000;
+
 struct VerificationOptions {
   SimulationOptions simulation;
   bool stress = true;                 // per-line flow extremes of the range (2 per line)
@@ -32,7 +36,9 @@ struct VerificationOptions {
   template <class Self, class Visitor>
   static void forEachOption(Self& self, Visitor&& visit) {
     SimulationOptions::forEachOption(self.simulation, visit);
-    visit(OptionInfo{"samples", "Random points of the range to verify"}, self.samples);
+    visit(OptionInfo{"samples", "Random points of the range to verify",
+                     OptionRule::closedInterval(0, kMaxVerificationSamples)},
+          self.samples);
     visit(OptionInfo{"seed", "Seed of the random points"}, self.seed);
     visit(OptionInfo{"stress", "The per-line stress extremes of the range (on by default)"}, self.stress);
     visit(OptionInfo{"duration", "Length of generated scenarios, s (default: from the slowest mode)",
