@@ -181,6 +181,15 @@ std::vector<std::string> verdictReasons(const Network& network, const MainJob& j
         break;
       }
       case VerdictReasonKind::CedNotSynchronized: out.push_back(scenario + " did not synchronize"); break;
+      case VerdictReasonKind::CedInconclusive: {
+        const ScenarioVerification& sv = v.scenarios[r.scenario];
+        const double last_step = sv.scenario.steps.empty() ? 0.0 : sv.scenario.steps.back().at;
+        out.push_back(scenario + ": inconclusive: the network's slowest mode has a time constant of " +
+                      significant(sv.ced.slowest_time_constant.value_or(0.0)) + " s, and the run lasted " +
+                      significant(sv.ced.end_time - last_step) +
+                      " s after its last step (at least 5 time constants are needed); give a longer --duration");
+        break;
+      }
       case VerdictReasonKind::CedLineExceeded:
         out.push_back(scenario + ": line " + network.line(r.line).id + " exceeded pmax (max |P| = " +
                       fixed4(v.scenarios[r.scenario].ced.lines[r.line.value()].max_abs_flow) + " > " +

@@ -83,6 +83,10 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
                         "lossless networks and do not formally apply to this run";
   doc["end_time"] = jsonNumber(r.end_time, "end_time");
   doc["synchronized"] = r.synchronized;
+  doc["synchronization"] = toString(r.synchronization);
+  doc["spread_band"] = jsonNumber(r.spread_band, "spread_band");
+  doc["slowest_time_constant"] =
+      r.slowest_time_constant ? jsonNumber(*r.slowest_time_constant, "slowest_time_constant") : json(nullptr);
   doc["final_frequency_spread"] = jsonNumber(r.final_frequency_spread, "final_frequency_spread");
   doc["settling_time"] = jsonNumber(r.settling_time, "settling_time");
   json groups = json::array();
@@ -194,6 +198,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
       {"ced_failures", v.ced_failures},
       {"rating_failures", v.rating_failures},
       {"droop_losses", v.droop_losses},
+      {"droop_inconclusive", v.droop_inconclusive},
       {"theorem_3_1_mismatches", v.prediction_mismatches},
       {"worst_line_loading", {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
   if (job.interrupted) doc["verdict"]["scenarios_planned"] = v.planned;
@@ -286,6 +291,7 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
       << samples << " samples): the configuration held " << v.scenarios.size() - v.ced_failures
       << ", max |P|/pmax = " << worst << (worst_line.empty() ? "" : " on " + worst_line) << "\n";
   out << "  plain droop lost synchronization in " << v.droop_losses << " of them";
+  if (v.droop_inconclusive > 0) out << " (" << v.droop_inconclusive << " more had not settled by their end)";
   if (network.isRadial())
     out << "; Theorem 3.1 (exact on this radial network) disagreed in " << v.prediction_mismatches;
   out << "\n  verdict: " << toString(job.verdict) << "\n";

@@ -39,6 +39,9 @@ void judge(MainJob& job) {
     if (sv.ced.status != SimulationStatus::Ok) {
       reason(VerdictReasonKind::CedRunFailed).scenario = i;
       failed = true;
+    } else if (sv.ced.synchronization == Synchronization::Inconclusive) {
+      reason(VerdictReasonKind::CedInconclusive).scenario = i;
+      failed = true;  // not shown to hold: no valid verdict on it
     } else if (!sv.ced.synchronized) {
       reason(VerdictReasonKind::CedNotSynchronized).scenario = i;
       failed = true;

@@ -260,8 +260,10 @@ void RunMonitor::finish(SimulationResult& result) const {
   result.com.simulated = simulatedCom(last_rate_);
   result.com.max_deviation = com_max_deviation_;
   result.series = series_;
+  result.spread_band = tol::kSynchronizedSpread * std::max(1.0, std::abs(result.com.predicted));
   result.synchronized = result.status == SimulationStatus::Ok && !result.slip.detected &&
-                        result.final_frequency_spread < tol::kSynchronizedSpread;
+                        result.final_frequency_spread < result.spread_band;
+  result.synchronization = result.synchronized ? Synchronization::Synchronized : Synchronization::Lost;
 }
 
 }  // namespace cedplan::detail

@@ -7,12 +7,16 @@
 #include "cedplan/analysis/cut_check.hpp"
 #include "cedplan/simulation/droop_dynamics.hpp"
 #include "cedplan/simulation/equilibrium.hpp"
+#include "cedplan/simulation/tolerances.hpp"
+#include "cedplan/simulation/verification.hpp"
 #include "cvode_integrator.hpp"
 #include "run_monitor.hpp"
 
 namespace cedplan {
 
 namespace {
+
+namespace tol = simulation_tolerance;
 
 std::string joined(const std::vector<std::string>& problems) {
   std::string out;
@@ -64,6 +68,24 @@ std::string noEquilibriumMessage(const Network& network, const ControlConfigurat
   return msg.str();
 }
 
+// A run that looks synchronized has only settled if it lasted kSettleTimeConstants of the
+// slowest mode after its last step (tolerances.hpp); else the judgement is Inconclusive. The time
+// constant is the lower bound of fastestSlowestDecayRate: a run shorter than that many of it
+// cannot have settled, whatever its state.
+void judgeTimeScale(const Network& network, const Scenario& scenario, const SimulationOptions& options,
+                    SimulationResult& result) {
+  if (!result.synchronized) return;
+  const std::optional<double> rate =
+      options.slowest_time_constant ? std::optional<double>(1.0 / *options.slowest_time_constant)
+                                    : fastestSlowestDecayRate(network);
+  if (!rate || !(*rate > 0.0)) return;  // more than 400 states: judged on the spread alone
+  result.slowest_time_constant = 1.0 / *rate;
+  const double last_step = scenario.steps.empty() ? 0.0 : scenario.steps.back().at;
+  if ((result.end_time - last_step) * *rate >= tol::kSettleTimeConstants) return;
+  result.synchronized = false;
+  result.synchronization = Synchronization::Inconclusive;
+}
+
 SimulationResult run(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
                      std::vector<double> initial_state, const SimulationOptions& options,
                      SimulationResult result) {
@@ -104,6 +126,7 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
     result.message = failure.what();
   }
   monitor.finish(result);
+  judgeTimeScale(network, scenario, options, result);
   return result;
 }
 

@@ -30,9 +30,14 @@ std::vector<double> stateOf(const DroopDynamics& dynamics, const std::vector<dou
 
 // Long enough for plain droop to settle at the target point (Theorem 3.2's slowest mode there:
 // points near the loadability limit settle slowly), unless the user fixed the duration.
-double generatedDuration(const Network& network, const Injections& target, const VerificationOptions& options) {
+// Without a plain-droop steady state at the target (a stress corner droop cannot hold), the
+// network's fastest slowest rate (zero angles) still gives the least time it needs, so that the
+// run can pass the simulator's settling check (simulation_tolerance::kSettleTimeConstants).
+double generatedDuration(const Network& network, const Injections& target, const VerificationOptions& options,
+                         std::optional<double> fastest_slowest_rate) {
   if (options.duration) return *options.duration;
-  const auto rate = slowestDecayRate(network, target);
+  std::optional<double> rate = slowestDecayRate(network, target);
+  if (!rate) rate = fastest_slowest_rate;
   const double settle = rate ? kSettleTimeConstants / *rate : kMinGeneratedDuration;
   return options.step_time + std::clamp(settle, kMinGeneratedDuration, kMaxGeneratedDuration);
 }
@@ -83,20 +88,16 @@ DroopPrediction predictDroop(const Network& network, const Scenario& scenario) {
   return prediction;
 }
 
-// Theorem 3.2: the slowest nonzero eigenvalue of -D^-1 L_W at the steady state
-std::optional<double> slowestDecayRate(const Network& network, const Injections& inputs) {
-  const ControlConfiguration droop;
-  const Equilibrium eq = findEquilibrium(network, droop, inputs);
-  if (!eq.converged()) return std::nullopt;
-  DroopDynamics dynamics(network, droop);
-  dynamics.setInputs(inputs);
+namespace {
+
+// The slowest nonzero rate of -D^-1 L_W (Theorem 3.2) with L_W the Jacobian of `dynamics` at
+// `state`: J = -D^-1 L is similar to the symmetric -D^-1/2 L D^-1/2 = D^1/2 J D^-1/2.
+std::optional<double> slowestRate(const DroopDynamics& dynamics, const std::vector<double>& state) {
   const std::size_t n = dynamics.numStates();
   if (n == 0 || n > kMaxStatesForDecayRate) return std::nullopt;
-  const std::vector<double> state = stateOf(dynamics, eq.angles);
   const JacobianPattern& pattern = dynamics.jacobianPattern();
   std::vector<double> values(pattern.column.size());
   dynamics.jacobianValues(state, values);
-  // J = -D^-1 L is similar to the symmetric -D^-1/2 L D^-1/2 = D^1/2 J D^-1/2.
   Eigen::MatrixXd sym = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   for (std::size_t r = 0; r < n; ++r)
     for (std::size_t p = pattern.row_start[r]; p < pattern.row_start[r + 1]; ++p) {
@@ -113,6 +114,27 @@ std::optional<double> slowestDecayRate(const Network& network, const Injections&
   for (const double r : rates)
     if (r > 1e-9 * scale && (!slowest || r < *slowest)) slowest = r;
   return slowest;
+}
+
+}  // namespace
+
+// Theorem 3.2: the slowest nonzero eigenvalue of -D^-1 L_W at the steady state
+std::optional<double> slowestDecayRate(const Network& network, const Injections& inputs) {
+  const ControlConfiguration droop;
+  const Equilibrium eq = findEquilibrium(network, droop, inputs);
+  if (!eq.converged()) return std::nullopt;
+  DroopDynamics dynamics(network, droop);
+  dynamics.setInputs(inputs);
+  return slowestRate(dynamics, stateOf(dynamics, eq.angles));
+}
+
+// The same at zero line angles: L_W's weights B V V cos(theta) are largest there, so no state of
+// the principal region decays faster (an upper bound on the rate, a lower bound on the time
+// constant; no steady state needed).
+std::optional<double> fastestSlowestDecayRate(const Network& network) {
+  const ControlConfiguration droop;
+  const DroopDynamics dynamics(network, droop);
+  return slowestRate(dynamics, std::vector<double>(dynamics.numStates(), 0.0));
 }
 
 VerificationPoints verificationPoints(const Network& network, const VerificationOptions& options) {
@@ -139,8 +161,10 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
   std::vector<std::pair<Scenario, ScenarioOrigin>> scenarios;
   for (const Scenario& s : network.scenarios()) scenarios.emplace_back(s, ScenarioOrigin::File);
   const Injections mid = midRangePoint(network);
+  // The network's time scale, once: generated durations and the settling check of every run.
+  const std::optional<double> fastest_slowest_rate = fastestSlowestDecayRate(network);
   const auto add = [&](const RangePoint& p, ScenarioOrigin origin) {
-    const double duration = generatedDuration(network, p.inputs, options);
+    const double duration = generatedDuration(network, p.inputs, options, fastest_slowest_rate);
     out.generated_duration = std::max(out.generated_duration, duration);
     scenarios.emplace_back(stepScenario(p.name, mid, p.inputs, options.step_time, duration), origin);
   };
@@ -149,6 +173,10 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
   for (const RangePoint& p : points.samples) add(p, ScenarioOrigin::Sample);
 
   const ControlConfiguration droop;
+  // The settling check's time scale, once for the network (every run of the job shares it).
+  SimulationOptions simulation = options.simulation;
+  if (!simulation.slowest_time_constant && fastest_slowest_rate && *fastest_slowest_rate > 0.0)
+    simulation.slowest_time_constant = 1.0 / *fastest_slowest_rate;
   out.planned = scenarios.size();
   options.progress.advance(ProgressStage::Verification, 0, out.planned);
   for (auto& [scenario, origin] : scenarios) {
@@ -158,8 +186,8 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
     }
     ScenarioVerification v;
     v.origin = origin;
-    v.ced = simulate(network, control, scenario, options.simulation);
-    v.droop = simulate(network, droop, scenario, options.simulation);
+    v.ced = simulate(network, control, scenario, simulation);
+    v.droop = simulate(network, droop, scenario, simulation);
     v.prediction = predictDroop(network, scenario);
     v.ced_violations = violations(network, v.ced, options.flow_tolerance);
     v.under_rated = underRated(network, control, v.ced);
@@ -169,8 +197,11 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
     const bool droop_ran = v.droop.status == SimulationStatus::Ok ||
                            v.droop.status == SimulationStatus::NoInitialEquilibrium;
     if (!droop_ran) ++out.droop_failures;
-    if (droop_ran && !v.droop.synchronized) ++out.droop_losses;
-    if (v.prediction.exact && droop_ran && v.prediction.equilibrium_excluded == v.droop.synchronized)
+    const bool droop_inconclusive = v.droop.synchronization == Synchronization::Inconclusive;
+    if (droop_ran && droop_inconclusive) ++out.droop_inconclusive;
+    if (droop_ran && !droop_inconclusive && !v.droop.synchronized) ++out.droop_losses;
+    if (v.prediction.exact && droop_ran && !droop_inconclusive &&
+        v.prediction.equilibrium_excluded == v.droop.synchronized)
       ++out.prediction_mismatches;
     out.scenarios.push_back(std::move(v));
     options.progress.advance(ProgressStage::Verification, out.scenarios.size(), out.planned);

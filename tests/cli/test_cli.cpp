@@ -188,7 +188,7 @@ TEST_CASE("search refuses --mode all on a network where 2^L is hopeless unless f
   const CliResult minimal = runCli({"design", path});
   CHECK(minimal.exit_code == 0);
   CHECK(parsedOutput(minimal)["key_lines"] == json::array());
-  const CliResult forced = runCli({"search", path, "--method", "tightened", "--force", "--time-limit", "0.2"});
+  const CliResult forced = runCli({"search", path, "--method", "tightened", "--force", "--time-limit", "0.001"});
   CHECK(forced.exit_code == 0);
   CHECK(parsedOutput(forced)["complete"] == false);
   CHECK(parsedOutput(forced)["stopped_by"] == "time_limit");

@@ -51,6 +51,7 @@ enum class VerdictReasonKind {
   DesignInvalid,     // the design is not valid (Design::checks, Design::selection)
   CedRunFailed,      // scenario `scenario` under CED: the simulation failed (its status, message)
   CedNotSynchronized,
+  CedInconclusive,   // scenario `scenario` under CED had not settled by its end (too short for its time scale)
   CedLineExceeded,   // scenario `scenario` under CED: `line` exceeded pmax
   VerificationProblem,  // Verification::problems[problem]
   CedUnderRated,     // RatingResult::choices[choice] is not within rating

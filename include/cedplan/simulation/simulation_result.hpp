@@ -87,12 +87,27 @@ struct TimeSeries {
   std::vector<BusIndex> inverters;  // column order of `pg`
 };
 
+// What the run says about synchronization (SPEC §9), judged on the network's own scales.
+enum class Synchronization {
+  Synchronized,  // no phase slip, final spread below the band, and the run lasted long enough
+  Lost,          // a phase slip, or a final spread above the band (or the run failed)
+  Inconclusive,  // no slip and a small spread, but the run after the last step was shorter than
+                 // kSettleTimeConstants of the network's slowest mode: it has not settled yet
+};
+template <>
+struct EnumNames<Synchronization> {
+  static constexpr std::array<EnumName<Synchronization>, 3> entries{{{Synchronization::Synchronized, "synchronized"}, {Synchronization::Lost, "lost"}, {Synchronization::Inconclusive, "inconclusive"}}};
+};
+
 struct SimulationResult {
   SimulationStatus status = SimulationStatus::Ok;
   std::string message;
   double end_time = 0.0;  // time reached (the duration unless a failure stopped the run)
 
-  bool synchronized = false;          // spread < kSynchronizedSpread and no phase slip, status ok
+  bool synchronized = false;          // synchronization == Synchronized
+  Synchronization synchronization = Synchronization::Lost;
+  double spread_band = 0.0;           // rad/s: kSynchronizedSpread x max(1 rad/s, |predicted COM frequency|)
+  std::optional<double> slowest_time_constant;  // s, Theorem 3.2 at the final inputs (plain droop)
   double final_frequency_spread = 0.0;  // max dw - min dw, infinite bus (dw = 0) included
   double settling_time = 0.0;         // last time the spread was above kSettleBand (0 if never)
   PhaseSlip slip;

@@ -2,6 +2,7 @@
 // The verification simulator of SPEC §9: CVODE BDF with the analytic Jacobian of
 // DroopDynamics, restarted at every scenario step.
 #include <cstddef>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct SimulationOptions {
   bool series = false;               // keep a downsampled time series
   std::size_t series_samples = 500;  // samples per series when `series`
   long max_steps = 2'000'000;        // internal steps over the whole run
+  // The network's slowest time constant for the settling check (s; verification computes it once
+  // per network); unset: simulate computes it (fastestSlowestDecayRate, verification.hpp).
+  std::optional<double> slowest_time_constant;
 
   [[nodiscard]] std::size_t seriesSamples() const { return series ? series_samples : 0; }
 

@@ -25,6 +25,14 @@ inline constexpr double kPrincipalAngle = std::numbers::pi / 2.0;
 // 1.6e-5 Hz, far below metering accuracy, far above the integration error at default tolerances.
 inline constexpr double kSynchronizedSpread = 1e-4;
 
+// A run judged synchronized must have lasted this many time constants of the network's slowest
+// mode (Theorem 3.2) after its last step (e^-5 ~ 0.7 % of the deviation left): else the small
+// spread may only mean that the dynamics are slow (all R tiny: time constants of 1e9 s), and the
+// judgement is Inconclusive. The spread band scales with the frequency the network settles at:
+// kSynchronizedSpread x max(1 rad/s, |predicted COM frequency|) (all R huge: COM at 1e3 rad/s,
+// where the integration error of a frequency alone is ~rtol x 1e3).
+inline constexpr double kSettleTimeConstants = 5.0;
+
 // Band for the settling time (rad/s, ~1.6e-4 Hz): the settling time is the last time the
 // frequency spread was above it.
 inline constexpr double kSettleBand = 1e-3;

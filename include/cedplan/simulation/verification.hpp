@@ -88,7 +88,8 @@ struct Verification {
   double generated_duration = 0.0;        // longest generated scenario, s
   std::size_t ced_failures = 0;           // scenarios where cedHolds() is false
   std::size_t rating_failures = 0;        // scenarios with an under-rated CED inverter
-  std::size_t droop_losses = 0;           // scenarios where plain droop ran and did not synchronize
+  std::size_t droop_losses = 0;           // scenarios where plain droop ran and lost synchronization
+  std::size_t droop_inconclusive = 0;     // ... and had not settled by its end (Synchronization::Inconclusive)
   std::size_t droop_failures = 0;         // scenarios where plain droop could not be simulated
                                           // (integrator failure, non-finite state): not a loss
   std::size_t prediction_mismatches = 0;  // radial: droop outcome differs from Theorem 3.1
@@ -118,5 +119,11 @@ struct VerificationPoints {
 // Slowest nonzero decay rate of the linearized plain-droop dynamics at the steady state of
 // `inputs` (Theorem 3.2), 1/s; empty when there is no steady state.
 [[nodiscard]] std::optional<double> slowestDecayRate(const Network& network, const Injections& inputs);
+
+// Theorem 3.2's slowest rate at zero line angles, where every line is stiffest: no principal
+// state decays faster, so 1 / this rate is a lower bound on the slowest time constant (plain
+// droop; CED gains >= 1 only add stiffness at their buses). Needs no steady state; nullopt above
+// 400 states.
+[[nodiscard]] std::optional<double> fastestSlowestDecayRate(const Network& network);
 
 }  // namespace cedplan
