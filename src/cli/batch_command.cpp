@@ -2,7 +2,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdint>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <mutex>
@@ -13,6 +15,7 @@
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/model/enum_names.hpp"
 #include "cedplan/model/worker_pool.hpp"
+#include "batch_file.hpp"
 #include "cedplan/report/json_report.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -54,27 +57,6 @@ std::vector<std::string> shardOf(const std::vector<std::string>& inputs, const s
   return out;
 }
 
-// Files already in OUT (complete lines only). A partial last line, left by a killed run, is cut
-// off so that appending continues on a line boundary.
-std::set<std::string> finishedFiles(const std::string& output) {
-  std::set<std::string> done;
-  std::ifstream in(output, std::ios::binary);
-  if (!in) return done;
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  const std::size_t end = text.rfind('\n');
-  const std::size_t keep = end == std::string::npos ? 0 : end + 1;
-  if (keep != text.size() && ::truncate(output.c_str(), static_cast<off_t>(keep)) != 0)
-    throw UsageError("cannot repair the partial last line of " + output);
-  std::istringstream lines(text.substr(0, keep));
-  for (std::string line; std::getline(lines, line);) {
-    const json row = json::parse(line, nullptr, false);
-    if (row.is_object() && row.contains("file") && row["file"].is_string()) done.insert(row["file"].get<std::string>());
-  }
-  return done;
-}
-
 struct BatchRow {
   BatchStatus status = BatchStatus::InternalError;
   std::string line;  // the JSON line written for it
@@ -94,6 +76,7 @@ int exitCodeOf(BatchStatus status) {
 BatchRow designRow(const std::string& path, const GlobalOptions& global, const DesignOptions& design_options) {
   json row;
   row["file"] = path;
+  row["input_hash"] = fileContentHash(path, global.limits);
   BatchStatus status = BatchStatus::InternalError;
   json result;
   json errors = json::array();
@@ -126,8 +109,9 @@ BatchRow designRow(const std::string& path, const GlobalOptions& global, const D
 // Appends whole lines with one write each, so a kill can cut at most the line being written.
 class LineAppender {
  public:
-  explicit LineAppender(const std::string& path) : fd_(::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644)) {
-    if (fd_ < 0) throw UsageError("-o: cannot open " + path + " for appending");
+  explicit LineAppender(const std::string& path)
+      : path_(path), fd_(::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC)) {
+    if (fd_ < 0) throw OutputFileError("cannot append to " + path + ": " + std::strerror(errno));
   }
   ~LineAppender() { ::close(fd_); }
   LineAppender(const LineAppender&) = delete;
@@ -136,22 +120,84 @@ class LineAppender {
     std::size_t written = 0;
     while (written < line.size()) {
       const ssize_t n = ::write(fd_, line.data() + written, line.size() - written);
-      if (n <= 0) throw std::runtime_error("write to the batch output failed");
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) throw OutputFileError("cannot write " + path_ + ": " + std::strerror(n < 0 ? errno : EIO));
       written += static_cast<std::size_t>(n);
     }
   }
 
  private:
+  std::string path_;
   int fd_;
 };
+
+// The rows of OUT that stay: those of inputs not in this run, and those whose input is unchanged
+// (the same content hash). The files of the rows that stay are done.
+struct Resume {
+  std::vector<std::string> kept_rows;
+  std::set<std::string> done;
+  std::size_t stale = 0;  // rows dropped because their input changed
+};
+
+Resume resumeFrom(const BatchOutputFile& existing, const std::vector<std::string>& inputs, const InputLimits& limits) {
+  const std::set<std::string> wanted(inputs.begin(), inputs.end());
+  Resume resume;
+  for (const std::string& line : existing.rows) {
+    const json row = json::parse(line, nullptr, false);
+    const bool has_file = row.is_object() && row.contains("file") && row["file"].is_string();
+    if (!has_file || wanted.count(row["file"].get<std::string>()) == 0) {
+      resume.kept_rows.push_back(line);
+      continue;
+    }
+    const std::string file = row["file"].get<std::string>();
+    const bool unchanged = row.contains("input_hash") && row["input_hash"] == fileContentHash(file, limits);
+    if (unchanged && resume.done.insert(file).second) {
+      resume.kept_rows.push_back(line);
+    } else {
+      ++resume.stale;
+    }
+  }
+  return resume;
+}
+
+// Prepares OUT for appending: a new file gets its header; an existing one is checked against the
+// header of this run and rewritten (atomically) without a partial last line or stale rows.
+// Returns the input files already done.
+std::set<std::string> prepareOutput(const BatchCommand& options, const std::string& header_line,
+                                    const std::vector<std::string>& inputs, const InputLimits& limits) {
+  const BatchOutputFile existing = readBatchOutput(options.output);
+  if (!existing.exists) {
+    writeFileAtomically(options.output, header_line);
+    return {};
+  }
+  const json header = json::parse(header_line);
+  if (existing.header["options_digest"] != header["options_digest"] && !options.force_resume)
+    throw UsageError("-o " + options.output + ": was written with other design options or input limits (" +
+                     existing.header["options"].dump() + ", now " + header["options"].dump() +
+                     "); rerun with its options, write to a new file, or give --force-resume to keep its rows "
+                     "and design the rest with the options given now");
+  const Resume resume = resumeFrom(existing, inputs, limits);
+  if (existing.partial_last_line || resume.stale > 0) {
+    std::string text = existing.header_line;
+    for (const std::string& row : resume.kept_rows) text += row;
+    writeFileAtomically(options.output, text);
+  }
+  if (resume.stale > 0)
+    std::cerr << "cedplan batch: " << resume.stale << " row(s) of " << options.output
+              << " were for inputs changed since: designed again\n";
+  return resume.done;
+}
 
 }  // namespace
 
 int runBatch(const GlobalOptions& global, const BatchCommand& options) {
   if (options.jobs == 0) throw UsageError("-j: must be at least 1");
   throwOnProblems(optionProblems(options.design));
+  if (options.list) refuseSameFile("-o", options.output, "--list", *options.list);
   const std::vector<std::string> all = shardOf(inputsOf(options), options.shard);
-  const std::set<std::string> done = finishedFiles(options.output);
+  for (const std::string& input : all) refuseSameFile("-o", options.output, "the input", input);
+  const std::set<std::string> done =
+      prepareOutput(options, batchHeaderLine(options.design, global.limits), all, global.limits);
   std::vector<std::string> todo;
   for (const std::string& f : all)
     if (done.count(f) == 0) todo.push_back(f);

@@ -3,9 +3,13 @@
 #include <pthread.h>
 #include <signal.h>
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 
@@ -103,9 +107,43 @@ void emit(const nlohmann::ordered_json& document, const std::optional<std::strin
     }
     pthread_sigmask(SIG_SETMASK, &previous, nullptr);
   } else {
-    std::cout << text;
-    std::cout.flush();
+    writeStdout(text);
   }
+}
+
+namespace {
+[[noreturn]] void stdoutFailed(int error) {
+  throw UsageError(std::string("cannot write to standard output: ") + std::strerror(error != 0 ? error : EIO));
+}
+}  // namespace
+
+void writeStdout(const std::string& text) {
+  std::cout.flush();  // anything printed through std::cout goes first (it shares stdout's buffer)
+  errno = 0;
+  if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0 ||
+      std::ferror(stdout) != 0)
+    stdoutFailed(errno);
+}
+
+void finishStdout() {
+  errno = 0;
+  std::cout.flush();
+  if (std::fflush(stdout) != 0 || std::ferror(stdout) != 0 || !std::cout) stdoutFailed(errno);
+}
+
+void refuseSameFile(const std::string& output_option, const std::string& output, const std::string& other_option,
+                    const std::string& other) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  bool same = fs::equivalent(output, other, ec);  // the same file, also through links
+  if (ec) {                                       // one of them does not exist (yet)
+    const fs::path a = fs::weakly_canonical(output, ec);
+    const fs::path b = ec ? fs::path() : fs::weakly_canonical(other, ec);
+    same = !ec && a == b;
+  }
+  if (same)
+    throw UsageError(output_option + " " + output + ": is the same file as " + other_option + " " + other +
+                     "; write the output to another file");
 }
 
 }  // namespace cedplan::cli

@@ -33,4 +33,17 @@ void parseBusValues(const Network& network, const std::string& option, const std
 // Print to stdout, or write atomically to `output` when it is set.
 void emit(const nlohmann::ordered_json& document, const std::optional<std::string>& output);
 
+// Writes `text` to standard output and flushes it; a failed write (a full disk, a closed pipe)
+// throws UsageError "cannot write to standard output: <reason>" (docs/reliability.md).
+void writeStdout(const std::string& text);
+
+// Throws UsageError when anything is still unwritten on standard output or a write to it failed
+// (help and version texts, lines printed before): called once, before cedplan exits.
+void finishStdout();
+
+// Refuses an output path that names the same file as one of the inputs (or as another output),
+// before anything is computed: `bounds x.yaml -o x.yaml` would replace the network.
+void refuseSameFile(const std::string& output_option, const std::string& output,
+                    const std::string& other_option, const std::string& other);
+
 }  // namespace cedplan::cli

@@ -41,6 +41,11 @@ nlohmann::ordered_json cutsAt(const Network& network, const Scenario& scenario, 
   return doc;
 }
 
+// -o must not name the network file (nor, for run, the --html file; see refuseSameFile).
+void refuseOutputOverNetwork(const NetworkOutput& io) {
+  if (io.output) refuseSameFile("-o", *io.output, "the network file", io.network);
+}
+
 }  // namespace
 
 DesignOptions checkedDesignOptions(const Network& network, DesignOptions options, const std::optional<std::string>& key) {
@@ -59,8 +64,8 @@ int runValidate(const GlobalOptions& global, const ValidateCommand& command) {
     const LoadResult result = readNetworkFile(path, global.limits);
     if (result.ok()) {
       const Network& net = std::get<Network>(result.value);
-      std::cout << path << ": ok (" << net.numBuses() << " buses, " << net.numLines() << " lines, "
-                << net.scenarios().size() << " scenarios)\n";
+      writeStdout(path + ": ok (" + std::to_string(net.numBuses()) + " buses, " + std::to_string(net.numLines()) +
+                  " lines, " + std::to_string(net.scenarios().size()) + " scenarios)\n");
     } else {
       for (const Diagnostic& d : std::get<std::vector<Diagnostic>>(result.value)) std::cerr << d.format() << "\n";
       code = kBadInput;
@@ -70,6 +75,7 @@ int runValidate(const GlobalOptions& global, const ValidateCommand& command) {
 }
 
 int runBounds(const GlobalOptions& global, const BoundsCommand& command) {
+  refuseOutputOverNetwork(command.io);
   const Network network = loadNetwork(command.io.network, global.limits);
   const KeyLineSet key = parseKeySet(network, command.key);
   nlohmann::ordered_json doc =
@@ -80,6 +86,7 @@ int runBounds(const GlobalOptions& global, const BoundsCommand& command) {
 }
 
 int runSearch(const GlobalOptions& global, const SearchCommand& command) {
+  refuseOutputOverNetwork(command.io);
   const Network network = loadNetwork(command.io.network, global.limits);
   throwOnProblems(optionProblems(command.search));
   refuseHopelessSearch(network, command.search, "");
@@ -94,6 +101,7 @@ int runSearch(const GlobalOptions& global, const SearchCommand& command) {
 }
 
 int runCuts(const GlobalOptions& global, const CutsCommand& command) {
+  refuseOutputOverNetwork(command.io);
   const Network network = loadNetwork(command.io.network, global.limits);
   const bool explicit_inputs = command.pref || command.pload;
   if (command.scenario && explicit_inputs)
@@ -131,6 +139,7 @@ int runCuts(const GlobalOptions& global, const CutsCommand& command) {
 }
 
 int runDesign(const GlobalOptions& global, const DesignCommand& command) {
+  refuseOutputOverNetwork(command.io);
   const Network network = loadNetwork(command.io.network, global.limits);
   DesignOptions options = checkedDesignOptions(network, command.design, command.key);
   ProgressLine progress(progressWanted(global.quiet));  // Ctrl-C kills design as usual
@@ -146,6 +155,8 @@ int runDesign(const GlobalOptions& global, const DesignCommand& command) {
 }
 
 int runSimulate(const GlobalOptions& global, const SimulateCommand& command) {
+  refuseOutputOverNetwork(command.io);
+  if (command.io.output && command.config) refuseSameFile("-o", *command.io.output, "--config", *command.config);
   const Network network = loadNetwork(command.io.network, global.limits);
   if (command.config.has_value() == command.droop_only)
     throw UsageError("simulate: give exactly one of --config CFG.json and --droop-only");
@@ -161,6 +172,11 @@ int runSimulate(const GlobalOptions& global, const SimulateCommand& command) {
 }
 
 int runRun(const GlobalOptions& global, const RunCommand& command) {
+  refuseOutputOverNetwork(command.io);
+  if (command.html) {
+    refuseSameFile("--html", *command.html, "the network file", command.io.network);
+    if (command.io.output) refuseSameFile("-o", *command.io.output, "--html", *command.html);
+  }
   const Network network = loadNetwork(command.io.network, global.limits);
   MainJobOptions options = command.job;
   options.design = checkedDesignOptions(network, options.design, command.key);

@@ -93,6 +93,7 @@ struct BatchCommand {
   unsigned jobs = 1;                 // -j: networks designed in parallel
   std::optional<std::string> shard;  // "i/n": only inputs i, i+n, i+2n, ... (1-based)
   std::string output;                // OUT.jsonl, appended to and resumable
+  bool force_resume = false;         // append to OUT even if it was written with other options
   DesignOptions design;              // every network's design (search_budget: see kBatchSearchBudget)
 };
 

@@ -14,6 +14,7 @@
 namespace cedplan::cli {
 
 int runImport(const ImportCommand& command) {
+  refuseSameFile("-o", command.output, "the source", command.source);
   ImportResult result;
   if (command.format == "matpower") {
     MatpowerImportOptions matpower = command.matpower;
@@ -54,7 +55,7 @@ int runGenerate(const GenerateCommand& command) {
     const std::filesystem::path path =
         std::filesystem::path(command.output_dir) / (command.prefix + "-" + std::to_string(seed) + ".yaml");
     writeFileAtomically(path, io::writeNetworkYaml(network, notes));
-    std::cout << path.string() << "\n";
+    writeStdout(path.string() + "\n");
   }
   return kDone;
 }

@@ -91,6 +91,8 @@ int dispatch(int argc, char** argv) {
   batch_cmd->add_option("-j,--jobs", batch.jobs, "Networks designed in parallel")->capture_default_str();
   batch_cmd->add_option("--shard", batch.shard, "Only shard i of n (i/n, 1-based), e.g. a Slurm array task");
   batch_cmd->add_option("-o,--output", batch.output, "JSON Lines output; existing lines are kept and skipped")->required();
+  batch_cmd->add_flag("--force-resume", batch.force_resume,
+                      "Continue an OUT written with other design options (its rows are kept as they are)");
   bindOptions(*batch_cmd, batch.design, {"threads"});
 
   ImportCommand import;
@@ -148,7 +150,12 @@ int dispatch(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
-    return dispatch(argc, argv);
+    const int code = dispatch(argc, argv);
+    finishStdout();
+    return code;
+  } catch (const cedplan::OutputFileError& e) {
+    std::cerr << "cedplan: error: " << e.what() << "\n";
+    return kBadInput;
   } catch (const cedplan::InputError& e) {
     for (const cedplan::Diagnostic& d : e.diagnostics()) std::cerr << d.format() << "\n";
     return kBadInput;

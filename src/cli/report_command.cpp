@@ -33,8 +33,7 @@ void writeHtml(const std::string& html, const std::optional<std::string>& output
   if (output) {
     writeFileAtomically(*output, html);
   } else {
-    std::cout << html;
-    std::cout.flush();
+    writeStdout(html);
   }
 }
 
@@ -52,6 +51,7 @@ void stripSeries(nlohmann::ordered_json& run_report) {
 }
 
 int runReportCommand(const ReportCommand& options) {
+  if (options.output) refuseSameFile("-o", *options.output, "the report", options.input);
   const nlohmann::ordered_json report = readRunReport(options.input);
   if (!runReportHasSeries(report))
     std::cerr << "cedplan report: " << options.input

@@ -1,4 +1,5 @@
-// `cedplan batch`: one line per input, errors isolated, resumable, shardable, deterministic.
+// `cedplan batch`: a header line, then one line per input, errors isolated, resumable, shardable,
+// deterministic; it only appends to its own files, with the same options, and redoes changed inputs.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
@@ -9,8 +10,12 @@
 
 #include "support/json_schema.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_files.hpp"
 
 using cedplan::testing::CliResult;
+using cedplan::testing::readFileBytes;
+using cedplan::testing::ScratchDir;
+using cedplan::testing::writeFileBytes;
 using cedplan::testing::runCli;
 using cedplan::testing::schemaViolations;
 using cedplan::testing::sourcePath;
@@ -35,9 +40,15 @@ std::string listFile() {
   return path;
 }
 
+// The rows of a batch output, after its header line (which is checked).
 std::vector<json> readLines(const std::string& path) {
   std::ifstream in(path);
   std::vector<json> rows;
+  std::string header;
+  REQUIRE(std::getline(in, header));
+  const json parsed = json::parse(header);
+  CHECK(parsed["cedplan_batch"] == 1);
+  CHECK(parsed["options_digest"].get<std::string>().rfind("fnv1a64:", 0) == 0);
   for (std::string line; std::getline(in, line);) rows.push_back(json::parse(line));
   return rows;
 }
@@ -60,6 +71,7 @@ TEST_CASE("batch writes one line per input; bad files are error lines, not a sto
   const std::vector<json> rows = readLines(out);
   REQUIRE(rows.size() == inputs().size());
   for (std::size_t i = 0; i < rows.size(); ++i) CHECK(rows[i]["file"] == inputs()[i]);  // input order
+  for (const json& row : rows) CHECK(row["input_hash"].get<std::string>().size() == 24);
   CHECK(rows[0]["status"] == "ok");
   CHECK(rows[1]["status"] == "invalid_input");
   CHECK(rows[1]["exit_code"] == 2);
@@ -104,4 +116,69 @@ TEST_CASE("batch shards partition the inputs and -j does not change the output",
   CHECK(b[0]["file"] == inputs()[1]);
   CHECK(runCli({"batch", "--list", list, "--shard", "3/2", "-o", s1}).exit_code == 2);
   for (const auto& p : {one, two, s1, s2}) std::filesystem::remove(p);
+}
+
+TEST_CASE("batch -o never appends to or cuts a file that is not a batch output", "[cli][batch]") {
+  const ScratchDir dir("batch-foreign");
+  // No newline at the end: the old batch "repaired" it by cutting the whole file.
+  const std::string notes = dir.write("notes.txt", "my notes, no final newline");
+  const CliResult r = runCli({"batch", inputs()[0], "-o", notes});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("is not the output of `cedplan batch`") && Catch::Contains(notes));
+  CHECK(readFileBytes(notes) == "my notes, no final newline");
+  // Rows of an older cedplan (no header) are not mixed with new ones either.
+  const std::string old = dir.write("old.jsonl", R"({"file":"a.yaml","status":"ok"})" "\n");
+  CHECK(runCli({"batch", inputs()[0], "-o", old}).exit_code == 2);
+  CHECK(readFileBytes(old) == R"({"file":"a.yaml","status":"ok"})" "\n");
+}
+
+TEST_CASE("batch -o equal to the --list file or to an input is refused", "[cli][batch]") {
+  const ScratchDir dir("batch-same");
+  const std::string net = dir.write("net.yaml", readFileBytes(inputs()[0]));
+  const std::string list = dir.write("list.txt", net + "\n");
+  const CliResult l = runCli({"batch", "--list", list, "-o", list});
+  CHECK(l.exit_code == 2);
+  CHECK_THAT(l.err, Catch::Contains("is the same file as --list"));
+  CHECK(readFileBytes(list) == net + "\n");
+  const CliResult i = runCli({"batch", net, "-o", net});
+  CHECK(i.exit_code == 2);
+  CHECK_THAT(i.err, Catch::Contains("is the same file as the input"));
+  CHECK(readFileBytes(net) == readFileBytes(inputs()[0]));
+}
+
+TEST_CASE("batch resume with other design options is refused unless --force-resume", "[cli][batch]") {
+  const ScratchDir dir("batch-options");
+  const std::string out = dir / "out.jsonl";
+  REQUIRE(runCli({"batch", inputs()[0], "-o", out}).exit_code == 0);
+  const std::string before = readFileBytes(out);
+  const CliResult r = runCli({"batch", inputs()[0], inputs()[2], "--gamma-margin", "2", "-o", out});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::Contains("was written with other design options") && Catch::Contains("--force-resume"));
+  CHECK(readFileBytes(out) == before);
+  const CliResult forced = runCli({"batch", inputs()[0], inputs()[2], "--gamma-margin", "2", "--force-resume", "-o", out});
+  INFO(forced.err);
+  CHECK(forced.exit_code == 0);
+  CHECK_THAT(forced.err, Catch::Contains("1 designed") && Catch::Contains("1 already in"));
+  CHECK(readLines(out).size() == 2);
+  // The same options as the first run: resumes without --force-resume.
+  CHECK(runCli({"batch", inputs()[0], "-o", out}).exit_code == 0);
+}
+
+TEST_CASE("batch resume designs an input again when its file changed since its row", "[cli][batch]") {
+  const ScratchDir dir("batch-changed");
+  const std::string net = dir.write("net.yaml", readFileBytes(inputs()[0]));
+  const std::string other = dir.write("other.yaml", readFileBytes(inputs()[2]));
+  const std::string out = dir / "out.jsonl";
+  REQUIRE(runCli({"batch", net, other, "-o", out}).exit_code == 0);
+  REQUIRE(readLines(out)[0]["status"] == "ok");
+  writeFileBytes(net, "not: [a network\n");
+  const CliResult r = runCli({"batch", net, other, "-o", out});
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("1 row(s)") && Catch::Contains("1 designed") && Catch::Contains("1 already in"));
+  const std::vector<json> rows = readLines(out);
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0]["file"] == other);  // kept, in place
+  CHECK(rows[1]["file"] == net);    // designed again, appended
+  CHECK(rows[1]["status"] == "invalid_input");
 }

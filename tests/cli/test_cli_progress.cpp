@@ -269,16 +269,18 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
   const std::string partial = readFileBytes(out);
   REQUIRE(!partial.empty());
   CHECK(partial.back() == '\n');  // no partial line
-  const std::vector<std::string> rows = lines(partial);
-  CHECK(rows.size() < 300);
-  for (const std::string& row : rows) CHECK(json::parse(row).contains("status"));
+  const std::vector<std::string> rows = lines(partial);  // the header line, then a row per network
+  REQUIRE(!rows.empty());
+  CHECK(json::parse(rows[0]).contains("cedplan_batch"));
+  CHECK(rows.size() < 1 + 300);
+  for (std::size_t i = 1; i < rows.size(); ++i) CHECK(json::parse(rows[i]).contains("status"));
 
   const CliResult resumed = runCli(with(out));
   REQUIRE(resumed.exit_code == 0);
-  CHECK_THAT(resumed.err, Catch::Contains(std::to_string(rows.size()) + " already in"));
+  CHECK_THAT(resumed.err, Catch::Contains(std::to_string(rows.size() - 1) + " already in"));
   const CliResult whole = runCli(with(reference));
   REQUIRE(whole.exit_code == 0);
-  CHECK(lines(readFileBytes(out)).size() == 300);
+  CHECK(lines(readFileBytes(out)).size() == 1 + 300);
   CHECK(readFileBytes(out) == readFileBytes(reference));  // the same lines, in input order, as one uninterrupted run
   std::filesystem::remove(out);
   std::filesystem::remove(reference);

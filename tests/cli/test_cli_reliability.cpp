@@ -217,7 +217,7 @@ TEST_CASE("reliability: batch -j1 and -j2 write the same file", "[cli][reliabili
   REQUIRE(one.exit_code == 0);
   REQUIRE(two.exit_code == 0);
   const std::string text = readFileBytes(dir / "one.jsonl");
-  CHECK(splitLines(text).size() == 12);
+  CHECK(splitLines(text).size() == 1 + 12);  // the header line and a row per input
   CHECK(text == readFileBytes(dir / "two.jsonl"));
 }
 
@@ -279,7 +279,7 @@ TEST_CASE("reliability: batch killed with SIGKILL mid-run resumes to the uninter
   INFO(reference.err);
   REQUIRE(reference.exit_code == 0);
   const std::string expected = readFileBytes(dir / "reference.jsonl");
-  REQUIRE(splitLines(expected).size() == inputs.size());
+  REQUIRE(splitLines(expected).size() == 1 + inputs.size());  // the header line, one row per input
 
   const std::string out = dir / "out.jsonl";
   const std::vector<std::string> command{"batch", "--list", list, "-j", "2", "--time-limit", "30", "-o", out};
@@ -291,7 +291,7 @@ TEST_CASE("reliability: batch killed with SIGKILL mid-run resumes to the uninter
     while (batch.running() && Clock::now() < deadline) {
       const std::string text = readFileBytes(out);
       lines_at_kill = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
-      if (lines_at_kill >= 3) break;
+      if (lines_at_kill >= 4) break;  // the header and 3 rows
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     }
     REQUIRE(batch.running());  // else the batch finished before the kill: make the inputs slower
@@ -301,25 +301,26 @@ TEST_CASE("reliability: batch killed with SIGKILL mid-run resumes to the uninter
   const std::string killed = readFileBytes(out);
   lines_at_kill = static_cast<std::size_t>(std::count(killed.begin(), killed.end(), '\n'));
   INFO("lines when killed: " << lines_at_kill << ", partial tail: " << (killed.empty() || killed.back() != '\n'));
-  REQUIRE(lines_at_kill >= 3);
-  REQUIRE(lines_at_kill < inputs.size());
+  REQUIRE(lines_at_kill >= 4);
+  REQUIRE(lines_at_kill < 1 + inputs.size());
   // What was written before the kill is a prefix of the reference (whole lines, in order).
   CHECK(expected.compare(0, killed.rfind('\n') + 1, killed, 0, killed.rfind('\n') + 1) == 0);
 
   Child resumed(command, dir / "second.log");
   REQUIRE(WEXITSTATUS(resumed.wait(std::chrono::seconds(300))) == 0);
   INFO(readFileBytes(dir / "second.log"));
-  CHECK(readFileBytes(dir / "second.log").find(std::to_string(lines_at_kill) + " already in " + out) != std::string::npos);
+  CHECK(readFileBytes(dir / "second.log").find(std::to_string(lines_at_kill - 1) + " already in " + out) != std::string::npos);
 
   const std::string text = readFileBytes(out);
   const std::vector<std::string> lines = splitLines(text);
-  REQUIRE(lines.size() == inputs.size());
+  REQUIRE(lines.size() == 1 + inputs.size());
+  CHECK(json::parse(lines[0])["cedplan_batch"] == 1);
   std::set<std::string> seen;
-  for (std::size_t i = 0; i < lines.size(); ++i) {
+  for (std::size_t i = 1; i < lines.size(); ++i) {
     const json row = json::parse(lines[i], nullptr, false);
     REQUIRE_FALSE(row.is_discarded());
     REQUIRE(row.is_object());
-    CHECK(row["file"] == inputs[i]);  // input order
+    CHECK(row["file"] == inputs[i - 1]);  // input order
     CHECK(seen.insert(row["file"].get<std::string>()).second);  // exactly once
   }
   CHECK(text.back() == '\n');

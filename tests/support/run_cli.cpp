@@ -1,6 +1,8 @@
 #include "support/run_cli.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -21,7 +23,9 @@ std::string slurp(const std::string& path) {
 }
 }  // namespace
 
-CliResult runCli(const std::vector<std::string>& args) {
+CliResult runCli(const std::vector<std::string>& args) { return runCli(args, CliChildSetup{}); }
+
+CliResult runCli(const std::vector<std::string>& args, const CliChildSetup& setup) {
   char out_name[] = "/tmp/cedplan-test-out-XXXXXX";
   char err_name[] = "/tmp/cedplan-test-err-XXXXXX";
   const int out_fd = mkstemp(out_name);
@@ -37,8 +41,15 @@ CliResult runCli(const std::vector<std::string>& args) {
   if (pid == 0) {
     const int null_fd = open("/dev/null", O_RDONLY);
     dup2(null_fd, 0);
-    dup2(out_fd, 1);
+    const int stdout_fd = setup.stdout_path ? open(setup.stdout_path->c_str(), O_WRONLY) : out_fd;
+    if (stdout_fd < 0) _exit(126);
+    dup2(stdout_fd, 1);
     dup2(err_fd, 2);
+    if (setup.max_file_size) {
+      signal(SIGXFSZ, SIG_IGN);  // stays ignored across execv
+      const rlimit limit{*setup.max_file_size, *setup.max_file_size};
+      if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(126);
+    }
     execv(argv[0], argv.data());
     _exit(127);
   }

@@ -1,5 +1,7 @@
 #pragma once
 // Run the built cedplan binary and capture its exit code, stdout and stderr.
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,5 +15,17 @@ struct CliResult {
 
 // Arguments are passed without a shell (no quoting issues); stdin is /dev/null.
 [[nodiscard]] CliResult runCli(const std::vector<std::string>& args);
+
+// How the child is set up, for the output-safety tests (nothing here touches /dev).
+struct CliChildSetup {
+  // Open this file (write-only, not created) as the child's stdout instead of capturing it,
+  // e.g. "/dev/full"; CliResult::out is then empty.
+  std::optional<std::string> stdout_path;
+  // RLIMIT_FSIZE of the child, with SIGXFSZ ignored: writing past it fails with EFBIG, the way
+  // a full disk fails with ENOSPC.
+  std::optional<std::uint64_t> max_file_size;
+};
+
+[[nodiscard]] CliResult runCli(const std::vector<std::string>& args, const CliChildSetup& setup);
 
 }  // namespace cedplan::testing

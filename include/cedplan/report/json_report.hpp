@@ -13,6 +13,7 @@
 #include "cedplan/analysis/flow_bounds.hpp"
 #include "cedplan/analysis/key_line_search.hpp"
 #include "cedplan/model/network.hpp"
+#include "cedplan/report/output_file.hpp"  // writeFileAtomically, for the writers of these documents
 
 namespace cedplan {
 
@@ -38,9 +39,5 @@ class NumericalError : public std::runtime_error {
 
 // Pretty-printed with a final newline; numbers round-trip (shortest representation).
 [[nodiscard]] std::string toJsonText(const nlohmann::ordered_json& document);
-
-// Write to a temporary file beside `path` and rename it over `path`, so a reader never sees
-// a half-written file. Throws std::runtime_error naming the path on failure.
-void writeFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace cedplan
