@@ -240,6 +240,10 @@ std::vector<DesignCheck> checkDesign(const Network& network, const Design& desig
     if (!std::isfinite(required)) {
       gain.gain_problem = GainProblem::InfiniteTension;
       gain.ced = i;
+    } else if (!std::isfinite(d.gamma_max)) {  // a gain no inverter can apply, nor simulate accept
+      gain.gain_problem = GainProblem::Overflow;
+      gain.ced = i;
+      gain.required_gamma = required;
     } else if (!(d.gamma_max >= required)) {
       gain.gain_problem = GainProblem::BelowRequired;
       gain.ced = i;

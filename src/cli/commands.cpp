@@ -164,7 +164,7 @@ int runSimulate(const GlobalOptions& global, const SimulateCommand& command) {
   if (scenario == nullptr) throw UsageError("simulate: no scenario named '" + command.scenario + "' in the network file");
   throwOnProblems(optionProblems(command.simulation));
   const ControlConfiguration control =
-      command.config ? loadConfiguration(*command.config, network) : ControlConfiguration{};
+      command.config ? loadConfiguration(*command.config, network, global.limits) : ControlConfiguration{};
   const SimulationResult result = simulate(network, control, *scenario, command.simulation);
   emit(simulationReport(network, control, *scenario, result, command.config ? "ced" : "droop", command.simulation.series),
        command.io.output);

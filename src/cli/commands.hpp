@@ -128,7 +128,7 @@ struct GenerateCommand {
 [[nodiscard]] int runBatch(const GlobalOptions& global, const BatchCommand& command);
 [[nodiscard]] int runImport(const ImportCommand& command);
 [[nodiscard]] int runGenerate(const GenerateCommand& command);
-[[nodiscard]] int runReportCommand(const ReportCommand& command);
+[[nodiscard]] int runReportCommand(const GlobalOptions& global, const ReportCommand& command);
 
 // report_command.cpp: the HTML of a run report, written atomically; a run report without series.
 void writeRunHtml(const nlohmann::ordered_json& run_report, const std::string& path);

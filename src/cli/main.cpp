@@ -142,7 +142,7 @@ int dispatch(int argc, char** argv) {
   }
   if (import_cmd->parsed()) return runImport(import);
   if (generate_cmd->parsed()) return runGenerate(generate);
-  if (report_cmd->parsed()) return runReportCommand(report);
+  if (report_cmd->parsed()) return runReportCommand(global, report);
   return kBadInput;
 }
 

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cedplan/io/bounded_read.hpp"
 #include "io/input_limits.hpp"
 
 namespace cedplan {
@@ -105,21 +106,21 @@ class Reader {
 
 }  // namespace
 
-ConfigurationLoad readConfigurationFile(const std::filesystem::path& path, const Network& network) {
+ConfigurationLoad readConfigurationFile(const std::filesystem::path& path, const Network& network,
+                                        const InputLimits& limits) {
   const std::string file = path.string();
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {std::vector<Diagnostic>{{file, 0, 0, "cannot open the file", "", "a readable JSON file"}}};
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  if (text.size() > io::detail::kMaxInputBytes)
-    return {std::vector<Diagnostic>{{file, 0, 0, "file too large", "", "at most 64 MiB"}}};
+  const BoundedRead read = readFileBounded(path, limits.max_bytes);
+  if (!read.text) return {std::vector<Diagnostic>{{file, 0, 0, read.problem, "", "a readable JSON file"}}};
+  const std::string& text = *read.text;
   json doc;
   try {
     doc = json::parse(text);
   } catch (const json::parse_error& e) {
     const auto [line, column] = positionOf(text, e.byte == 0 ? 0 : e.byte - 1);
     return {std::vector<Diagnostic>{{file, line, column, "invalid JSON", "", e.what()}}};
+  } catch (const json::out_of_range& e) {  // 406: a number that overflows a double, e.g. 1e400
+    return {std::vector<Diagnostic>{{file, 0, 0, "invalid JSON: a number out of the range of a double", "",
+                                     std::string("a finite number (") + e.what() + ")"}}};
   }
   Reader reader(file, network);
   ControlConfiguration control = reader.read(doc);
@@ -127,8 +128,9 @@ ConfigurationLoad readConfigurationFile(const std::filesystem::path& path, const
   return {std::move(control)};
 }
 
-ControlConfiguration loadConfiguration(const std::filesystem::path& path, const Network& network) {
-  ConfigurationLoad load = readConfigurationFile(path, network);
+ControlConfiguration loadConfiguration(const std::filesystem::path& path, const Network& network,
+                                       const InputLimits& limits) {
+  ConfigurationLoad load = readConfigurationFile(path, network, limits);
   if (!load.ok()) throw InputError(std::get<std::vector<Diagnostic>>(load.value));
   return std::get<ControlConfiguration>(load.value);
 }

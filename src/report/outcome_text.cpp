@@ -115,6 +115,9 @@ std::string checkDetail(const Network& network, const Design& design, const Desi
         case GainProblem::InfiniteTension: return where + ": no finite gamma_max enforces it (tension bound is infinite)";
         case GainProblem::BelowRequired:
           return where + ": gamma_max " + significant(d.gamma_max) + " < required " + significant(check.required_gamma);
+        case GainProblem::Overflow:
+          return where + ": gamma_max = required " + significant(check.required_gamma) + " x gamma_margin " +
+                 significant(design.gamma_margin) + " is not a finite number (give a smaller --gamma-margin)";
         default: return "not every key line has an enforcing CED inverter";
       }
     }

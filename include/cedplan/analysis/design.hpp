@@ -117,7 +117,8 @@ struct EnumNames<DesignCheckId> {
 };
 
 // Why definition_6_7 failed, for the inverter `ced` of the design.
-enum class GainProblem { None, LooserThanEq144, InfiniteTension, BelowRequired, NoEnforcingInverter };
+// Overflow: the bound is finite, but bound x gamma_margin is not (a huge --gamma-margin).
+enum class GainProblem { None, LooserThanEq144, InfiniteTension, BelowRequired, Overflow, NoEnforcingInverter };
 
 // One check of the finished design; the words are made by report/ (checkDetail).
 struct DesignCheck {

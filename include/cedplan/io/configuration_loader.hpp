@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "cedplan/io/diagnostic.hpp"
+#include "cedplan/io/input_limits.hpp"
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/control_configuration.hpp"
 
@@ -16,9 +17,13 @@ struct ConfigurationLoad {
   [[nodiscard]] bool ok() const { return value.index() == 0; }
 };
 
-[[nodiscard]] ConfigurationLoad readConfigurationFile(const std::filesystem::path& path, const Network& network);
+// The file is read up to limits.max_bytes (a FIFO or device is not read without end); a number
+// beyond the range of a double (1e400) is a located problem of the file, like any invalid JSON.
+[[nodiscard]] ConfigurationLoad readConfigurationFile(const std::filesystem::path& path, const Network& network,
+                                                      const InputLimits& limits = {});
 
 // Throws InputError with every problem found.
-[[nodiscard]] ControlConfiguration loadConfiguration(const std::filesystem::path& path, const Network& network);
+[[nodiscard]] ControlConfiguration loadConfiguration(const std::filesystem::path& path, const Network& network,
+                                                     const InputLimits& limits = {});
 
 }  // namespace cedplan
