@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cedplan/io/diagnostic.hpp"
+#include "cedplan/model/worker_pool.hpp"
 #include "cedplan/report/json_report.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -153,6 +154,9 @@ int main(int argc, char** argv) {
     const int code = dispatch(argc, argv);
     finishStdout();
     return code;
+  } catch (const cedplan::ThreadStartError& e) {
+    std::cerr << "cedplan: error: " << e.what() << "; give fewer workers (-j, --threads)\n";
+    return kBadInput;
   } catch (const cedplan::OutputFileError& e) {
     std::cerr << "cedplan: error: " << e.what() << "\n";
     return kBadInput;

@@ -1,12 +1,24 @@
 #include "cedplan/model/worker_pool.hpp"
 
 #include <algorithm>
+#include <string>
 
 namespace cedplan {
 
 WorkerPool::WorkerPool(std::size_t threads) {
-  for (std::size_t w = 1; w < std::max<std::size_t>(threads, 1); ++w)
-    threads_.emplace_back([this, w] { loop(w); });
+  const std::size_t wanted = std::max<std::size_t>(threads, 1);
+  try {
+    threads_.reserve(wanted - 1);
+    for (std::size_t w = 1; w < wanted; ++w) threads_.emplace_back([this, w] { loop(w); });
+  } catch (const std::exception& e) {  // std::system_error from the thread, or bad_alloc
+    {
+      const std::lock_guard lock(mutex_);
+      stop_ = true;  // the threads started return, so that threads_ can join them
+    }
+    wake_.notify_all();
+    throw ThreadStartError("cannot start " + std::to_string(wanted) + " threads (" + std::to_string(threads_.size() + 1) +
+                           " started): " + e.what());
+  }
 }
 
 WorkerPool::~WorkerPool() {

@@ -21,6 +21,7 @@ double niceStep(double raw) {
 // Spans beyond these are not plotted faithfully anyway; they keep log10/pow finite.
 constexpr double kLargestSpan = 1e300;
 constexpr double kSmallestSpan = 1e-300;
+constexpr double kMostIntervals = 1000.0;
 
 }  // namespace
 
@@ -51,11 +52,20 @@ AxisTicks niceTicks(const std::optional<AxisRange>& range, double min_span, int 
     lo = 0.0;
     hi = 1.0;
   }
+  // Data near the ends of the double range (+-8e307): hi - lo would overflow to inf, and so
+  // would the number of ticks; the axis is kept within +-kLargestSpan instead.
+  lo = std::clamp(lo, -kLargestSpan, kLargestSpan);
+  hi = std::clamp(hi, -kLargestSpan, kLargestSpan);
   const double wanted_span = std::clamp(std::isfinite(min_span) ? min_span : 0.0, kSmallestSpan, kLargestSpan);
   if (hi - lo < wanted_span) {
     const double centre = 0.5 * (lo + hi);
     lo = centre - 0.5 * wanted_span;
     hi = centre + 0.5 * wanted_span;
+  }
+  if (!(hi > lo)) {  // the widening was lost to round-off (a constant trace at 1e300): widen relatively
+    const double pad = std::max(std::fabs(lo) * 1e-6, kSmallestSpan);
+    lo -= pad;
+    hi += pad;
   }
   const double span = std::min(hi - lo, kLargestSpan);
   const double step = niceStep(span / std::max(1, target));
@@ -64,12 +74,16 @@ AxisTicks niceTicks(const std::optional<AxisRange>& range, double min_span, int 
   ticks.min = std::floor(lo / step) * step;
   ticks.max = std::ceil(hi / step) * step;
   if (ticks.max <= ticks.min) ticks.max = ticks.min + step;
-  const long count = std::lround((ticks.max - ticks.min) / step);
+  // At most about 2 x target intervals by construction; the cap keeps any round-off case bounded.
+  const double intervals = std::round((ticks.max - ticks.min) / step);
+  const bool bounded = intervals >= 1.0 && intervals <= kMostIntervals;
+  if (!bounded) ticks.step = ticks.max - ticks.min;  // one interval, the axis ends as ticks
+  const long count = bounded ? static_cast<long>(intervals) : 1;
   for (long i = 0; i <= count; ++i) {
-    const double v = ticks.min + static_cast<double>(i) * step;
-    ticks.values.push_back(std::fabs(v) < 1e-9 * step ? 0.0 : v);  // no "-0" or 1e-17 at zero
+    const double v = ticks.min + static_cast<double>(i) * ticks.step;
+    ticks.values.push_back(std::fabs(v) < 1e-9 * ticks.step ? 0.0 : v);  // no "-0" or 1e-17 at zero
   }
-  ticks.decimals = std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9)));
+  ticks.decimals = std::max(0, static_cast<int>(-std::floor(std::log10(ticks.step) + 1e-9)));
   return ticks;
 }
 

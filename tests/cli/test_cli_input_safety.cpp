@@ -6,6 +6,7 @@
 #include <sys/sysmacros.h>
 
 #include <catch2/catch.hpp>
+#include <cstdint>
 #include <regex>
 #include <string>
 
@@ -107,4 +108,17 @@ TEST_CASE("input safety: --config and report read at most --max-input-size bytes
   const CliResult b = runCli({"report", big, "--max-input-size", "1K"});
   CHECK(b.exit_code == 2);
   CHECK_THAT(b.err, Catch::Contains("big.json: file too large"));
+}
+
+TEST_CASE("input safety: batch -j 3000 beyond what the system allows is exit 2 with the reason", "[cli][input]") {
+  const ScratchDir dir("in-threads");
+  std::string list;
+  for (int i = 0; i < 3000; ++i) list += kRadial + "\n";
+  cedplan::testing::CliChildSetup limited;
+  limited.max_address_space = std::uint64_t{1} << 30;  // 1 GiB: room for about a hundred 8 MiB thread stacks
+  const CliResult r = runCli({"batch", "--list", dir.write("list.txt", list), "-j", "3000", "-o", dir / "out.jsonl"},
+                             limited);
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Catch::StartsWith("cedplan: error: cannot start 3000 threads") &&
+                        Catch::Contains("give fewer workers (-j, --threads)"));
 }

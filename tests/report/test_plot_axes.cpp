@@ -94,3 +94,18 @@ TEST_CASE("tickLabel: scientific for very small steps", "[report][axes]") {
   CHECK(t.step == Approx(1e-6).epsilon(1e-12));
   CHECK(tickLabel(t.values[2], t) == "2e-06");
 }
+
+TEST_CASE("niceTicks: data near the ends of the double range gives a few finite ticks (issue 15)", "[report][axes]") {
+  const double largest = std::numeric_limits<double>::max();
+  for (const AxisRange range : {AxisRange{-8e307, 8e307}, AxisRange{0.0, largest}, AxisRange{-largest, largest},
+                                AxisRange{-largest, -largest / 2}}) {
+    INFO(range.min << " .. " << range.max);
+    const AxisTicks t = niceTicks(range, 0.0);
+    CHECK(t.values.size() >= 2);
+    CHECK(t.values.size() <= 12);
+    CHECK(std::isfinite(t.max - t.min));
+    CHECK(t.max > t.min);
+    CHECK(std::isfinite(t.step));
+    for (const double v : t.values) CHECK(std::isfinite(v));
+  }
+}

@@ -50,6 +50,10 @@ CliResult runCli(const std::vector<std::string>& args, const CliChildSetup& setu
       const rlimit limit{*setup.max_file_size, *setup.max_file_size};
       if (setrlimit(RLIMIT_FSIZE, &limit) != 0) _exit(126);
     }
+    if (setup.max_address_space) {
+      const rlimit limit{*setup.max_address_space, *setup.max_address_space};
+      if (setrlimit(RLIMIT_AS, &limit) != 0) _exit(126);
+    }
     execv(argv[0], argv.data());
     _exit(127);
   }

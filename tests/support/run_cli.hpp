@@ -24,6 +24,9 @@ struct CliChildSetup {
   // RLIMIT_FSIZE of the child, with SIGXFSZ ignored: writing past it fails with EFBIG, the way
   // a full disk fails with ENOSPC.
   std::optional<std::uint64_t> max_file_size;
+  // RLIMIT_AS of the child: thread stacks beyond it cannot be mapped, so starting threads fails
+  // the way it does under a process limit (which root does not have).
+  std::optional<std::uint64_t> max_address_space;
 };
 
 [[nodiscard]] CliResult runCli(const std::vector<std::string>& args, const CliChildSetup& setup);

@@ -8,14 +8,24 @@
 #include <exception>
 #include <functional>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
 namespace cedplan {
 
+// The system refused a thread (a process limit, no memory for its stack): the pool is not made.
+// The message says how many were asked for and the system's reason; a problem of the request
+// (too many -j / --threads for this machine or its limits), not of the computation.
+class ThreadStartError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class WorkerPool {
  public:
-  explicit WorkerPool(std::size_t threads);  // threads >= 1 (0 is read as 1)
+  // threads >= 1 (0 is read as 1). Throws ThreadStartError, after joining the threads started.
+  explicit WorkerPool(std::size_t threads);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
