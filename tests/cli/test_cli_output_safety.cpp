@@ -141,7 +141,7 @@ TEST_CASE("output safety: -o onto a folder, into a missing folder or past a full
   SECTION("the disk fills up (a file size limit): the previous file stays, no temporary file is left") {
     const std::string out = dir.write("out.json", "previous\n");
     CliChildSetup setup;
-    setup.max_file_size = 64;
+    setup.max_file_size = 256;  // room for the message on stderr (also a file), not for the document
     const CliResult r = runCli({"bounds", network(), "-o", out}, setup);
     CHECK(r.exit_code == 2);
     CHECK(r.err == "cedplan: error: cannot write " + out + ": File too large\n");
