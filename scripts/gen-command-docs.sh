@@ -216,7 +216,7 @@ are skipped) and shardable (`--shard i/n`). One bad file becomes an error line (
 EOT
 help batch
 example "Design the three generated networks:" 4 "cedplan batch nets/*.yaml -j 2 -o results.jsonl"
-example "One summary line per network:" 6 "jq -c '{file, status, key_lines: .result.key_lines, ced: (.result.ced | length)}' results.jsonl"
+example "One summary line per network (after the header line, which has no file):" 6 "jq -c 'select(.file) | {file, status, key_lines: .result.key_lines, ced: (.result.ced | length)}' results.jsonl"
 example "Rerun: every file is already done:" 4 "cedplan batch nets/*.yaml -j 2 -o results.jsonl"
 } > "$doc"
 
