@@ -17,14 +17,14 @@ std::string tooLarge(std::size_t max_bytes) {
 BoundedRead readFileBounded(const std::filesystem::path& path, std::size_t max_bytes) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) return {std::nullopt, "cannot open the file: no such file"};
+  if (ec || !std::filesystem::exists(status)) return {std::nullopt, "cannot read the file: no such file"};
   if (std::filesystem::is_directory(status)) return {std::nullopt, "cannot read the file: it is a directory"};
   if (std::filesystem::is_regular_file(status)) {
     const auto size = std::filesystem::file_size(path, ec);
     if (!ec && size > max_bytes) return {std::nullopt, tooLarge(max_bytes)};
   }
   std::ifstream input(path, std::ios::binary);
-  if (!input) return {std::nullopt, std::string("cannot open the file: ") + std::strerror(errno)};
+  if (!input) return {std::nullopt, std::string("cannot read the file: ") + std::strerror(errno)};
   std::string text;
   std::vector<char> buffer(1 << 16);
   while (input && text.size() <= max_bytes) {

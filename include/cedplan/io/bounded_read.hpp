@@ -11,7 +11,7 @@ namespace cedplan {
 
 struct BoundedRead {
   std::optional<std::string> text;  // the bytes, when the file was read
-  std::string problem;              // else why not: "cannot open the file: ...", "file too large ..."
+  std::string problem;              // else why not: "cannot read the file: ...", "file too large ..."
 };
 
 [[nodiscard]] BoundedRead readFileBounded(const std::filesystem::path& path, std::size_t max_bytes);
