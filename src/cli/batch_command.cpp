@@ -196,6 +196,8 @@ int runBatch(const GlobalOptions& global, const BatchCommand& options) {
   if (options.list) refuseSameFile("-o", options.output, "--list", *options.list);
   const std::vector<std::string> all = shardOf(inputsOf(options), options.shard);
   for (const std::string& input : all) refuseSameFile("-o", options.output, "the input", input);
+  // Started before OUT is touched: a system that cannot start -j threads changes nothing.
+  WorkerPool pool(std::min<std::size_t>(options.jobs, std::max<std::size_t>(all.size(), 1)));
   const std::set<std::string> done =
       prepareOutput(options, batchHeaderLine(options.design, global.limits), all, global.limits);
   std::vector<std::string> todo;
@@ -215,7 +217,6 @@ int runBatch(const GlobalOptions& global, const BatchCommand& options) {
   std::size_t written = 0;  // rows [0, written) are in the output
   std::size_t failed = 0;
   progress.advance(ProgressStage::Batch, 0, todo.size());
-  WorkerPool pool(std::min<std::size_t>(options.jobs, std::max<std::size_t>(todo.size(), 1)));
   pool.run(todo.size(), [&](std::size_t i, std::size_t) {
     if (progress.stopRequested()) {
       skipped[i] = 1;

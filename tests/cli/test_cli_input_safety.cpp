@@ -7,6 +7,7 @@
 
 #include <catch2/catch.hpp>
 #include <cstdint>
+#include <filesystem>
 #include <regex>
 #include <string>
 
@@ -121,4 +122,5 @@ TEST_CASE("input safety: batch -j 3000 beyond what the system allows is exit 2 w
   CHECK(r.exit_code == 2);
   CHECK_THAT(r.err, Catch::StartsWith("cedplan: error: cannot start 3000 threads") &&
                         Catch::Contains("give fewer workers (-j, --threads)"));
+  CHECK_FALSE(std::filesystem::exists(dir / "out.jsonl"));  // refused before OUT is touched
 }
