@@ -118,9 +118,10 @@ TEST_CASE("output safety: a symlink planted at a predictable temporary name is n
   CHECK(entriesIn(dir) == 402);
 }
 
-TEST_CASE("output safety: -o onto a folder, into a missing folder or past a full disk: exit 2 naming the path",
+TEST_CASE("output safety: -o onto a folder, into a missing or read-only folder or past a full disk: exit 2 naming the path",
           "[cli][output]") {
   const ScratchDir dir("out-bad-path");
+  fs::permissions(dir.path(), fs::perms::others_read | fs::perms::others_exec, fs::perm_options::add);
   SECTION("a folder") {
     const CliResult r = runCli({"bounds", network(), "-o", dir.path().string()});
     CHECK(r.exit_code == 2);
@@ -137,6 +138,19 @@ TEST_CASE("output safety: -o onto a folder, into a missing folder or past a full
     const CliResult r = runCli({"run", network(), "--html", out});
     CHECK(r.exit_code == 2);
     CHECK(r.err.find("cedplan: error: cannot write " + out + ": Not a directory\n") != std::string::npos);
+  }
+  SECTION("a read-only folder") {
+    const std::string folder = dir / "read-only";
+    fs::create_directory(folder);
+    fs::permissions(folder, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                                fs::perms::group_exec | fs::perms::others_read | fs::perms::others_exec);
+    CliChildSetup setup;
+    if (::geteuid() == 0) setup.user = 65534;  // root writes anywhere: run as nobody
+    const std::string out = folder + "/out.json";
+    const CliResult r = runCli({"bounds", network(), "-o", out}, setup);
+    CHECK(r.exit_code == 2);
+    CHECK(r.err == "cedplan: error: cannot write " + out + ": Permission denied\n");
+    CHECK(fs::is_empty(folder));
   }
   SECTION("the disk fills up (a file size limit): the previous file stays, no temporary file is left") {
     const std::string out = dir.write("out.json", "previous\n");

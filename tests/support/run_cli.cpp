@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <grp.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -54,6 +55,7 @@ CliResult runCli(const std::vector<std::string>& args, const CliChildSetup& setu
       const rlimit limit{*setup.max_address_space, *setup.max_address_space};
       if (setrlimit(RLIMIT_AS, &limit) != 0) _exit(126);
     }
+    if (setup.user && (setgroups(0, nullptr) != 0 || setgid(*setup.user) != 0 || setuid(*setup.user) != 0)) _exit(126);
     execv(argv[0], argv.data());
     _exit(127);
   }

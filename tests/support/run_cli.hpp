@@ -27,6 +27,9 @@ struct CliChildSetup {
   // RLIMIT_AS of the child: thread stacks beyond it cannot be mapped, so starting threads fails
   // the way it does under a process limit (which root does not have).
   std::optional<std::uint64_t> max_address_space;
+  // Run the child as this user id (and group id), e.g. 65534 (nobody), so that a test run by
+  // root can meet a folder it may not write to; needs root.
+  std::optional<unsigned> user;
 };
 
 [[nodiscard]] CliResult runCli(const std::vector<std::string>& args, const CliChildSetup& setup);
