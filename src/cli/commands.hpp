@@ -93,6 +93,7 @@ struct BatchCommand {
   unsigned jobs = 1;                 // -j: networks designed in parallel
   std::optional<std::string> shard;  // "i/n": only inputs i, i+n, i+2n, ... (1-based)
   std::string output;                // OUT.jsonl, appended to and resumable
+  bool force_resume = false;         // append to OUT even if it was written with other options
   DesignOptions design;              // every network's design (search_budget: see kBatchSearchBudget)
 };
 
@@ -127,7 +128,7 @@ struct GenerateCommand {
 [[nodiscard]] int runBatch(const GlobalOptions& global, const BatchCommand& command);
 [[nodiscard]] int runImport(const ImportCommand& command);
 [[nodiscard]] int runGenerate(const GlobalOptions& global, const GenerateCommand& command);
-[[nodiscard]] int runReportCommand(const ReportCommand& command);
+[[nodiscard]] int runReportCommand(const GlobalOptions& global, const ReportCommand& command);
 
 // report_command.cpp: the HTML of a run report, written atomically; a run report without series.
 void writeRunHtml(const nlohmann::ordered_json& run_report, const std::string& path);
