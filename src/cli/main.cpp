@@ -141,7 +141,10 @@ int dispatch(int argc, char** argv) {
       batch.design.search.search_budget.reset();
     return runBatch(global, batch);
   }
-  if (import_cmd->parsed()) return runImport(import);
+  if (import_cmd->parsed()) {
+    import.common.limits = global.limits;
+    return runImport(import);
+  }
   if (generate_cmd->parsed()) return runGenerate(global, generate);
   if (report_cmd->parsed()) return runReportCommand(global, report);
   return kBadInput;

@@ -34,7 +34,7 @@ class CigreReader {
   }
 
  private:
-  CsvTable table(const char* name) { return readCsvTable(dir_ / name); }
+  CsvTable table(const char* name) { return readCsvTable(dir_ / name, opt_.common.limits.max_bytes); }
 
   SourceRow source(const CsvTable& t, const CsvRow& row, const std::string& what) const {
     return {t.file(), row.line, 1, std::filesystem::path(t.file()).filename().string() + " '" + what + "'"};

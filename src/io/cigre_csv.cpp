@@ -42,9 +42,9 @@ std::optional<double> CsvTable::number(const CsvRow& row, std::size_t column, co
   return value;
 }
 
-CsvTable readCsvTable(const std::filesystem::path& path) {
+CsvTable readCsvTable(const std::filesystem::path& path, std::size_t max_bytes) {
   const std::string file = path.string();
-  const std::string text = readSourceFile(path);
+  const std::string text = readSourceFile(path, max_bytes);
   std::vector<CsvRow> rows;
   CsvRow row{1, {}, {}};
   std::string field;

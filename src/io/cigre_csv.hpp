@@ -38,6 +38,6 @@ class CsvTable {
   std::vector<CsvRow> rows_;
 };
 
-[[nodiscard]] CsvTable readCsvTable(const std::filesystem::path& path);
+[[nodiscard]] CsvTable readCsvTable(const std::filesystem::path& path, std::size_t max_bytes);
 
 }  // namespace cedplan::io::detail

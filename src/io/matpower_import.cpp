@@ -41,7 +41,7 @@ ImportResult importMatpower(std::string_view case_text, const std::string& displ
 ImportResult importMatpowerFile(const std::filesystem::path& case_file, const MatpowerImportOptions& options) {
   const std::string display_name = case_file.string();
   return io::detail::guardedImport(display_name, options.common, [&] {
-    const std::string text = io::detail::readSourceFile(case_file);
+    const std::string text = io::detail::readSourceFile(case_file, options.common.limits.max_bytes);
     return importText(text, display_name, options);
   });
 }

@@ -16,7 +16,7 @@ namespace {
 
 }  // namespace
 
-std::string readSourceFile(const std::filesystem::path& path) {
+std::string readSourceFile(const std::filesystem::path& path, std::size_t max_bytes) {
   const std::string file = path.string();
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
@@ -26,13 +26,14 @@ std::string readSourceFile(const std::filesystem::path& path) {
   if (!input) unreadable(file, "cannot open the file", "a readable file");
   std::string text;
   std::vector<char> buffer(1 << 16);
-  while (input && text.size() <= kMaxInputBytes) {
+  while (input && text.size() <= max_bytes) {
     input.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
     text.append(buffer.data(), static_cast<std::size_t>(input.gcount()));
   }
   if (input.bad()) unreadable(file, "cannot read the file: I/O error", "a readable file");
-  if (text.size() > kMaxInputBytes) {
-    unreadable(file, "file too large", "at most " + std::to_string(kMaxInputBytes) + " bytes");
+  if (text.size() > max_bytes) {
+    unreadable(file, "file too large",
+               "at most " + std::to_string(max_bytes) + " bytes (the input size limit; raise it with --max-input-size)");
   }
   return text;
 }
@@ -66,7 +67,19 @@ ImportResult guardedImport(const std::string& display_name, const ImportOptions&
   result.errors = checkImportOptions(options);
   if (!result.errors.empty()) return result;
   try {
-    return work();
+    result = work();
+    // What is written must load again: the network size limits of every input.
+    const ImportSummary& s = result.summary;
+    if (result.ok() && (s.buses > options.limits.max_buses || s.lines > options.limits.max_lines)) {
+      const bool buses = s.buses > options.limits.max_buses;
+      result.errors.push_back({display_name, 0, 0,
+                               "the imported network has " + std::to_string(buses ? s.buses : s.lines) +
+                                   (buses ? " buses" : " lines"),
+                               "", "at most " + std::to_string(buses ? options.limits.max_buses : options.limits.max_lines) +
+                                       (buses ? " buses (raise it with --max-buses)" : " lines (raise it with --max-lines)")});
+      result.yaml.clear();
+    }
+    return result;
   } catch (const InputError& e) {
     result.errors = e.diagnostics();
   } catch (const std::exception& e) {

@@ -12,7 +12,7 @@
 namespace cedplan::io::detail {
 
 // The whole file; throws InputError (at 0:0) when it is missing, a directory, too large or unreadable.
-[[nodiscard]] std::string readSourceFile(const std::filesystem::path& path);
+[[nodiscard]] std::string readSourceFile(const std::filesystem::path& path, std::size_t max_bytes);
 
 // YAML text with the header: `source` lines, then the case's provenance, the conventions and the notes.
 [[nodiscard]] ImportResult finishImport(ConvertedNetwork converted, const std::vector<std::string>& source);

@@ -8,6 +8,7 @@
 
 #include "support/json_schema.hpp"
 #include "support/run_cli.hpp"
+#include "support/scratch_files.hpp"
 
 using cedplan::testing::CliResult;
 using cedplan::testing::runCli;
@@ -85,4 +86,26 @@ TEST_CASE("generate writes valid networks, one path per line, usable as a batch 
   CHECK_THAT(v.out, Catch::Contains("ok (12 buses, 13 lines"));
   CHECK(runCli({"generate", "--buses", "4", "--extra-lines", "9", "-o", dir}).exit_code == 2);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("import: the global input limits bound the source read and the network written", "[cli][import]") {
+  // Issue 15 item 5: importer sizes tied to --max-input-size and --max-buses / --max-lines.
+  const std::string case118 = sourcePath("../shared/cases/matpower/case118.m");
+  const cedplan::testing::ScratchDir dir("import-limits");
+  const std::string out = dir / "net.yaml";
+  const CliResult small = runCli({"--max-input-size", "1K", "import", "matpower", case118, "-o", out});
+  CHECK(small.exit_code == 2);
+  CHECK_THAT(small.err, Catch::Contains("file too large") && Catch::Contains("at most 1024 bytes"));
+  const CliResult few = runCli({"--max-buses", "50", "import", "matpower", case118, "-o", out});
+  CHECK(few.exit_code == 2);
+  CHECK_THAT(few.err, Catch::Contains("the imported network has 118 buses") && Catch::Contains("--max-buses"));
+  const CliResult lines = runCli({"--max-lines", "100", "import", "matpower", case118, "-o", out});
+  CHECK(lines.exit_code == 2);
+  CHECK_THAT(lines.err, Catch::Contains("the imported network has 179 lines"));
+  CHECK_FALSE(std::filesystem::exists(out));
+  const CliResult cigre = runCli({"--max-input-size", "100", "import", "cigre", sourcePath("../shared/cases/cigre/mv"), "-o", out});
+  CHECK(cigre.exit_code == 2);
+  CHECK_THAT(cigre.err, Catch::Contains("buses.csv") && Catch::Contains("file too large"));
+  const CliResult ok = runCli({"import", "matpower", case118, "-o", out});
+  CHECK(ok.exit_code == 0);
 }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "cedplan/io/diagnostic.hpp"
+#include "cedplan/io/input_limits.hpp"
 #include "cedplan/model/options.hpp"
 
 namespace cedplan {
@@ -37,6 +38,9 @@ struct ImportOptions {
   // range [-F*Pd, F*Pd] instead of being a passive network bus (0 = off). Designing CED placement
   // for a new microgrid needs inverters where key lines end (Definition 6.6).
   double storage_at_loads = 0.0;
+  // The global --max-input-size, --max-buses, --max-lines: the largest source file read, and the
+  // largest network written (it must load again). Set by the CLI, not an option of its own.
+  InputLimits limits;
 
   template <class Self, class Visitor>
   static void forEachOption(Self& self, Visitor&& visit) {
