@@ -28,7 +28,7 @@ SearchResult searchIrreducible(const Network& network, const SearchOptions& opti
     result.summary.tested = tester.tested();
     return result;
   }
-  const LineBits forced = forcedLines(tester);
+  const LineBits forced = forcedLines(tester, deadline);
   for (const std::size_t l : forced.indices()) out.size.forced.push_back(LineIndex{l});
   const std::size_t lower =
       forced.count() + (tester.cyclesMustBeHit() ? cyclomaticNumber(network, forced.complement()) : 0);

@@ -85,7 +85,7 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
     result.summary.tested = tester.tested();
     return result;
   }
-  const LineBits forced = forcedLines(tester);
+  const LineBits forced = forcedLines(tester, deadline);
   for (const std::size_t l : forced.indices()) out.size.forced.push_back(LineIndex{l});
 
   Incumbent incumbent;

@@ -5,14 +5,23 @@
 
 namespace cedplan::search {
 
-LineBits forcedLines(SetTester& tester) {
+LineBits forcedLines(SetTester& tester, const Deadline& deadline) {
   const std::size_t num_lines = tester.numLines();
-  std::vector<LineBits> sets(num_lines, LineBits::all(num_lines));
-  for (std::size_t l = 0; l < num_lines; ++l) sets[l].reset(l);
-  const std::vector<char> ok = tester.relaxedBatch(sets);
   LineBits forced(num_lines);
+  std::vector<char> is_forced(num_lines, 0);
+  // One test per line (E minus that line): L tests, each looking at the deadline first, so that a
+  // time limit or an interrupt ends the batch within one test (issue 15: 5000 lp tests used to
+  // run past --time-limit 1 by seconds). A line whose test was skipped is not claimed forced:
+  // the result stays a subset of the lines in every satisficing set, so every bound built on it
+  // holds. The work budget is settled before the batch, so the budget part is deterministic.
+  tester.pool().run(num_lines, [&](std::size_t l, std::size_t worker) {
+    if (deadline.passed()) return;
+    LineBits set = LineBits::all(num_lines);
+    set.reset(l);
+    is_forced[l] = tester.relaxed(set, worker) ? 0 : 1;
+  });
   for (std::size_t l = 0; l < num_lines; ++l)
-    if (ok[l] == 0) forced.set(l);
+    if (is_forced[l] != 0) forced.set(l);
   return forced;
 }
 

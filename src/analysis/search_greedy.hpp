@@ -9,8 +9,9 @@ namespace cedplan::search {
 
 // Lines e with Q(E \ {e}) false. Q is monotone, so every set without e is a subset of
 // E \ {e} and fails Q, hence P: each such line is in every satisficing set (for faithful
-// via P => Q). One batch of L tests.
-[[nodiscard]] LineBits forcedLines(SetTester& tester);
+// via P => Q). One batch of L tests, each skipped once `deadline` has passed (time limit or
+// interrupt): a skipped line is not claimed, so the result is a subset of the forced lines.
+[[nodiscard]] LineBits forcedLines(SetTester& tester, const Deadline& deadline);
 
 // Heuristic removal orders for the descents: line order, and lines with the largest pmax
 // first (a large limit is the easiest to meet without enforcing it), ties by line order.

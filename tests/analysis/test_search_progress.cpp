@@ -108,3 +108,28 @@ TEST_CASE("a stop request ends the scalable searches unproven, marked interrupte
     CHECK(free.tested() > result.tested());
   }
 }
+
+TEST_CASE("a stop request ends the forced-lines batch within a few tests, not after L of them", "[search][progress]") {
+  // Issue 15 item 5: the scalable searches start with one batch of L tests (E minus each line),
+  // which used to run to its end whatever the time limit or Ctrl-C said. 299 lines, one thread:
+  // asked to stop after the first reported tests, the search tests far fewer than L sets.
+  const Network net = radial(300);
+  for (const SearchMode mode : {SearchMode::Minimal, SearchMode::Irreducible}) {
+    INFO(toString(mode));
+    Recorder recorder(1);  // stop as soon as any progress is reported
+    SearchOptions options;
+    options.mode = mode;
+    options.bounds.method = BoundMethod::Tightened;
+    options.threads = 1;
+    options.progress = Progress(recorder);
+    const SearchResult result = searchKeyLineSets(net, options);
+    CHECK(result.summary.stopped_by == SearchStop::Interrupted);
+    CHECK(result.tested() < 100);  // the progress stride is 32 tests; L = 299
+    // What the cut batch claims is still true: every line it calls forced is in every satisficing set.
+    for (const LineIndex l : result.sizeBounds()->forced) {
+      KeyLineSet without = KeyLineSet::all(net.numLines());
+      without.erase(l);
+      CHECK_FALSE(isConstraintSatisficing(net, without, BoundMethod::Tightened));
+    }
+  }
+}
