@@ -12,6 +12,7 @@ add_library(cedplan_test_support STATIC ${support_sources})
 target_include_directories(cedplan_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cedplan_test_support PUBLIC cedplan::core Catch2::Catch2 valijson)
 target_compile_definitions(cedplan_test_support PUBLIC
+  CEDPLAN_SANITIZED_BUILD=$<BOOL:${CEDPLAN_SANITIZE}>
   CEDPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CEDPLAN_BINARY="$<TARGET_FILE:cedplan>")
 

@@ -112,6 +112,12 @@ TEST_CASE("input safety: --config and report read at most --max-input-size bytes
 }
 
 TEST_CASE("input safety: batch -j 3000 beyond what the system allows is exit 2 with the reason", "[cli][input]") {
+#if CEDPLAN_SANITIZED_BUILD
+  // AddressSanitizer reserves terabytes of shadow address space at start, so no address-space
+  // limit can be set on a sanitized binary; the plain build (scripts/test.sh) runs this test.
+  WARN("skipped in the sanitizer build: an address-space limit stops ASan itself");
+  return;
+#endif
   const ScratchDir dir("in-threads");
   std::string list;
   for (int i = 0; i < 3000; ++i) list += kRadial + "\n";

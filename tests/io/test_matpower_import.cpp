@@ -104,7 +104,7 @@ TEST_CASE("case1354pegase and case2383wp import in well under a second", "[impor
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     INFO(name << " took " << seconds << " s");
     REQUIRE(r.ok());
-    CHECK(seconds < 0.5);
+    if (!CEDPLAN_SANITIZED_BUILD) CHECK(seconds < 0.5);  // instrumented code runs several times slower
   }
   CHECK(importCase("case1354pegase.m").summary.parallel_absorbed == 281);
   CHECK(importCase("case2383wp.m").summary.parallel_absorbed == 10);
