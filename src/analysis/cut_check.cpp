@@ -61,7 +61,7 @@ CutCheck checkCuts(const Network& network, const Injections& inputs) {
   CutCheck check;
   check.delta_omega_com = agreement.delta_omega_com;
   check.injections = std::move(agreement.a);
-  check.exact = network.isRadial();
+  check.exact = network.isRadial() && network.isLossless();  // Theorem 3.1 is sufficient on lossless trees only
   if (graph.positive_total <= detail::kZeroInjectionTolerance * inputScale(network, inputs)) {
     check.loadability = std::numeric_limits<double>::infinity();
     return check;  // a = 0: every cut balanced, nothing to route

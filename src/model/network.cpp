@@ -66,4 +66,8 @@ std::optional<BusIndex> Network::infiniteBus() const {
   return std::nullopt;
 }
 
+bool Network::isLossless() const {
+  return std::none_of(lines_.begin(), lines_.end(), [](const Line& l) { return l.conductance > 0.0; });
+}
+
 }  // namespace cedplan

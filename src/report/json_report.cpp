@@ -140,6 +140,9 @@ json cutsReport(const Network& network, const CutCheck& check) {
     injections[network.bus(BusIndex{b}).id] = jsonNumber(check.injections[b], "injection");
   doc["injections"] = std::move(injections);
   doc["exact"] = check.exact;
+  if (!network.isLossless())
+    doc["lossy_note"] = "some lines have a conductance G > 0: Theorem 3.1 is proven for lossless networks, so the "
+                        "cut check is not exact here and the loadability is that of the lossless model";
   return doc;
 }
 

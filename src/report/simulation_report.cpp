@@ -14,10 +14,7 @@ using json = nlohmann::ordered_json;
 
 namespace {
 
-bool isLossy(const Network& network) {
-  return std::any_of(network.lines().begin(), network.lines().end(),
-                     [](const Line& l) { return l.conductance > 0.0; });
-}
+bool isLossy(const Network& network) { return !network.isLossless(); }
 
 // Rows of a flattened series block as arrays.
 json seriesRows(const std::vector<double>& block, std::size_t width, const char* what) {
@@ -292,8 +289,11 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
       << ", max |P|/pmax = " << worst << (worst_line.empty() ? "" : " on " + worst_line) << "\n";
   out << "  plain droop lost synchronization in " << v.droop_losses << " of them";
   if (v.droop_inconclusive > 0) out << " (" << v.droop_inconclusive << " more had not settled by their end)";
-  if (network.isRadial())
+  if (network.isRadial() && network.isLossless())
     out << "; Theorem 3.1 (exact on this radial network) disagreed in " << v.prediction_mismatches;
+  else if (network.isRadial())
+    out << "; Theorem 3.1 (exact only without losses: this network has lines with G > 0) disagreed in "
+        << v.prediction_mismatches;
   out << "\n  verdict: " << toString(job.verdict) << "\n";
   const std::vector<std::string> reasons = verdictReasons(network, job);
   for (std::size_t i = 0; i < reasons.size() && i < 5; ++i) out << "    - " << reasons[i] << "\n";

@@ -78,7 +78,7 @@ bool ScenarioVerification::cedHolds() const {
 // Theorem 3.1 (SPEC §4) at each piece of the scenario
 DroopPrediction predictDroop(const Network& network, const Scenario& scenario) {
   DroopPrediction prediction;
-  prediction.exact = network.isRadial();
+  prediction.exact = network.isRadial() && network.isLossless();
   const ScenarioCutCheck cuts = checkScenarioCuts(network, scenario);
   const PieceCutCheck& worst = cuts.pieces[cuts.worst];
   prediction.equilibrium_excluded = cuts.equilibriumExcluded();

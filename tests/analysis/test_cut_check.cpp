@@ -339,3 +339,21 @@ TEST_CASE("cuts: max-flow agrees with enumerating every cut on random networks",
   CHECK(not_excluded >= 80);
   CHECK(multi_bus_critical >= 20);
 }
+
+TEST_CASE("cuts: a lossy radial network gets no exact claim (issue 11 item 9)", "[cuts]") {
+  // Theorem 3.1's condition is sufficient on lossless trees only; one line with G > 0 is enough
+  // to withdraw the claim, and the verdict itself (the lossless model's) is unchanged.
+  const Network net = cedplan::testing::sixBusRadial();
+  std::vector<Line> lines = net.lines();
+  lines[lineId(net, "3-4").value()].conductance = 0.2;
+  const Network lossy(net.name(), net.buses(), lines, net.scenarios());
+  CHECK(net.isLossless());
+  CHECK_FALSE(lossy.isLossless());
+  const Injections inputs{{1, 1, 0, 0, 1, 1}, {0, 0, 0.25, 2.75, 0.5, 0.5}};
+  const CutCheck lossless_check = checkCuts(net, inputs);
+  const CutCheck lossy_check = checkCuts(lossy, inputs);
+  CHECK(lossless_check.exact);
+  CHECK_FALSE(lossy_check.exact);
+  CHECK(lossy_check.equilibrium_excluded == lossless_check.equilibrium_excluded);
+  CHECK(lossy_check.loadability == lossless_check.loadability);
+}

@@ -297,3 +297,24 @@ TEST_CASE("cedplan search --search-budget stops after exactly N tests, and N = 2
   CHECK(zero.exit_code == 2);
   CHECK(zero.err.find("--search-budget") != std::string::npos);
 }
+
+TEST_CASE("cuts on a lossy network: exact is false and the lossy note says why (issue 11 item 9)", "[cli]") {
+  std::ifstream in(sourcePath("examples/six_bus_radial.yaml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::string line = "{from: 3, to: 4, B: 1.5, ";
+  const std::size_t at = yaml.find(line);
+  REQUIRE(at != std::string::npos);
+  yaml.insert(at + line.size(), "G: 0.2, ");
+  const cedplan::testing::ScratchDir dir("lossy-cuts");
+  const CliResult r = runCli({"cuts", dir.write("lossy.yaml", yaml), "--scenario", "load-shift-to-bus-4"});
+  REQUIRE(r.exit_code == 0);
+  const json doc = parsedOutput(r);
+  CHECK(schemaViolations(doc, "cuts.schema.json").empty());
+  CHECK(doc["exact"] == false);
+  CHECK_THAT(doc["lossy_note"].get<std::string>(), Catch::Contains("proven for lossless networks"));
+  const CliResult lossless = runCli({"cuts", sourcePath("examples/six_bus_radial.yaml"), "--scenario", "load-shift-to-bus-4"});
+  CHECK(parsedOutput(lossless)["exact"] == true);
+  CHECK_FALSE(parsedOutput(lossless).contains("lossy_note"));
+}

@@ -23,7 +23,7 @@ struct CutCheck {
   double max_excess = 0.0;           // max over cuts of |Delta P_C| - capacity; 0 unless excluded
   double loadability = 0.0;          // lambda*: largest lambda with lambda*a routable (+inf if a = 0)
   std::optional<CriticalCut> critical_cut;  // the cut binding at lambda* (none if a = 0)
-  bool exact = false;                // radial network: Theorem 3.1 is also sufficient
+  bool exact = false;                // lossless radial network: Theorem 3.1 is also sufficient
   // Precondition status. false when the inputs are not one finite P_Ref and P0_L per bus (values
   // at infinite buses are ignored), or the network has a non-finite or negative line capacity or
   // (without an infinite bus) damping, or zero total damping. Then no verdict is given: the

@@ -48,6 +48,8 @@ class Network {
   [[nodiscard]] BusIndex otherEnd(LineIndex l, BusIndex b) const;
 
   [[nodiscard]] bool isRadial() const { return lines_.size() + 1 == buses_.size(); }
+  // No line has a conductance G > 0: the model the theorems (3.1, 5.1, 6.1) are proven for.
+  [[nodiscard]] bool isLossless() const;
   [[nodiscard]] std::optional<BusIndex> infiniteBus() const;
 
  private:
