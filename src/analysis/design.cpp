@@ -68,6 +68,17 @@ std::optional<NoDeployableSetProof> noDeployableSetProof(FlowBoundEvaluator& eva
   return NoDeployableSetProof{capable.size(), bounds.method};
 }
 
+// Steps 2-3 for a key set whose placements are already made (chooseKeySet filters on them first).
+KeySetDeployment deployPlaced(FlowBoundEvaluator& evaluator, const KeyLineSet& key,
+                              std::vector<KeyLinePlacement> placements, const DesignOptions& options) {
+  KeySetDeployment deployment;
+  deployment.key = key;
+  deployment.bounds = evaluator.bounds(key);
+  deployment.placements = std::move(placements);
+  deployment.ced = sizeGains(evaluator.network(), key, deployment.bounds, deployment.placements, options);
+  return deployment;
+}
+
 // The smallest satisficing set that admits a Definition 6.6 placement; among equals the one
 // needing the least gamma_max, then the first in search order. Its deployment is kept.
 std::optional<KeySetDeployment> chooseKeySet(FlowBoundEvaluator& evaluator, const SearchResult& search,
@@ -77,10 +88,10 @@ std::optional<KeySetDeployment> chooseKeySet(FlowBoundEvaluator& evaluator, cons
   double best_gamma = kInf;
   for (const KeyLineSet& set : search.candidates()) {
     if (best && set.size() > best->key.size()) break;
-    const std::vector<KeyLinePlacement> placements = placeKeyLines(network, set, options.placement);
+    std::vector<KeyLinePlacement> placements = placeKeyLines(network, set, options.placement);
     if (!std::all_of(placements.begin(), placements.end(), [](const KeyLinePlacement& p) { return !p.options.empty(); }))
       continue;
-    KeySetDeployment candidate = deployKeySet(evaluator, set, options);
+    KeySetDeployment candidate = deployPlaced(evaluator, set, std::move(placements), options);
     const double gamma = candidate.worstRequiredGamma();
     if (!best || gamma < best_gamma) {
       best = std::move(candidate);
@@ -154,13 +165,7 @@ std::vector<CedDesign> sizeGains(const Network& network, const KeyLineSet& key, 
 }
 
 KeySetDeployment deployKeySet(FlowBoundEvaluator& evaluator, const KeyLineSet& key, const DesignOptions& options) {
-  const Network& network = evaluator.network();
-  KeySetDeployment deployment;
-  deployment.key = key;
-  deployment.bounds = evaluator.bounds(key);
-  deployment.placements = placeKeyLines(network, key, options.placement);
-  deployment.ced = sizeGains(network, key, deployment.bounds, deployment.placements, options);
-  return deployment;
+  return deployPlaced(evaluator, key, placeKeyLines(evaluator.network(), key, options.placement), options);
 }
 
 // Theorem 5.1 and Procedure 5.2 (or the scalable searches) for the key set
