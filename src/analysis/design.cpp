@@ -35,10 +35,12 @@ class KeyTension {
       exact_.emplace(network, key, lp);
     }
   }
-  void fill(CedDesign& d) {
+  // After a stop request the exact LPs are skipped: eqs. (144)-(145) alone are valid, only looser.
+  void fill(CedDesign& d, const Progress& stop) {
     d.tension_sum = tensionBounds(network_, bounds_, d.assignment.line, d.assignment.bus);
     d.tension = d.tension_sum;
-    if (exact_) {
+    d.tension_exact.reset();
+    if (exact_ && !stop.stopRequested()) {
       d.tension_exact = exact_->bounds(d.assignment.line, d.assignment.bus);
       d.tension = tighterTension(d.tension_sum, *d.tension_exact);
     }
@@ -92,6 +94,10 @@ std::optional<KeySetDeployment> chooseKeySet(FlowBoundEvaluator& evaluator, cons
     if (!std::all_of(placements.begin(), placements.end(), [](const KeyLinePlacement& p) { return !p.options.empty(); }))
       continue;
     KeySetDeployment candidate = deployPlaced(evaluator, set, std::move(placements), options);
+    if (candidate.bounds.status == BoundsStatus::Stopped) {  // no time left to compare: keep what is proven
+      if (!best) best = std::move(candidate);
+      break;
+    }
     const double gamma = candidate.worstRequiredGamma();
     if (!best || gamma < best_gamma) {
       best = std::move(candidate);
@@ -146,7 +152,7 @@ std::vector<CedDesign> sizeGains(const Network& network, const KeyLineSet& key, 
     for (const DeployOption& option : p.options) {
       CedDesign d;
       d.assignment = assignmentsFor(network, p.line, option).front();
-      tension.fill(d);
+      tension.fill(d, options.search.progress);
       d.gamma_max_required = requiredGammaMax(network, p.line, option.ced_end, option.placement, d.tension);
       d.epsilon = options.epsilon;
       d.gamma_max = d.gamma_max_required * options.gamma_margin;
@@ -157,7 +163,7 @@ std::vector<CedDesign> sizeGains(const Network& network, const KeyLineSet& key, 
     if (best->assignment.placement == Placement::Symmetric) {
       CedDesign mirror = *best;
       mirror.assignment = assignmentsFor(network, p.line, {best->assignment.bus, Placement::Symmetric}).back();
-      tension.fill(mirror);
+      tension.fill(mirror, options.search.progress);
       ced.push_back(mirror);
     }
   }
@@ -168,10 +174,18 @@ KeySetDeployment deployKeySet(FlowBoundEvaluator& evaluator, const KeyLineSet& k
   return deployPlaced(evaluator, key, placeKeyLines(evaluator.network(), key, options.placement), options);
 }
 
+DesignOptions withWholeTimeLimit(const DesignOptions& options) {
+  DesignOptions out = options;
+  if (!options.search.time_limit) return out;
+  out.search.progress = options.search.progress.withTimeLimit(*options.search.time_limit);
+  out.search.time_limit = kSearchShareOfTimeLimit * *options.search.time_limit;
+  return out;
+}
+
 // Theorem 5.1 and Procedure 5.2 (or the scalable searches) for the key set
 KeySelection selectKeySet(const Network& network, const DesignOptions& options) {
   KeySelection selection;
-  FlowBoundEvaluator evaluator(network, options.bounds());
+  FlowBoundEvaluator evaluator(network, options.bounds(), options.search.progress);
   if (options.key) {
     selection.deployment = deployKeySet(evaluator, *options.key, options);
     return selection;
@@ -275,7 +289,8 @@ std::vector<DesignCheck> checkDesign(const Network& network, const Design& desig
 }
 
 // Theorem 5.1 with Definitions 6.6, 6.7 and Lemma 6.1
-Design designConfiguration(const Network& network, const DesignOptions& options) {
+Design designConfiguration(const Network& network, const DesignOptions& given) {
+  const DesignOptions options = withWholeTimeLimit(given);
   KeySelection selection = selectKeySet(network, options);
   Design design;
   design.key = selection.deployment.key;

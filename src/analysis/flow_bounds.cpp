@@ -21,8 +21,8 @@ bool withinLimit(double upper, double lower, double pmax) {
 }
 }  // namespace
 
-FlowBoundEvaluator::FlowBoundEvaluator(const Network& network, BoundOptions options)
-    : network_(&network), options_(options), buffers_(std::make_unique<HalfEdgeBuffers>()) {
+FlowBoundEvaluator::FlowBoundEvaluator(const Network& network, BoundOptions options, Progress stop)
+    : network_(&network), options_(options), stop_(stop), buffers_(std::make_unique<HalfEdgeBuffers>()) {
   if (options_.method == BoundMethod::Lp) lp_ = std::make_unique<LpBoundsEngine>(network, options_.capacity_rows);
 }
 FlowBoundEvaluator::~FlowBoundEvaluator() = default;
@@ -32,7 +32,7 @@ FlowBoundEvaluator& FlowBoundEvaluator::operator=(FlowBoundEvaluator&&) noexcept
 // Procedure 5.1, eqs. (104)-(115); Theorem 5.1 per line.
 FlowBounds FlowBoundEvaluator::bounds(const KeyLineSet& key) {
   const Network& network = *network_;
-  if (lp_) return lp_->bounds(key);
+  if (lp_) return lp_->bounds(key, stop_);
   FlowBounds result;
   prepareHalfEdges(network, key, *buffers_);
   if (findKeyFreeCycle(*buffers_)) {

@@ -64,19 +64,32 @@ FlowRelaxation::FlowRelaxation(const Network& network, const KeyLineSet& key, Fl
       col_ub[b] = *options.grid_limit;
     }
   }
-  CoinPackedMatrix matrix(true, 0, 0);  // column ordered
-  matrix.setDimensions(num_buses, 0);
-  for (int b = 0; b < num_buses; ++b) {
-    const int row = b;
-    const double one = 1.0;
-    matrix.appendCol(1, &row, &one);
+  // Column-ordered arrays built in one pass (appending columns one by one to a CoinPackedMatrix
+  // reallocates it each time: quadratic, minutes at 20,000 lines).
+  std::vector<CoinBigIndex> starts;
+  std::vector<int> rows;
+  std::vector<double> values;
+  starts.reserve(num_cols + 1);
+  rows.reserve(num_buses + 2 * num_lines);
+  values.reserve(num_buses + 2 * num_lines);
+  for (int b = 0; b < num_buses; ++b) {  // injection columns: +1 in their bus's KCL row
+    starts.push_back(static_cast<CoinBigIndex>(rows.size()));
+    rows.push_back(b);
+    values.push_back(1.0);
   }
-  for (int l = 0; l < num_lines; ++l) {
+  for (int l = 0; l < num_lines; ++l) {  // flow columns: leave `from`, enter `to`
     const Line& ln = network.line(LineIndex{static_cast<std::size_t>(l)});
-    const int rows[2] = {static_cast<int>(ln.from.value()), static_cast<int>(ln.to.value())};
-    const double values[2] = {-1.0, 1.0};
-    matrix.appendCol(2, rows, values);
+    starts.push_back(static_cast<CoinBigIndex>(rows.size()));
+    rows.push_back(static_cast<int>(ln.from.value()));
+    values.push_back(-1.0);
+    rows.push_back(static_cast<int>(ln.to.value()));
+    values.push_back(1.0);
   }
+  starts.push_back(static_cast<CoinBigIndex>(rows.size()));
+  std::vector<int> lengths(num_cols);
+  for (int c = 0; c < num_cols; ++c) lengths[c] = static_cast<int>(starts[c + 1] - starts[c]);
+  const CoinPackedMatrix matrix(true, num_buses, num_cols, starts.back(), values.data(), rows.data(), starts.data(),
+                                lengths.data());
   const std::vector<double> row_bound(num_buses, 0.0);
   ClpSimplex& lp = model_->simplex;
   lp.setLogLevel(0);

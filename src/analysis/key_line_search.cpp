@@ -53,10 +53,11 @@ class Deadline {
     }
     if (tests_so_far % kClockStride != 0) return false;
     progress_.advance(ProgressStage::Search, tests_so_far, total_);
-    if (progress_.stopRequested()) {
+    if (progress_.interruptRequested()) {
       interrupted_ = true;
       return true;
     }
+    if (progress_.deadlinePassed()) return true;  // a whole command's limit: reported as the time limit
     if (!limit_) return false;
     const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start_;
     return elapsed.count() > *limit_;

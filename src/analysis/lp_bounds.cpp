@@ -78,7 +78,7 @@ FlowRelaxation& LpBoundsEngine::relaxationFor(const KeyLineSet& key) {
 }
 
 // SPEC §5 `lp`: max / min of each line flow over the relaxation, 2L warm-started solves.
-FlowBounds LpBoundsEngine::bounds(const KeyLineSet& key) {
+FlowBounds LpBoundsEngine::bounds(const KeyLineSet& key, const Progress& stop) {
   FlowRelaxation& lp = relaxationFor(key);
   FlowBounds result;
   result.lines.resize(network.numLines());
@@ -92,6 +92,12 @@ FlowBounds LpBoundsEngine::bounds(const KeyLineSet& key) {
   };
   if (network.numLines() == 0 && !feasible(lp)) return infeasible("no balanced operating point exists");
   for (std::size_t l = 0; l < network.numLines(); ++l) {
+    if (stop.stopRequested()) {
+      FlowBounds out;
+      out.status = BoundsStatus::Stopped;
+      out.message = std::to_string(l) + " of " + std::to_string(network.numLines()) + " lines bounded";
+      return out;
+    }
     const LineIndex line{l};
     LineFlowBounds& b = result.lines[l];
     std::string why;

@@ -21,9 +21,9 @@ namespace cedplan {
 struct LpBoundsEngine {
   LpBoundsEngine(const Network& network, bool capacity_rows) : network(network), capacity_rows(capacity_rows) {}
 
-  // Exact bounds of every line; status Infeasible when the relaxation is empty; throws
-  // LpSolveError when CLP fails.
-  [[nodiscard]] FlowBounds bounds(const KeyLineSet& key);
+  // Exact bounds of every line; status Infeasible when the relaxation is empty, Stopped when
+  // `stop` asked to stop before a line's LPs; throws LpSolveError when CLP fails.
+  [[nodiscard]] FlowBounds bounds(const KeyLineSet& key, const Progress& stop);
 
   // Theorem 5.1 with the exact bounds. Lines that the tightened Procedure 5.1 already certifies
   // (valid bounds of the same relaxation, so never below the LP's; computed in `buffers`) skip

@@ -67,7 +67,7 @@ Injections midRangePoint(const Network& network) {
   return x;
 }
 
-StressPoints lineStressPoints(const Network& network) {
+StressPoints lineStressPoints(const Network& network, const Progress& stop) {
   StressPoints out;
   // Rows at 2C keep circulations bounded on meshes while letting the point of the range that
   // demands more than a line can carry (a real stress for plain droop) be found; with rows at C
@@ -76,6 +76,10 @@ StressPoints lineStressPoints(const Network& network) {
                             {.capacity_rows = true, .capacity_scale = kStressCapacityScale,
                              .grid_limit = gridLimit(network)});
   for (std::size_t l = 0; l < network.numLines(); ++l) {
+    if (stop.stopRequested()) {
+      out.stopped = true;
+      break;
+    }
     const LineIndex line{l};
     for (const int sense : {+1, -1}) {
       FlowExtreme extreme = relaxation.extremeFlow(line, sense);

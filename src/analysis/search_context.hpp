@@ -46,9 +46,9 @@ class Deadline {
     return work_limit_ && settled_ + own_work >= *work_limit_;
   }
   [[nodiscard]] bool passed(std::uint64_t own_work = 0) const {
-    return interrupted() || overBudget(own_work) || elapsed() > limit_s_;
+    return progress_.stopRequested() || overBudget(own_work) || elapsed() > limit_s_;
   }
-  [[nodiscard]] bool interrupted() const { return progress_.stopRequested(); }
+  [[nodiscard]] bool interrupted() const { return progress_.interruptRequested(); }
   // Why passed() said so (after a settle covering all work done).
   [[nodiscard]] SearchStop stopReason() const {
     if (interrupted()) return SearchStop::Interrupted;

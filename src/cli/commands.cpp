@@ -195,7 +195,8 @@ int runRun(const GlobalOptions& global, const RunCommand& command) {
   if (command.html && !json_series) stripSeries(report);
   emit(report, command.io.output);
   std::cerr << runSummaryText(network, job);
-  if (job.interrupted) return interruptExitCode();
+  if (job.stopped_by == StopCause::Interrupted) return interruptExitCode();
+  if (job.interrupted) return kNoValidConfiguration;  // the --time-limit ran out: nothing valid was shown
   return job.verdict == Verdict::Invalid ? kNoValidConfiguration : kDone;
 }
 

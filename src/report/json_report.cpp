@@ -52,9 +52,7 @@ json boundsReport(const Network& network, const KeyLineSet& key, BoundMethod met
   doc["network"] = network.name();
   doc["method"] = toString(method);
   doc["key_lines"] = lineIdsJson(network, key);
-  doc["status"] = bounds.status == BoundsStatus::Ok               ? "ok"
-                  : bounds.status == BoundsStatus::UnboundedCycle ? "unbounded_cycle"
-                                                                  : "infeasible";
+  doc["status"] = toString(bounds.status);
   if (bounds.status == BoundsStatus::UnboundedCycle) doc["cycle"] = lineIdsJson(network, bounds.cycle);
   if (!bounds.message.empty()) doc["message"] = bounds.message;
   doc["satisficing"] = bounds.satisficing;

@@ -4,13 +4,18 @@
 
 namespace cedplan {
 
-namespace {
-
+// At most kListedLines ids, then how many more: a sentence stays readable on 20,000 lines (the
+// JSON lists every line).
 std::string joinLineIds(const Network& network, const std::vector<LineIndex>& lines) {
   std::string out;
-  for (const LineIndex l : lines) out += (out.empty() ? "" : ", ") + network.line(l).id;
+  for (std::size_t i = 0; i < lines.size() && i < kListedLines; ++i)
+    out += (out.empty() ? "" : ", ") + network.line(lines[i]).id;
+  if (lines.size() > kListedLines)
+    out += ", ... (" + std::to_string(lines.size() - kListedLines) + " more, " + std::to_string(lines.size()) + " lines)";
   return out;
 }
+
+namespace {
 
 std::string significant(double x) {
   std::ostringstream s;
@@ -100,6 +105,9 @@ std::string checkDetail(const Network& network, const Design& design, const Desi
     case DesignCheckId::Theorem51:
       if (design.bounds.status == BoundsStatus::UnboundedCycle)
         return "Procedure 5.1 fails: the cycle " + joinLineIds(network, check.lines) + " has no key line";
+      if (design.bounds.status == BoundsStatus::Stopped)
+        return "stopped (time limit or interrupt) while bounding the key set's line flows (" + design.bounds.message +
+               "): nothing is claimed";
       return check.lines.empty() ? "every line's Procedure 5.1 bounds lie within [-pmax, pmax]"
                                  : "bounds exceed pmax on " + joinLineIds(network, check.lines);
     case DesignCheckId::Definition66:
@@ -174,7 +182,9 @@ std::vector<std::string> verdictReasons(const Network& network, const MainJob& j
         r.scenario < v.scenarios.size() ? "scenario '" + v.scenarios[r.scenario].scenario.name + "' under CED" : "";
     switch (r.kind) {
       case VerdictReasonKind::Interrupted:
-        out.push_back("interrupted after " + std::to_string(v.scenarios.size()) + " of " + std::to_string(v.planned) +
+        out.push_back(std::string(job.stopped_by == StopCause::TimeLimit ? "stopped by the time limit"
+                                                                         : "interrupted") +
+                      " after " + std::to_string(v.scenarios.size()) + " of " + std::to_string(v.planned) +
                       " scenarios: the verdict is not known");
         break;
       case VerdictReasonKind::DesignInvalid: out.push_back("design: " + designReason(network, job.design)); break;

@@ -184,7 +184,10 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   json doc;
   doc["command"] = "run";
   doc["network"] = network.name();
-  if (job.interrupted) doc["interrupted"] = true;
+  if (job.interrupted) {
+    doc["interrupted"] = true;
+    doc["stopped_by"] = toString(job.stopped_by);
+  }
   json reasons = json::array();
   for (const std::string& r : verdictReasons(network, job)) reasons.push_back(r);
   doc["verdict"] = {
@@ -262,14 +265,15 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
   out.precision(4);
   out << "cedplan run: " << network.name() << "\n";
   const Design& d = job.design;
-  std::string key;
-  for (const LineIndex l : d.key.lines()) key += (key.empty() ? "" : ", ") + network.line(l).id;
-  out << "  design: " << (d.valid ? "valid" : "no valid configuration") << ", key lines {" << key << "}\n";
-  for (std::size_t i = 0; i < job.rating.control.ced.size(); ++i) {
+  out << "  design: " << (d.valid ? "valid" : "no valid configuration") << ", key lines {"
+      << joinLineIds(network, d.key.lines()) << "}\n";
+  for (std::size_t i = 0; i < job.rating.control.ced.size() && i < kListedLines; ++i) {
     const CedControl& c = job.rating.control.ced[i];
     out << "    CED inverter at bus " << network.bus(c.bus).id << " on line " << network.line(c.line).id
         << ": gamma_max " << c.gamma_max << ", epsilon " << c.epsilon << "\n";
   }
+  if (job.rating.control.ced.size() > kListedLines)
+    out << "    ... and " << job.rating.control.ced.size() - kListedLines << " more CED inverters (see the JSON)\n";
   const Verification& v = job.verification;
   std::size_t file = 0, stress = 0, samples = 0;
   double worst = 0.0;

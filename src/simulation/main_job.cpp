@@ -73,19 +73,23 @@ void judge(MainJob& job) {
 
 MainJob runMainJob(const Network& network, const MainJobOptions& options) {
   MainJob job;
+  // --time-limit bounds the whole job: every stage stops at its deadline (the search at half of it).
+  const Progress progress = options.design.search.time_limit
+                                ? options.progress.withTimeLimit(*options.design.search.time_limit)
+                                : options.progress;
   DesignOptions design_options = options.design;
-  design_options.search.progress = options.progress;
+  design_options.search.progress = progress;
   if (options.epsilon) design_options.epsilon = *options.epsilon;  // fixed: the design starts there too
   job.design = designConfiguration(network, design_options);
   RatingOptions rating_options;
   if (options.epsilon) rating_options.epsilons = {*options.epsilon};
-  rating_options.progress = options.progress;
+  rating_options.progress = progress;
   VerificationOptions verification_options = options.verification;
-  verification_options.progress = options.progress;
+  verification_options.progress = progress;
   const VerificationPoints generated = verificationPoints(network, verification_options);
   // Each stage ends early on a stop request; the later ones are then skipped.
   const auto interrupted = [&] {
-    return options.progress.stopRequested() || (job.design.search && job.design.search->interrupted());
+    return progress.stopRequested() || (job.design.search && job.design.search->interrupted());
   };
   if (job.design.valid && !interrupted()) {
     job.rating = rateCedInverters(network, job.design, ratingPoints(network, generated), rating_options);
@@ -99,6 +103,7 @@ MainJob runMainJob(const Network& network, const MainJobOptions& options) {
     job.verification = verifyConfiguration(network, job.rating.control, verification_options, generated);
     job.interrupted = job.verification.interrupted;
   }
+  if (job.interrupted) job.stopped_by = progress.interruptRequested() ? StopCause::Interrupted : StopCause::TimeLimit;
   judge(job);
   return job;
 }

@@ -97,6 +97,7 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
     const detail::Interpolant interpolant = [&](double t, std::span<double> out) { integrator.interpolate(t, out); };
     double t = 0.0;
     long steps = 0;
+    std::optional<double> stopped_at;
     try {
       for (const double t_end : segmentBoundaries(scenario)) {
         dynamics.setInputs(inputsAt(scenario, network.numBuses(), t));
@@ -109,9 +110,14 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
                 << " internal steps";
             throw detail::CvodeFailure(msg.str(), false);
           }
+          if (options.progress.stopRequested()) {
+            stopped_at = t;
+            break;
+          }
           t = integrator.step();
           monitor.step(t, integrator.state(), interpolant);
         }
+        if (stopped_at) break;
         const std::span<const double> s = integrator.state();
         y.assign(s.begin(), s.end());
       }
@@ -120,7 +126,12 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
       throw;
     }
     result.stats = integrator.stats();
-    result.status = SimulationStatus::Ok;
+    result.status = stopped_at ? SimulationStatus::Stopped : SimulationStatus::Ok;
+    if (stopped_at) {
+      std::ostringstream msg;
+      msg << "stopped at t = " << *stopped_at << " (time limit or interrupt)";
+      result.message = msg.str();
+    }
   } catch (const detail::CvodeFailure& failure) {
     result.status = failure.nonFinite() ? SimulationStatus::NonFinite : SimulationStatus::IntegratorFailure;
     result.message = failure.what();

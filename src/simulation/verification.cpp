@@ -140,7 +140,7 @@ std::optional<double> fastestSlowestDecayRate(const Network& network) {
 VerificationPoints verificationPoints(const Network& network, const VerificationOptions& options) {
   VerificationPoints out;
   if (options.stress) {
-    StressPoints stress = lineStressPoints(network);
+    StressPoints stress = lineStressPoints(network, options.progress);
     out.stress = std::move(stress.points);
     out.problems = std::move(stress.problems);
   }
@@ -158,36 +158,51 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
 Verification verifyConfiguration(const Network& network, const ControlConfiguration& control,
                                  const VerificationOptions& options, VerificationPoints points) {
   Verification out;
-  std::vector<std::pair<Scenario, ScenarioOrigin>> scenarios;
-  for (const Scenario& s : network.scenarios()) scenarios.emplace_back(s, ScenarioOrigin::File);
+  // The file's scenarios, then one step scenario per generated point, made when its turn comes
+  // (its duration needs a steady state and its slowest mode: work that a stop must also cut).
+  struct Planned {
+    const Scenario* file = nullptr;
+    const RangePoint* point = nullptr;
+    ScenarioOrigin origin = ScenarioOrigin::File;
+  };
+  std::vector<Planned> scenarios;
+  for (const Scenario& s : network.scenarios()) scenarios.push_back({&s, nullptr, ScenarioOrigin::File});
+  for (const RangePoint& p : points.stress) scenarios.push_back({nullptr, &p, ScenarioOrigin::Stress});
+  for (const RangePoint& p : points.samples) scenarios.push_back({nullptr, &p, ScenarioOrigin::Sample});
   const Injections mid = midRangePoint(network);
   // The network's time scale, once: generated durations and the settling check of every run.
   const std::optional<double> fastest_slowest_rate = fastestSlowestDecayRate(network);
-  const auto add = [&](const RangePoint& p, ScenarioOrigin origin) {
+  const auto scenarioOf = [&](const Planned& planned) {
+    if (planned.file != nullptr) return *planned.file;
+    const RangePoint& p = *planned.point;
     const double duration = generatedDuration(network, p.inputs, options, fastest_slowest_rate);
     out.generated_duration = std::max(out.generated_duration, duration);
-    scenarios.emplace_back(stepScenario(p.name, mid, p.inputs, options.step_time, duration), origin);
+    return stepScenario(p.name, mid, p.inputs, options.step_time, duration);
   };
-  out.problems = std::move(points.problems);
-  for (const RangePoint& p : points.stress) add(p, ScenarioOrigin::Stress);
-  for (const RangePoint& p : points.samples) add(p, ScenarioOrigin::Sample);
+  out.problems = points.problems;
 
   const ControlConfiguration droop;
   // The settling check's time scale, once for the network (every run of the job shares it).
   SimulationOptions simulation = options.simulation;
+  simulation.progress = options.progress;
   if (!simulation.slowest_time_constant && fastest_slowest_rate && *fastest_slowest_rate > 0.0)
     simulation.slowest_time_constant = 1.0 / *fastest_slowest_rate;
   out.planned = scenarios.size();
   options.progress.advance(ProgressStage::Verification, 0, out.planned);
-  for (auto& [scenario, origin] : scenarios) {
+  for (const Planned& planned : scenarios) {
     if (options.progress.stopRequested()) {
       out.interrupted = true;
       break;
     }
+    Scenario scenario = scenarioOf(planned);
     ScenarioVerification v;
-    v.origin = origin;
+    v.origin = planned.origin;
     v.ced = simulate(network, control, scenario, simulation);
     v.droop = simulate(network, droop, scenario, simulation);
+    if (v.ced.status == SimulationStatus::Stopped || v.droop.status == SimulationStatus::Stopped) {
+      out.interrupted = true;  // a run cut short proves nothing: the scenario is not counted
+      break;
+    }
     v.prediction = predictDroop(network, scenario);
     v.ced_violations = violations(network, v.ced, options.flow_tolerance);
     v.under_rated = underRated(network, control, v.ced);

@@ -46,14 +46,22 @@ struct PtyRun {
 
 // Runs cedplan with stderr on a pseudo-terminal, stdout to a file, stdin /dev/null. When
 // `interrupt_when` is given, SIGINT is sent once (the first time the terminal text matches it).
-// With `twice`, the first SIGINT waits 300 ms after the match and more follow it.
+// With `twice`, the first SIGINT waits 300 ms after the match and more follow it. With
+// `stdout_stalled`, stdout is a pipe that is read only once the process has ended: a write of
+// more than the pipe's 64 KiB blocks, like output to a consumer that stopped reading.
 PtyRun runOnTerminal(const std::vector<std::string>& args, const std::optional<std::regex>& interrupt_when = {},
-                     bool twice = false) {
+                     bool twice = false, bool stdout_stalled = false) {
   int master = -1, slave = -1;
   REQUIRE(::openpty(&master, &slave, nullptr, nullptr, nullptr) == 0);
   char out_name[] = "/tmp/cedplan-progress-out-XXXXXX";
-  const int out_fd = ::mkstemp(out_name);
+  int out_fd = ::mkstemp(out_name);
   REQUIRE(out_fd >= 0);
+  int stalled[2] = {-1, -1};
+  if (stdout_stalled) {
+    REQUIRE(::pipe(stalled) == 0);
+    ::close(out_fd);
+    out_fd = stalled[1];
+  }
   std::vector<std::string> argv_strings{CEDPLAN_BINARY};
   argv_strings.insert(argv_strings.end(), args.begin(), args.end());
   std::vector<char*> argv;
@@ -68,6 +76,7 @@ PtyRun runOnTerminal(const std::vector<std::string>& args, const std::optional<s
     ::dup2(slave, 2);
     ::close(master);
     ::close(slave);
+    if (stalled[0] >= 0) ::close(stalled[0]);
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
@@ -113,7 +122,13 @@ PtyRun runOnTerminal(const std::vector<std::string>& args, const std::optional<s
   ::close(master);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   run.killed = WIFSIGNALED(status);
-  run.out = readFileBytes(out_name);
+  if (stdout_stalled) {
+    char buffer[65536];
+    for (ssize_t n; (n = ::read(stalled[0], buffer, sizeof buffer)) > 0;) run.out.append(buffer, static_cast<std::size_t>(n));
+    ::close(stalled[0]);
+  } else {
+    run.out = readFileBytes(out_name);
+  }
   std::remove(out_name);
   return run;
 }
@@ -286,19 +301,48 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
   std::filesystem::remove(reference);
 }
 
-TEST_CASE("progress: a second Ctrl-C kills at once, and -o still holds the previous file", "[cli][progress]") {
-  const std::string report = scratchPath("progress", "killed-report.json");
-  const std::string previous = "{\"previous\": true}\n";
-  { std::ofstream(report) << previous; }
-  // The verification looks at the stop request between scenarios. Stretched to 200000 s, most
-  // stress scenarios take seconds (plain droop slips all the way; the third: measured 8.5 s), so
-  // the first Ctrl-C, sent as the second scenario ends, is still waiting when the next arrives.
-  const PtyRun r = runOnTerminal({"run", kSixBus, "--samples", "0", "--duration", "200000", "-o", report},
-                                 std::regex(R"(verify: 2/11 scenarios)"), /*twice=*/true);
+TEST_CASE("progress: a second Ctrl-C kills at once while the first one's partial report is stuck in a write",
+          "[cli][progress]") {
+  // Every stage now stops within one step of the first Ctrl-C, so the wait it may leave is the
+  // write of the partial report: to a stdout nobody reads (a 300-bus report is far more than a
+  // pipe's 64 KiB) it blocks, and only the second Ctrl-C, the default action again, ends it.
+  const std::string dir = scratchPath("progress", "killed-net");
+  std::filesystem::remove_all(dir);
+  const CliResult g = runCli({"generate", "--buses", "300", "--seed", "3", "-o", dir});
+  REQUIRE(g.exit_code == 0);
+  const std::string net = dir + "/generated-3.yaml";
+  const PtyRun r = runOnTerminal({"run", net, "--samples", "0", "--search-budget", "2000"},
+                                 std::regex(R"(verify: [1-9][0-9]*/[0-9]+ scenarios)"), /*twice=*/true,
+                                 /*stdout_stalled=*/true);
   INFO(r.terminal);
   REQUIRE(r.interrupted);
   CHECK(r.killed);
   CHECK(r.exit_code == 128 + SIGINT);
-  CHECK(readFileBytes(report) == previous);  // atomic -o: untouched, no half-written report
+  CHECK(r.out.size() >= 65536);  // the write had begun: the pipe was full
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("progress: run --time-limit bounds the whole run, which ends stopped by the time limit (exit 1)",
+          "[cli][progress][time-limit]") {
+  const std::string report = scratchPath("progress", "time-limited-report.json");
+  std::filesystem::remove(report);
+  // 2000 samples take minutes; a limit of 2 s ends the run during the verification.
+  const auto start = std::chrono::steady_clock::now();
+  const CliResult r = runCli({"run", kSixBus, "--samples", "2000", "--time-limit", "2", "-o", report});
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  INFO(r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(seconds < 60.0);  // not the minutes of the whole verification (a loose bound: CI machines vary)
+  const json doc = json::parse(readFileBytes(report));
+  CHECK(schemaViolations(doc, "run.schema.json").empty());
+  CHECK(doc["interrupted"] == true);
+  CHECK(doc["stopped_by"] == "time_limit");
+  CHECK(doc["verdict"]["status"] == "interrupted");
+  CHECK(doc["verdict"]["valid"] == false);
+  CHECK(doc["verdict"]["scenarios_planned"] == 2011);
+  CHECK(doc["verdict"]["scenarios"].get<std::size_t>() < 2011);
+  for (const json& s : doc["scenarios"]) CHECK(s["ced"]["status"] == "ok");  // a cut-short run is never kept
+  CHECK_THAT(doc["verdict"]["reasons"][0].get<std::string>(), Catch::Contains("stopped by the time limit after"));
+  CHECK_THAT(r.err, Catch::Contains("verdict: interrupted"));
   std::filesystem::remove(report);
 }

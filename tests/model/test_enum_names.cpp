@@ -51,8 +51,10 @@ TEST_CASE("every named enum has exactly one name per value, parsed back to it", 
   checkTable(LpStatus::Failed, {"optimal", "unbounded", "infeasible", "failed"});
   checkTable(CigreDerVariant::All, {"none", "pv_wind", "all"});
   checkTable(EquilibriumStatus::OutsidePrincipalRegion, {"converged", "no_convergence", "outside_principal_region"});
-  checkTable(SimulationStatus::NonFinite,
-             {"ok", "invalid_input", "no_initial_equilibrium", "integrator_failure", "non_finite"});
+  checkTable(SimulationStatus::Stopped,
+             {"ok", "invalid_input", "no_initial_equilibrium", "integrator_failure", "non_finite", "stopped"});
+  checkTable(BoundsStatus::Stopped, {"ok", "unbounded_cycle", "infeasible", "stopped"});
+  checkTable(StopCause::Interrupted, {"none", "time_limit", "interrupted"});
   checkTable(ScenarioOrigin::Sample, {"file", "stress", "sample"});
   checkTable(Verdict::Interrupted, {"valid", "needs_larger_ced_rating", "invalid", "interrupted"});
   checkTable(DiagramBusKind::Infinite, {"inverter", "storage", "load", "passive", "infinite"});

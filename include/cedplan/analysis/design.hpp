@@ -5,6 +5,7 @@
 // (sizeGains), check the whole (checkDesign). designConfiguration runs them in that order.
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "cedplan/analysis/bound_method.hpp"
@@ -40,11 +41,18 @@ struct DesignOptions {
 
   template <class Self, class Visitor>
   static void forEachOption(Self& self, Visitor&& visit) {
+    // --time-limit of design and run bounds the whole command (withWholeTimeLimit).
+    const auto limits = [&](const OptionInfo& info, auto& value) {
+      OptionInfo shown = info;
+      if (std::string_view(info.name) == "time_limit")
+        shown.description = "Stop after S seconds, the key line search after S/2 (what is not done is marked incomplete)";
+      visit(shown, value);
+    };
     visit(OptionInfo{"placement", "CED placement (Definition 6.6): auto prefers symmetric without an infinite bus"},
           self.placement);
     BoundOptions::forEachOption(self.search.bounds, visit);
     visit(OptionInfo{"search_mode", "How the key set is found when --key is not given"}, self.search.mode);
-    SearchOptions::forEachLimit(self.search, visit);
+    SearchOptions::forEachLimit(self.search, limits);
     visit(OptionInfo{"gamma_margin", "gamma_max = eq. (157) bound x margin", OptionRule::atLeast(1.0)},
           self.gamma_margin);
     visit(OptionInfo{"epsilon", "Ramp width of eq. (138)", OptionRule::openInterval(0.0, 1.0)}, self.epsilon);
@@ -167,8 +175,17 @@ struct Design {
 [[nodiscard]] std::vector<DesignCheck> checkDesign(const Network& network, const Design& design,
                                                    const std::vector<KeyLinePlacement>& placements);
 
+// Share of a design's or run's --time-limit that the key line search may use; the rest is for
+// the bounds of the chosen set, the gains and (run) the rating and the verification.
+inline constexpr double kSearchShareOfTimeLimit = 0.5;
+// A design's search.time_limit S read as the limit of the whole design: search.progress gets a
+// deadline S from now (every later step stops at it, marked incomplete) and the search S/2.
+// Unchanged without a time limit (the search then stops at its default_time_limit).
+[[nodiscard]] DesignOptions withWholeTimeLimit(const DesignOptions& options);
+
 // Key set, placement and gains: Theorem 5.1, Definitions 6.6 and 6.7, Lemma 6.1.
-// Precondition: optionProblems(options) is empty.
+// Precondition: optionProblems(options) is empty. search.time_limit bounds the whole design
+// (withWholeTimeLimit); a stop leaves the design not valid, its bounds status Stopped.
 [[nodiscard]] Design designConfiguration(const Network& network, const DesignOptions& options);
 
 // The configuration a design deploys: one entry per CED inverter (Definitions 6.6, 6.7).

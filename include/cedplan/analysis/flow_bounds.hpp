@@ -4,10 +4,12 @@
 #include <vector>
 
 #include "cedplan/analysis/bound_method.hpp"
+#include "cedplan/model/enum_names.hpp"
 #include "cedplan/model/ids.hpp"
 #include "cedplan/model/key_line_set.hpp"
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/options.hpp"
+#include "cedplan/model/progress.hpp"
 
 namespace cedplan {
 
@@ -31,6 +33,13 @@ enum class BoundsStatus {
   UnboundedCycle,  // a cycle without a key line: Lemma 5.1 does not apply
   Infeasible,      // lp only: no point of the range satisfies KCL with the key line limits
                    // (and capacity rows): the key set cannot be enforced inside the range
+  Stopped,         // lp only: the evaluator's Progress asked to stop (or its deadline passed)
+                   // before every line was bounded: nothing is claimed (lines empty)
+};
+
+template <>
+struct EnumNames<BoundsStatus> {
+  static constexpr std::array<EnumName<BoundsStatus>, 4> entries{{{BoundsStatus::Ok, "ok"}, {BoundsStatus::UnboundedCycle, "unbounded_cycle"}, {BoundsStatus::Infeasible, "infeasible"}, {BoundsStatus::Stopped, "stopped"}}};
 };
 
 struct FlowBounds {
@@ -64,9 +73,12 @@ struct LpBoundsEngine;   // private, src/analysis/lp_bounds.hpp
 // half-edge buffers and, for BoundMethod::Lp, one CLP model of the network, warm-started from
 // the last basis across key line sets (so repeated calls allocate nothing and re-solve little).
 // `network` must outlive the evaluator. Not thread-safe: one evaluator per thread.
+// `stop` is looked at before each line's pair of LPs in bounds() (2L solves: minutes on 20,000
+// lines); a stop gives BoundsStatus::Stopped. isSatisficing() never stops half-way (a searcher
+// looks at its own deadline between tests, and a false "not satisficing" would be a wrong proof).
 class FlowBoundEvaluator {
  public:
-  FlowBoundEvaluator(const Network& network, BoundOptions options);
+  FlowBoundEvaluator(const Network& network, BoundOptions options, Progress stop = {});
   ~FlowBoundEvaluator();
   FlowBoundEvaluator(FlowBoundEvaluator&&) noexcept;
   FlowBoundEvaluator& operator=(FlowBoundEvaluator&&) noexcept;
@@ -92,6 +104,7 @@ class FlowBoundEvaluator {
  private:
   const Network* network_;
   BoundOptions options_;
+  Progress stop_;
   std::unique_ptr<HalfEdgeBuffers> buffers_;
   std::unique_ptr<LpBoundsEngine> lp_;  // BoundMethod::Lp only
 };

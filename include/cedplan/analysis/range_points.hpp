@@ -11,6 +11,7 @@
 
 #include "cedplan/analysis/flow_relaxation.hpp"
 #include "cedplan/model/network.hpp"
+#include "cedplan/model/progress.hpp"
 #include "cedplan/model/scenario.hpp"
 
 namespace cedplan {
@@ -28,12 +29,14 @@ struct RangePoint {
 
 // For each line, the range points maximizing and minimizing its flow subject to Kirchhoff's
 // current law, the box and |P| <= 2C (an LP each, warm-started). Lines whose extreme is
-// unbounded (infinite bus) are skipped; LP failures are returned in `problems`.
+// unbounded (infinite bus) are skipped; LP failures are returned in `problems`. `stop` is looked
+// at before each line's LPs; a stop leaves the points so far and `stopped`.
 struct StressPoints {
   std::vector<RangePoint> points;
   std::vector<std::string> problems;
+  bool stopped = false;
 };
-[[nodiscard]] StressPoints lineStressPoints(const Network& network);
+[[nodiscard]] StressPoints lineStressPoints(const Network& network, const Progress& stop = {});
 
 // `count` random balanced points of the box, deterministic for a seed.
 [[nodiscard]] std::vector<RangePoint> randomRangePoints(const Network& network, std::size_t count,

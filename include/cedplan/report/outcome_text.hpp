@@ -13,6 +13,10 @@
 namespace cedplan {
 
 // "the work budget", "the time limit", "an interrupt", "the memory cap (N bytes of cores)".
+// "1-2, 2-3, ...": line ids for a sentence, the first kListedLines of them and then a count.
+inline constexpr std::size_t kListedLines = 20;
+[[nodiscard]] std::string joinLineIds(const Network& network, const std::vector<LineIndex>& lines);
+
 [[nodiscard]] std::string stopText(SearchStop stop, const SearchOptions& options);
 
 // What the search's answer means for its test, and how it ended (the JSON `note`).

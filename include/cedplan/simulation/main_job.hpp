@@ -20,6 +20,8 @@ struct MainJobOptions {
   std::optional<double> epsilon;  // a fixed ramp width for every CED line, instead of the rating-aware search
   // Reported to and asked by every stage (it replaces design.search.progress and
   // verification.progress); a stop request ends the job after the current step, interrupted.
+  // design.search.time_limit, when given, bounds the whole job the same way (the search gets
+  // half of it, kSearchShareOfTimeLimit).
   Progress progress;
 
   template <class Self, class Visitor>
@@ -71,7 +73,8 @@ struct MainJob {
   Verification verification;
   Verdict verdict = Verdict::Invalid;
   std::vector<VerdictReason> reasons;  // why the verdict is not Valid, in the order found
-  bool interrupted = false;            // stopped by options.progress; verification.scenarios is a prefix
+  bool interrupted = false;            // stopped early; verification.scenarios is a prefix
+  StopCause stopped_by = StopCause::None;  // why, when interrupted: a stop request or the --time-limit
 };
 
 [[nodiscard]] MainJob runMainJob(const Network& network, const MainJobOptions& options);

@@ -17,11 +17,12 @@ enum class SimulationStatus {
   NoInitialEquilibrium,  // the scenario's initial inputs have no (principal) steady state
   IntegratorFailure,     // a CVODE call failed (message names the call, time and flag)
   NonFinite,             // the state or its derivative became NaN / infinite
+  Stopped,               // SimulationOptions::progress asked to stop (or its deadline passed) mid-run
 };
 
 template <>
 struct EnumNames<SimulationStatus> {
-  static constexpr std::array<EnumName<SimulationStatus>, 5> entries{{{SimulationStatus::Ok, "ok"}, {SimulationStatus::InvalidInput, "invalid_input"}, {SimulationStatus::NoInitialEquilibrium, "no_initial_equilibrium"}, {SimulationStatus::IntegratorFailure, "integrator_failure"}, {SimulationStatus::NonFinite, "non_finite"}}};
+  static constexpr std::array<EnumName<SimulationStatus>, 6> entries{{{SimulationStatus::Ok, "ok"}, {SimulationStatus::InvalidInput, "invalid_input"}, {SimulationStatus::NoInitialEquilibrium, "no_initial_equilibrium"}, {SimulationStatus::IntegratorFailure, "integrator_failure"}, {SimulationStatus::NonFinite, "non_finite"}, {SimulationStatus::Stopped, "stopped"}}};
 };
 
 struct LineResult {

@@ -9,6 +9,7 @@
 
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/options.hpp"
+#include "cedplan/model/progress.hpp"
 #include "cedplan/model/scenario.hpp"
 #include "cedplan/simulation/control.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
@@ -28,6 +29,8 @@ struct SimulationOptions {
   // The network's slowest time constant for the settling check (s; verification computes it once
   // per network); unset: simulate computes it (fastestSlowestDecayRate, verification.hpp).
   std::optional<double> slowest_time_constant;
+  // Looked at every internal step: a stop request (or its deadline) ends the run, status Stopped.
+  Progress progress;
 
   [[nodiscard]] std::size_t seriesSamples() const { return series ? series_samples : 0; }
 
