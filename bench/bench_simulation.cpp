@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 #include "cedplan/simulation/droop_dynamics.hpp"
 #include "cedplan/simulation/simulator.hpp"
 

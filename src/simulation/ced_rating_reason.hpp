@@ -6,7 +6,7 @@
 
 #include "cedplan/model/network.hpp"
 #include "cedplan/simulation/ced_rating.hpp"
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 
 namespace cedplan::rating_detail {
 

@@ -5,7 +5,7 @@
 
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/scenario.hpp"
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 #include "cedplan/simulation/simulator.hpp"
 
 namespace cedplan::testing {

@@ -1,7 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "cedplan/analysis/design.hpp"
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 #include "simulation_fixtures.hpp"
 #include "support/example_networks.hpp"
 

@@ -6,7 +6,7 @@
 
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/model/network.hpp"
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
 #include "cedplan/simulation/main_job.hpp"
 #include "cedplan/simulation/verification.hpp"

@@ -14,7 +14,7 @@
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/options.hpp"
 #include "cedplan/model/progress.hpp"
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 
 namespace cedplan {
 

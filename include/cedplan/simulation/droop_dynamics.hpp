@@ -10,7 +10,7 @@
 
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/scenario.hpp"
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 
 namespace cedplan {
 

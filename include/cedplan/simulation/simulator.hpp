@@ -11,7 +11,7 @@
 #include "cedplan/model/options.hpp"
 #include "cedplan/model/progress.hpp"
 #include "cedplan/model/scenario.hpp"
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
 
 namespace cedplan {

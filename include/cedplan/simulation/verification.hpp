@@ -12,7 +12,7 @@
 #include "cedplan/analysis/range_points.hpp"
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/progress.hpp"
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
 #include "cedplan/simulation/simulator.hpp"
 

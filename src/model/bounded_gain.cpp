@@ -1,4 +1,4 @@
-#include "cedplan/simulation/control.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 
 
 namespace cedplan {

@@ -1,5 +1,6 @@
 #pragma once
-// The gain law of a CED inverter the verification simulator runs (SPEC §7, eq. (138)).
+// The bounded gain law of a CED inverter (SPEC §2, eq. (138)): used by the simulator and by the
+// worst-case duty bounds (analysis/duty_bounds.hpp).
 #include "cedplan/model/control_configuration.hpp"
 
 namespace cedplan {
