@@ -540,8 +540,14 @@ ExtremeSearch searchExtreme(DutyRelaxation& lp, const ControlConfiguration& cont
 
 }  // namespace
 
-double InverterDuty::supplyExcess(const Bus& bus) const { return std::max(0.0, supply.bound - bus.pg_max); }
-double InverterDuty::sinkExcess(const Bus& bus) const { return std::max(0.0, bus.pg_min - sink.bound); }
+double InverterDuty::supplyExcess(const Bus& bus) const {
+  const double excess = supply.bound - bus.pg_max;
+  return excess > kDutyBoundSlack ? excess : 0.0;
+}
+double InverterDuty::sinkExcess(const Bus& bus) const {
+  const double excess = bus.pg_min - sink.bound;
+  return excess > kDutyBoundSlack ? excess : 0.0;
+}
 
 const InverterDuty* DutyBounds::find(BusIndex bus) const {
   for (const InverterDuty& d : inverters)
@@ -558,6 +564,8 @@ DutyBounds boundInverterDuties(const Network& network, const ControlConfiguratio
                                const DutyBoundOptions& options) {
   DutyBounds out;
   DutyRelaxation lp(network, control);
+  DutyBoundOptions effective = options;
+  if (network.numLines() >= network.numBuses()) effective.max_nodes = std::min(options.max_nodes, options.max_nodes_meshed);
   for (std::size_t b = 0; b < network.numBuses(); ++b) {
     const BusIndex bus{b};
     if (network.bus(bus).kind != BusKind::Inverter) continue;
@@ -566,7 +574,7 @@ DutyBounds boundInverterDuties(const Network& network, const ControlConfiguratio
     for (const CedControl& c : control.ced)
       if (c.bus == bus) duty.ced_line = c.line;
     for (const int sense : {+1, -1}) {
-      ExtremeSearch search = searchExtreme(lp, control, bus, sense, options);
+      ExtremeSearch search = searchExtreme(lp, control, bus, sense, effective);
       if (search.status != DutyBoundsStatus::Ok) {
         out.status = search.status;
         out.message = std::move(search.message);

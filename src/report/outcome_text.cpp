@@ -214,10 +214,24 @@ std::vector<std::string> verdictReasons(const Network& network, const MainJob& j
         const Bus& bus = network.bus(c.bus);
         out.push_back("CED inverter at bus " + bus.id + " (line " + network.line(c.line).id + ") needs a rating of [" +
                       fixed4(c.rating_min) + ", " + fixed4(c.rating_max) + "] p.u. instead of [" + fixed4(bus.pg_min) +
-                      ", " + fixed4(bus.pg_max) + "] (no epsilon candidate keeps it inside; epsilon = " +
-                      fixed4(c.epsilon) + " needs the least extra; see configuration[].epsilon_reason)");
+                      ", " + fixed4(bus.pg_max) + "]: the worst case over the whole range (a bound, attained at "
+                      "the 'max/min duty bus " + bus.id + "' scenarios) with epsilon = " + fixed4(c.epsilon) +
+                      " (see configuration[].epsilon_reason)");
         break;
       }
+      case VerdictReasonKind::DroopOverRated: {
+        const InverterDuty& d = job.duties.inverters[r.inverter];
+        const Bus& bus = network.bus(d.bus);
+        out.push_back("droop inverter at bus " + bus.id + " is driven to [" + fixed4(d.sink.bound) + ", " +
+                      fixed4(d.supply.bound) + "] p.u., outside its rating [" + fixed4(bus.pg_min) + ", " +
+                      fixed4(bus.pg_max) + "] (the frequency shift of an asymmetric placement, Lemma 6.4): "
+                      "Lemma 6.2's assumption fails, so no guarantee holds");
+        break;
+      }
+      case VerdictReasonKind::DutyBoundFailed:
+        out.push_back("the worst-case duty bound failed (" + std::string(toString(job.duties.status)) + ": " +
+                      job.duties.message + "): the rating is not known");
+        break;
     }
   }
   return out;

@@ -16,6 +16,21 @@ namespace {
 
 bool isLossy(const Network& network) { return !network.isLossless(); }
 
+// One inverter's worst-case duty (analysis/duty_bounds.hpp): the bounds, whether each is attained
+// within the tolerance, and its rating against them.
+json dutyBoundJson(const Network& network, const InverterDuty& d) {
+  const Bus& bus = network.bus(d.bus);
+  const double slack = rating_tolerance::kDutySlack;
+  return {{"bus", bus.id},
+          {"pg_min", jsonNumber(bus.pg_min, "pg_min")},
+          {"pg_max", jsonNumber(bus.pg_max, "pg_max")},
+          {"duty_min", jsonNumber(d.sink.bound, "duty_min")},
+          {"duty_max", jsonNumber(d.supply.bound, "duty_max")},
+          {"proven", d.sink.proven && d.supply.proven},
+          {"within_rating", d.supplyExcess(bus) <= slack && d.sinkExcess(bus) <= slack},
+          {"excess", jsonNumber(d.supplyExcess(bus) + d.sinkExcess(bus), "excess")}};
+}
+
 // Rows of a flattened series block as arrays.
 json seriesRows(const std::vector<double>& block, std::size_t width, const char* what) {
   json rows = json::array();
@@ -199,6 +214,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
       {"rating_failures", v.rating_failures},
       {"droop_losses", v.droop_losses},
       {"droop_inconclusive", v.droop_inconclusive},
+      {"rating_excess", jsonNumber(job.rating_excess, "rating_excess")},
       {"theorem_3_1_mismatches", v.prediction_mismatches},
       {"worst_line_loading", {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
   if (job.interrupted) doc["verdict"]["scenarios_planned"] = v.planned;
@@ -216,6 +232,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
       entry["within_rating"] = choice.within_rating;
       entry["rating_needed"] = {jsonNumber(choice.rating_min, "rating_min"), jsonNumber(choice.rating_max, "rating_max")};
     }
+    if (const InverterDuty* bound = job.duties.find(c.bus)) entry["duty_bound"] = dutyBoundJson(network, *bound);
     if (i < job.rating.duties.size()) {
       const CedDuty& duty = job.rating.duties[i];
       entry["duty"] = {{"pg_max_needed", jsonNumber(duty.pg_max_needed, "pg_max_needed")},
@@ -227,6 +244,10 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     configuration.push_back(std::move(entry));
   }
   doc["configuration"] = std::move(configuration);
+  json droop_duty = json::array();
+  for (const InverterDuty& d : job.duties.inverters)
+    if (!d.ced_line) droop_duty.push_back(dutyBoundJson(network, d));
+  doc["droop_duty"] = std::move(droop_duty);
   json rating_problems = json::array();
   for (const std::string& p : job.rating.problems) rating_problems.push_back(p);
   doc["rating_problems"] = std::move(rating_problems);

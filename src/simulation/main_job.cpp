@@ -1,5 +1,6 @@
 #include "cedplan/simulation/main_job.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 namespace cedplan {
@@ -25,7 +26,43 @@ std::vector<RangePoint> ratingPoints(const Network& network, const VerificationP
   return points;
 }
 
-void judge(MainJob& job) {
+// Rating from the worst-case bound: each CED choice's rating_min/max and within_rating, and the
+// total excess over all inverters.
+void rateByBound(const Network& network, MainJob& job) {
+  job.rating_excess = 0.0;
+  for (const InverterDuty& d : job.duties.inverters) {
+    const Bus& bus = network.bus(d.bus);
+    job.rating_excess += d.supplyExcess(bus) + d.sinkExcess(bus);
+  }
+  for (CedRatingChoice& c : job.rating.choices) {
+    const InverterDuty* d = job.duties.find(c.bus);
+    if (d == nullptr) continue;
+    const Bus& bus = network.bus(c.bus);
+    c.rating_min = std::min(bus.pg_min, d->sink.bound);
+    c.rating_max = std::max(bus.pg_max, d->supply.bound);
+    c.within_rating =
+        d->supplyExcess(bus) <= rating_tolerance::kDutySlack && d->sinkExcess(bus) <= rating_tolerance::kDutySlack;
+  }
+  job.rating.all_within_rating = std::all_of(job.rating.choices.begin(), job.rating.choices.end(),
+                                             [](const CedRatingChoice& c) { return c.within_rating; });
+}
+
+// The range points where some inverter's duty bound leaves its rating (for a CED inverter, its
+// extremes in any case): stress scenarios, so that the simulation confirms the bound.
+std::vector<RangePoint> dutyCorners(const Network& network, const DutyBounds& duties) {
+  std::vector<RangePoint> out;
+  for (const InverterDuty& d : duties.inverters) {
+    const Bus& bus = network.bus(d.bus);
+    const bool ced = d.ced_line.has_value();
+    if ((ced || d.supplyExcess(bus) > rating_tolerance::kDutySlack) && !d.supply.point.pref.empty())
+      out.push_back({"max duty bus " + bus.id, d.supply.point});
+    if ((ced || d.sinkExcess(bus) > rating_tolerance::kDutySlack) && !d.sink.point.pref.empty())
+      out.push_back({"min duty bus " + bus.id, d.sink.point});
+  }
+  return out;
+}
+
+void judge(const Network& network, MainJob& job) {
   const Verification& v = job.verification;
   const auto reason = [&](VerdictReasonKind kind) -> VerdictReason& {
     job.reasons.push_back({kind, 0, LineIndex{0}, 0, 0});
@@ -63,6 +100,19 @@ void judge(MainJob& job) {
     under_rated = true;
     reason(VerdictReasonKind::CedUnderRated).choice = c;
   }
+  if (job.design.valid && job.duties.status != DutyBoundsStatus::Ok && !job.interrupted) {
+    reason(VerdictReasonKind::DutyBoundFailed);
+    failed = true;
+  }
+  // A droop inverter driven outside its range breaks Lemma 6.2's assumption: no guarantee.
+  for (std::size_t i = 0; i < job.duties.inverters.size(); ++i) {
+    const InverterDuty& d = job.duties.inverters[i];
+    if (d.ced_line) continue;
+    const Bus& bus = network.bus(d.bus);
+    if (d.supplyExcess(bus) <= rating_tolerance::kDutySlack && d.sinkExcess(bus) <= rating_tolerance::kDutySlack) continue;
+    reason(VerdictReasonKind::DroopOverRated).inverter = i;
+    failed = true;
+  }
   job.verdict = job.interrupted ? Verdict::Interrupted
                 : failed        ? Verdict::Invalid
                 : under_rated   ? Verdict::NeedsLargerCedRating
@@ -86,7 +136,7 @@ MainJob runMainJob(const Network& network, const MainJobOptions& options) {
   rating_options.progress = progress;
   VerificationOptions verification_options = options.verification;
   verification_options.progress = progress;
-  const VerificationPoints generated = verificationPoints(network, verification_options);
+  VerificationPoints generated = verificationPoints(network, verification_options);
   // Each stage ends early on a stop request; the later ones are then skipped.
   const auto interrupted = [&] {
     return progress.stopRequested() || (job.design.search && job.design.search->interrupted());
@@ -96,6 +146,14 @@ MainJob runMainJob(const Network& network, const MainJobOptions& options) {
   } else {
     job.rating.control = controlFromDesign(job.design);
   }
+  // The worst case over the whole range decides the rating; its corners are simulated too.
+  if (job.design.valid && !interrupted()) {
+    DutyBoundOptions duty_options;
+    duty_options.stop = progress;
+    job.duties = boundInverterDuties(network, job.rating.control, duty_options);
+    rateByBound(network, job);
+    for (RangePoint& p : dutyCorners(network, job.duties)) generated.stress.push_back(std::move(p));
+  }
   if (interrupted()) {
     job.interrupted = true;
     job.verification.planned = network.scenarios().size() + generated.stress.size() + generated.samples.size();
@@ -104,7 +162,7 @@ MainJob runMainJob(const Network& network, const MainJobOptions& options) {
     job.interrupted = job.verification.interrupted;
   }
   if (job.interrupted) job.stopped_by = progress.interruptRequested() ? StopCause::Interrupted : StopCause::TimeLimit;
-  judge(job);
+  judge(network, job);
   return job;
 }
 

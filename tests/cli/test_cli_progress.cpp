@@ -173,7 +173,7 @@ TEST_CASE("progress: with stderr not a terminal nothing but the summary is writt
   CHECK(plain.err.find("ETA") == std::string::npos);
   CHECK(plain.err.find("verify:") == std::string::npos);
   CHECK(plain.err == quiet.err);
-  CHECK_THAT(plain.err, Catch::Contains("verified 61 scenarios") && Catch::Contains("  verdict: "));
+  CHECK_THAT(plain.err, Catch::Contains("verified 65 scenarios") && Catch::Contains("  verdict: "));
   // search and batch: stdout/-o is the result; stderr empty (search) or batch's one summary line.
   const CliResult search = runCli({"search", kSixBus});
   REQUIRE(search.exit_code == 0);
@@ -193,10 +193,10 @@ TEST_CASE("progress: on a terminal run draws 'verify: k/n scenarios ... ETA', --
   const PtyRun shown = runOnTerminal({"run", kSixBus, "--samples", "150", "-o", report});
   INFO(shown.terminal);
   REQUIRE(shown.exit_code == 0);
-  // 11 scenarios besides the samples (61 with the default 50 samples: test above).
-  CHECK(shown.terminal.find("verify: 0/161 scenarios") != std::string::npos);
-  CHECK(std::regex_search(shown.terminal, std::regex(R"(verify: [0-9]+/161 scenarios  [0-9]+% ETA [0-9]+:[0-9]{2})")));
-  CHECK(shown.terminal.find("verify: 161/161 scenarios  100%") != std::string::npos);
+  // 15 scenarios besides the samples (the file's, 10 stress, 4 duty corners; 65 with the default 50 samples: test above).
+  CHECK(shown.terminal.find("verify: 0/165 scenarios") != std::string::npos);
+  CHECK(std::regex_search(shown.terminal, std::regex(R"(verify: [0-9]+/165 scenarios  [0-9]+% ETA [0-9]+:[0-9]{2})")));
+  CHECK(shown.terminal.find("verify: 165/165 scenarios  100%") != std::string::npos);
   // Erased before the summary: carriage return, blanks over the last line, carriage return.
   const std::size_t summary = shown.terminal.find("cedplan run: ");
   REQUIRE(summary != std::string::npos);
@@ -216,7 +216,7 @@ TEST_CASE("progress: Ctrl-C during run's verification writes the scenarios so fa
   std::filesystem::remove(report);
   // 2000 samples take minutes; interrupt once the line shows a few scenarios verified.
   const PtyRun r = runOnTerminal({"run", kSixBus, "--samples", "2000", "-o", report},
-                                 std::regex(R"(verify: [1-9][0-9]*/2011 scenarios)"));
+                                 std::regex(R"(verify: [1-9][0-9]*/2015 scenarios)"));
   INFO(r.terminal);
   REQUIRE(r.interrupted);
   CHECK(r.exit_code == 130);
@@ -226,17 +226,17 @@ TEST_CASE("progress: Ctrl-C during run's verification writes the scenarios so fa
   CHECK(doc["verdict"]["status"] == "interrupted");
   CHECK(doc["verdict"]["valid"] == false);
   // 11 file and stress scenarios + 2000 samples planned; fewer verified, each one complete.
-  CHECK(doc["verdict"]["scenarios_planned"] == 2011);
+  CHECK(doc["verdict"]["scenarios_planned"] == 2015);
   const std::size_t verified = doc["scenarios"].size();
   CHECK(verified >= 1);
-  CHECK(verified < 2011);
+  CHECK(verified < 2015);
   CHECK(doc["verdict"]["scenarios"] == verified);
   for (const json& s : doc["scenarios"]) {
     CHECK(s["ced"]["status"] == "ok");
     CHECK(s["droop"].contains("synchronized"));
   }
   CHECK_THAT(doc["verdict"]["reasons"][0].get<std::string>(),
-             Catch::Contains("interrupted after " + std::to_string(verified) + " of 2011 scenarios"));
+             Catch::Contains("interrupted after " + std::to_string(verified) + " of 2015 scenarios"));
   CHECK_THAT(r.terminal, Catch::Contains("verdict: interrupted"));
   std::filesystem::remove(report);
 }
@@ -339,8 +339,8 @@ TEST_CASE("progress: run --time-limit bounds the whole run, which ends stopped b
   CHECK(doc["stopped_by"] == "time_limit");
   CHECK(doc["verdict"]["status"] == "interrupted");
   CHECK(doc["verdict"]["valid"] == false);
-  CHECK(doc["verdict"]["scenarios_planned"] == 2011);
-  CHECK(doc["verdict"]["scenarios"].get<std::size_t>() < 2011);
+  CHECK(doc["verdict"]["scenarios_planned"] == 2015);
+  CHECK(doc["verdict"]["scenarios"].get<std::size_t>() < 2015);
   for (const json& s : doc["scenarios"]) CHECK(s["ced"]["status"] == "ok");  // a cut-short run is never kept
   CHECK_THAT(doc["verdict"]["reasons"][0].get<std::string>(), Catch::Contains("stopped by the time limit after"));
   CHECK_THAT(r.err, Catch::Contains("verdict: interrupted"));

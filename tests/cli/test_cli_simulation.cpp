@@ -120,7 +120,7 @@ TEST_CASE("run: report with verdict, rating-aware configuration and every scenar
   CHECK(violations.empty());
   CHECK(doc["verdict"]["status"] == "needs_larger_ced_rating");
   CHECK(doc["verdict"]["ced_failures"] == 0);
-  CHECK(doc["verdict"]["scenarios"] == 1 + 6 + 5);
+  CHECK(doc["verdict"]["scenarios"] == 1 + 6 + 5 + 2);  // the file's, stress, samples, the CED inverter's duty corners
   REQUIRE(doc["configuration"].size() == 1);
   CHECK(doc["configuration"][0]["bus"] == "2");
   CHECK(doc["configuration"][0].contains("epsilon_reason"));

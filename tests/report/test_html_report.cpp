@@ -53,16 +53,18 @@ TEST_CASE("html: the verdict box names the verdict and the figures that matter",
   REQUIRE(html.rfind("<!DOCTYPE html>", 0) == 0);
   const std::string verdict = section(html, "verdict");
   REQUIRE_FALSE(verdict.empty());
-  // Only the file's scenario: epsilon = 0.2 keeps both CED inverters within [-1, 1] there, so valid.
-  CHECK(html.find("data-verdict=\"valid\"") != std::string::npos);
-  CHECK(verdict.find("Verdict: valid") != std::string::npos);
+  // Only the file's scenario is simulated (and the four duty corners): epsilon = 0.2 keeps both CED
+  // inverters within [-1, 1] in the file's scenario, but the worst case over the range (a bound,
+  // issue 11) needs [-1.19, 3.097]: a sample never decides the rating.
+  CHECK(html.find("data-verdict=\"needs_larger_ced_rating\"") != std::string::npos);
+  CHECK(verdict.find("Verdict: needs_larger_ced_rating") != std::string::npos);
   CHECK(verdict.find("{3-4}") != std::string::npos);  // key lines
   CHECK(verdict.find("γMax 5.5") != std::string::npos);  // symmetric: 5 x 1.1 (SPEC §8)
   CHECK(verdict.find("σ = 4") != std::string::npos);
   CHECK(verdict.find("τMax 3.141") != std::string::npos);  // SPEC §8: 3.140606
-  CHECK(verdict.find("1 of 1</span>") != std::string::npos);  // scenarios held
-  CHECK(verdict.find("none: every CED inverter within its rating") != std::string::npos);
-  CHECK(verdict.find("1 of 1") != std::string::npos);  // plain droop lost synchronization (Thm 3.1: cut {1,2,3})
+  CHECK(verdict.find("5 of 5</span>") != std::string::npos);  // scenarios held: the file's and 4 duty corners
+  CHECK(verdict.find("bus 3 needs P_G in [-1.19, 3.097] p.u.") != std::string::npos);
+  CHECK(verdict.find("3 of 5") != std::string::npos);  // plain droop lost synchronization
   // The verdict comes first, before the diagram and the tables.
   CHECK(html.find("id=\"verdict\"") < html.find("id=\"network\""));
 }
@@ -131,7 +133,7 @@ TEST_CASE("html: a run report without series gives tables and a note to rerun wi
   CHECK(html.find("rerun with") != std::string::npos);
   CHECK(html.find("--series") != std::string::npos);
   CHECK(html.find("<polyline") == std::string::npos);
-  CHECK(html.find("data-verdict=\"valid\"") != std::string::npos);
+  CHECK(html.find("data-verdict=\"needs_larger_ced_rating\"") != std::string::npos);  // the duty bound (issue 11)
   CHECK_FALSE(section(html, "scenario-0").empty());  // facts and the cut diagram still shown
 }
 

@@ -79,7 +79,7 @@ TEST_CASE("the main job stopped during verification is interrupted, not judged",
   CHECK(job.verification.scenarios.size() == 2);
   REQUIRE_FALSE(job.reasons.empty());
   CHECK(job.reasons.front().kind == VerdictReasonKind::Interrupted);
-  CHECK(verdictReasons(net, job).front() == "interrupted after 2 of 16 scenarios: the verdict is not known");
+  CHECK(verdictReasons(net, job).front() == "interrupted after 2 of 20 scenarios: the verdict is not known");  // 16 + 4 duty corners
   // Rating reported its duty evaluations before the verification began.
   bool rating_seen = false;
   for (const auto& r : recorder.reports) rating_seen = rating_seen || r.stage == ProgressStage::Rating;

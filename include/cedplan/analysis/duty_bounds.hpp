@@ -43,6 +43,9 @@ struct DutyBoundOptions {
   // LPs per extreme (one inverter, one direction); then the bound of the open nodes is reported.
   // Random 5-bus trees with one or two CED lines need at most ~660 (tests/analysis/test_duty_bounds.cpp).
   std::size_t max_nodes = 4000;
+  // The same on a meshed network, where free loop flows keep the relaxation loose whatever the
+  // branching (the angle law is not in it): more LPs would not tighten the bound much.
+  std::size_t max_nodes_meshed = 60;
   // Looked at before each LP; a stop leaves the status Stopped.
   Progress stop;
 };
@@ -56,6 +59,9 @@ struct DutyExtreme {
   std::size_t lps = 0;    // LPs solved for this extreme
 };
 
+// Below this (p.u.) a duty outside the rating is LP rounding, not an excess.
+inline constexpr double kDutyBoundSlack = 1e-9;
+
 struct InverterDuty {
   BusIndex bus;
   std::optional<LineIndex> ced_line;  // the line it enforces, if it is a CED inverter
@@ -63,8 +69,9 @@ struct InverterDuty {
   DutyExtreme sink;                   // min P_G
 
   // The rating it needs: [min(pg_min, sink.bound), max(pg_max, supply.bound)] against its own.
-  [[nodiscard]] double supplyExcess(const Bus& bus) const;  // max(0, supply.bound - pg_max)
-  [[nodiscard]] double sinkExcess(const Bus& bus) const;    // max(0, pg_min - sink.bound)
+  // max(0, supply.bound - pg_max) and max(0, pg_min - sink.bound); 0 within kDutyBoundSlack.
+  [[nodiscard]] double supplyExcess(const Bus& bus) const;
+  [[nodiscard]] double sinkExcess(const Bus& bus) const;
 };
 
 enum class DutyBoundsStatus {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cedplan/analysis/design.hpp"
+#include "cedplan/analysis/duty_bounds.hpp"
 #include "cedplan/simulation/ced_rating.hpp"
 #include "cedplan/simulation/verification.hpp"
 
@@ -56,7 +57,9 @@ enum class VerdictReasonKind {
   CedInconclusive,   // scenario `scenario` under CED had not settled by its end (too short for its time scale)
   CedLineExceeded,   // scenario `scenario` under CED: `line` exceeded pmax
   VerificationProblem,  // Verification::problems[problem]
-  CedUnderRated,     // RatingResult::choices[choice] is not within rating
+  CedUnderRated,     // RatingResult::choices[choice] is not within rating (its worst-case duty bound)
+  DroopOverRated,    // MainJob::duties.inverters[inverter], a droop inverter, is driven outside its rating
+  DutyBoundFailed,   // the worst-case duty bound could not be computed (MainJob::duties.message)
 };
 
 struct VerdictReason {
@@ -65,11 +68,16 @@ struct VerdictReason {
   LineIndex line;
   std::size_t problem = 0;   // index into Verification::problems
   std::size_t choice = 0;    // index into RatingResult::choices
+  std::size_t inverter = 0;  // index into MainJob::duties.inverters
 };
 
 struct MainJob {
   Design design;
-  RatingResult rating;           // epsilon and gamma_max per CED inverter, duties, ratings needed
+  RatingResult rating;           // epsilon and gamma_max per CED inverter; ratings needed from `duties`
+  // Worst-case steady P_G of every inverter under rating.control over the whole range (a bound;
+  // rating.choices[].rating_min/max and within_rating come from it, not from samples).
+  DutyBounds duties;
+  double rating_excess = 0.0;    // sum over inverters of how far their duty bound leaves their rating
   Verification verification;
   Verdict verdict = Verdict::Invalid;
   std::vector<VerdictReason> reasons;  // why the verdict is not Valid, in the order found
