@@ -565,7 +565,8 @@ DutyBounds boundInverterDuties(const Network& network, const ControlConfiguratio
   DutyBounds out;
   DutyRelaxation lp(network, control);
   DutyBoundOptions effective = options;
-  if (network.numLines() >= network.numBuses()) effective.max_nodes = std::min(options.max_nodes, options.max_nodes_meshed);
+  const bool meshed = network.numLines() >= network.numBuses();
+  if (meshed) effective.max_nodes = std::min(options.max_nodes, options.max_nodes_meshed);
   for (std::size_t b = 0; b < network.numBuses(); ++b) {
     const BusIndex bus{b};
     if (network.bus(bus).kind != BusKind::Inverter) continue;
@@ -580,6 +581,9 @@ DutyBounds boundInverterDuties(const Network& network, const ControlConfiguratio
         out.message = std::move(search.message);
         return out;
       }
+      // On a meshed network the attaining point is one of the relaxation, whose loop flows need
+      // not obey the angle law: not a steady state, so nothing is proven attained.
+      if (meshed) search.extreme.proven = false;
       (sense > 0 ? duty.supply : duty.sink) = std::move(search.extreme);
     }
     out.inverters.push_back(std::move(duty));

@@ -177,6 +177,11 @@ int runRun(const GlobalOptions& global, const RunCommand& command) {
     refuseSameFile("--html", *command.html, "the network file", command.io.network);
     if (command.io.output) refuseSameFile("-o", *command.io.output, "--html", *command.html);
   }
+  if (command.csv) {
+    refuseSameFile("--csv", *command.csv, "the network file", command.io.network);
+    if (command.io.output) refuseSameFile("-o", *command.io.output, "--csv", *command.csv);
+    if (command.html) refuseSameFile("--html", *command.html, "--csv", *command.csv);
+  }
   const Network network = loadNetwork(command.io.network, global.limits);
   MainJobOptions options = command.job;
   options.design = checkedDesignOptions(network, options.design, command.key);
@@ -192,6 +197,7 @@ int runRun(const GlobalOptions& global, const RunCommand& command) {
   progress.finish();
   nlohmann::ordered_json report = runReport(network, options.design, job, options.verification.simulation.series);
   if (command.html) writeRunHtml(report, *command.html);
+  if (command.csv) writeFileAtomically(*command.csv, lineLoadingCsv(network, job.verification));
   if (command.html && !json_series) stripSeries(report);
   emit(report, command.io.output);
   std::cerr << runSummaryText(network, job);

@@ -71,6 +71,7 @@ struct RunCommand {
   std::optional<std::string> key;
   MainJobOptions job;
   std::optional<std::string> html;  // --html REPORT.html (collects the series for it)
+  std::optional<std::string> csv;   // --csv LOADING.csv: the line loading table
 };
 
 struct ReportCommand {

@@ -83,6 +83,7 @@ int dispatch(int argc, char** argv) {
   addKey(*run_cmd, run.key);
   bindOptions(*run_cmd, run.job);
   run_cmd->add_option("--html", run.html, "Also write the HTML report here (collects the time series for its plots)");
+  run_cmd->add_option("--csv", run.csv, "Also write the line loading table (CED and plain droop) here as CSV");
 
   BatchCommand batch;
   batch.design.search.search_budget = kBatchSearchBudget;

@@ -121,6 +121,8 @@ std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
   row("CED inverters", cedSummary(report, diagram));
   row("scenarios held under CED",
       (failures == 0 ? "<span class=\"ok\">" : "<span class=\"bad\">") + num(n - failures) + " of " + num(n) + "</span>");
+  if (member(v, "droop_overloads").is_number())
+    row("plain droop overloaded a line", num(number(v, "droop_overloads")) + " of " + num(n));
   row("plain droop lost synchronization", num(number(v, "droop_losses")) + " of " + num(n));
   const Json& worst = member(v, "worst_line_loading");
   if (worst.is_object() && !text(worst, "line").empty())
@@ -280,6 +282,23 @@ std::string scenarioTable(const Json& report, const std::vector<html::PlottedSce
   return out + "</table>\n</section>\n";
 }
 
+// Every line's worst loading under both controls (issue 11: line limits are why CED exists).
+std::string lineLoadingTable(const Json& report) {
+  const Json& rows = member(report, "line_loading");
+  if (!rows.is_array() || rows.empty()) return {};
+  std::string out = "<section id=\"line-loading\">\n<h2>Line loading: CED and plain droop</h2>\n<p class=\"sub\">Per "
+                    "line, the largest max |P|/pmax over every verified scenario, and the scenario attaining it.</p>\n"
+                    "<table>\n<tr><th>line</th><th>CED max |P|/pmax</th><th>CED scenario</th>"
+                    "<th>plain droop max |P|/pmax</th><th>plain droop scenario</th></tr>\n";
+  const auto cell = [](double ratio) {
+    return "<td class=\"num" + std::string(ratio > 1.001 ? " bad" : "") + "\">" + num(ratio) + "</td>";
+  };
+  for (const Json& r : rows)
+    out += "<tr>" + td(esc(text(r, "line"))) + cell(number(r, "ced_max_loading")) + td(esc(text(r, "ced_scenario"))) +
+           cell(number(r, "droop_max_loading")) + td(esc(text(r, "droop_scenario"))) + "</tr>\n";
+  return out + "</table>\n</section>\n";
+}
+
 }  // namespace
 
 std::optional<std::string> notARunReport(const nlohmann::ordered_json& document) {
@@ -332,6 +351,7 @@ std::string htmlReport(const nlohmann::ordered_json& report, const HtmlReportOpt
   for (const html::PlottedScenario& p : plotted)
     out += html::scenarioSection(member(report, "scenarios")[p.index], p, diagram, limits);
   out += "</section>\n";
+  out += lineLoadingTable(report);
   out += scenarioTable(report, plotted);
   out += "</main>\n</body>\n</html>\n";
   return out;

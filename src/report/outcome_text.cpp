@@ -212,17 +212,25 @@ std::vector<std::string> verdictReasons(const Network& network, const MainJob& j
       case VerdictReasonKind::CedUnderRated: {
         const CedRatingChoice& c = job.rating.choices[r.choice];
         const Bus& bus = network.bus(c.bus);
-        out.push_back("CED inverter at bus " + bus.id + " (line " + network.line(c.line).id + ") needs a rating of [" +
-                      fixed4(c.rating_min) + ", " + fixed4(c.rating_max) + "] p.u. instead of [" + fixed4(bus.pg_min) +
-                      ", " + fixed4(bus.pg_max) + "]: the worst case over the whole range (a bound, attained at "
-                      "the 'max/min duty bus " + bus.id + "' scenarios) with epsilon = " + fixed4(c.epsilon) +
-                      " (see configuration[].epsilon_reason)");
+        const InverterDuty* d = job.duties.find(c.bus);
+        const bool proven = d != nullptr && d->supply.proven && d->sink.proven;
+        out.push_back("CED inverter at bus " + bus.id + " (line " + network.line(c.line).id + ") " +
+                      (proven ? "needs" : "may need") + " a rating of [" + fixed4(c.rating_min) + ", " +
+                      fixed4(c.rating_max) + "] p.u. instead of [" + fixed4(bus.pg_min) + ", " + fixed4(bus.pg_max) +
+                      "]: " +
+                      (proven ? "the worst case over the whole range (a bound, attained at the 'max/min duty bus " +
+                                    bus.id + "' scenarios)"
+                              : std::string("a safe bound over the whole range, not shown to be attained (on a meshed "
+                                            "network loop flows are free in it)")) +
+                      " with epsilon = " + fixed4(c.epsilon) + " (see configuration[].epsilon_reason)");
         break;
       }
       case VerdictReasonKind::DroopOverRated: {
         const InverterDuty& d = job.duties.inverters[r.inverter];
         const Bus& bus = network.bus(d.bus);
-        out.push_back("droop inverter at bus " + bus.id + " is driven to [" + fixed4(d.sink.bound) + ", " +
+        const bool proven = d.supply.proven && d.sink.proven;
+        out.push_back("droop inverter at bus " + bus.id + (proven ? " is driven to [" : " may be driven to [") +
+                      fixed4(d.sink.bound) + ", " +
                       fixed4(d.supply.bound) + "] p.u., outside its rating [" + fixed4(bus.pg_min) + ", " +
                       fixed4(bus.pg_max) + "] (the frequency shift of an asymmetric placement, Lemma 6.4): "
                       "Lemma 6.2's assumption fails, so no guarantee holds");

@@ -214,6 +214,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
       {"rating_failures", v.rating_failures},
       {"droop_losses", v.droop_losses},
       {"droop_inconclusive", v.droop_inconclusive},
+      {"droop_overloads", v.droop_overloads},
       {"rating_excess", jsonNumber(job.rating_excess, "rating_excess")},
       {"theorem_3_1_mismatches", v.prediction_mismatches},
       {"worst_line_loading", {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
@@ -244,6 +245,19 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     configuration.push_back(std::move(entry));
   }
   doc["configuration"] = std::move(configuration);
+  json line_loading = json::array();
+  for (const LineLoading& row : v.line_loading) {
+    const auto name = [&](const std::optional<std::size_t>& i) -> json {
+      if (!i) return nullptr;
+      return v.scenarios[*i].scenario.name;
+    };
+    line_loading.push_back({{"line", network.line(row.line).id},
+                            {"ced_max_loading", jsonNumber(row.ced_max_loading, "ced_max_loading")},
+                            {"ced_scenario", name(row.ced_scenario)},
+                            {"droop_max_loading", jsonNumber(row.droop_max_loading, "droop_max_loading")},
+                            {"droop_scenario", name(row.droop_scenario)}});
+  }
+  doc["line_loading"] = std::move(line_loading);
   json droop_duty = json::array();
   for (const InverterDuty& d : job.duties.inverters)
     if (!d.ced_line) droop_duty.push_back(dutyBoundJson(network, d));
@@ -281,6 +295,24 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   return doc;
 }
 
+std::string lineLoadingCsv(const Network& network, const Verification& verification) {
+  const auto field = [](const std::string& text) {
+    if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+    std::string quoted = "\"";
+    for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return quoted + "\"";
+  };
+  const auto number = [](double x) { return nlohmann::json(x).dump(); };  // shortest round trip
+  const auto scenario = [&](const std::optional<std::size_t>& i) {
+    return i ? field(verification.scenarios[*i].scenario.name) : std::string();
+  };
+  std::string out = "line,ced_max_loading,ced_scenario,droop_max_loading,droop_scenario\r\n";
+  for (const LineLoading& row : verification.line_loading)
+    out += field(network.line(row.line).id) + "," + number(row.ced_max_loading) + "," + scenario(row.ced_scenario) +
+           "," + number(row.droop_max_loading) + "," + scenario(row.droop_scenario) + "\r\n";
+  return out;
+}
+
 std::string runSummaryText(const Network& network, const MainJob& job) {
   std::ostringstream out;
   out.precision(4);
@@ -312,7 +344,8 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
   out << "  verified " << v.scenarios.size() << " scenarios (" << file << " from the file, " << stress << " stress, "
       << samples << " samples): the configuration held " << v.scenarios.size() - v.ced_failures
       << ", max |P|/pmax = " << worst << (worst_line.empty() ? "" : " on " + worst_line) << "\n";
-  out << "  plain droop lost synchronization in " << v.droop_losses << " of them";
+  out << "  plain droop overloaded a line in " << v.droop_overloads << " of them and lost synchronization in "
+      << v.droop_losses;
   if (v.droop_inconclusive > 0) out << " (" << v.droop_inconclusive << " more had not settled by their end)";
   if (network.isRadial() && network.isLossless())
     out << "; Theorem 3.1 (exact on this radial network) disagreed in " << v.prediction_mismatches;

@@ -49,6 +49,27 @@ std::vector<LineIndex> violations(const Network& network, const SimulationResult
   return out;
 }
 
+std::vector<LineLoading> lineLoading(const Network& network, const std::vector<ScenarioVerification>& scenarios) {
+  std::vector<LineLoading> rows(network.numLines());
+  for (std::size_t l = 0; l < rows.size(); ++l) rows[l].line = LineIndex{l};
+  const auto take = [&](const SimulationResult& run, std::size_t i, double LineLoading::*loading,
+                        std::optional<std::size_t> LineLoading::*scenario) {
+    if (run.status != SimulationStatus::Ok) return;
+    for (std::size_t l = 0; l < run.lines.size() && l < rows.size(); ++l) {
+      const double ratio = run.lines[l].max_abs_flow / network.line(LineIndex{l}).pmax;
+      if (!(rows[l].*scenario) || ratio > rows[l].*loading) {
+        rows[l].*loading = ratio;
+        rows[l].*scenario = i;
+      }
+    }
+  };
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    take(scenarios[i].ced, i, &LineLoading::ced_max_loading, &LineLoading::ced_scenario);
+    take(scenarios[i].droop, i, &LineLoading::droop_max_loading, &LineLoading::droop_scenario);
+  }
+  return rows;
+}
+
 std::vector<std::size_t> underRated(const Network& network, const ControlConfiguration& control,
                                     const SimulationResult& run) {
   std::vector<std::size_t> out;
@@ -215,12 +236,15 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
     const bool droop_inconclusive = v.droop.synchronization == Synchronization::Inconclusive;
     if (droop_ran && droop_inconclusive) ++out.droop_inconclusive;
     if (droop_ran && !droop_inconclusive && !v.droop.synchronized) ++out.droop_losses;
+    if (droop_ran && v.droop.synchronized && !violations(network, v.droop, options.flow_tolerance).empty())
+      ++out.droop_overloads;
     if (v.prediction.exact && droop_ran && !droop_inconclusive &&
         v.prediction.equilibrium_excluded == v.droop.synchronized)
       ++out.prediction_mismatches;
     out.scenarios.push_back(std::move(v));
     options.progress.advance(ProgressStage::Verification, out.scenarios.size(), out.planned);
   }
+  out.line_loading = lineLoading(network, out.scenarios);
   return out;
 }
 

@@ -138,3 +138,56 @@ TEST_CASE("run: no valid configuration exits 1", "[cli][run]") {
   CHECK_THAT(r.err, Catch::Contains("verdict: invalid"));
   std::filesystem::remove(tempPath("meshed.json"));
 }
+
+TEST_CASE("run: line_loading per line under CED and plain droop, droop_overloads, and the same table as CSV",
+          "[cli][run][issue11]") {
+  const std::string report = tempPath("loading.json");
+  const std::string csv = tempPath("loading.csv");
+  const CliResult r = runCli({"run", sourcePath("examples/six_bus_radial.yaml"), "--samples", "5", "-o", report,
+                              "--csv", csv});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const json doc = readJson(report);
+  CHECK(schemaViolations(doc, "run.schema.json").empty());
+  const json& rows = doc["line_loading"];
+  REQUIRE(rows.size() == 5);
+  // Each row is the maximum over the scenarios' own per-line results (recomputed here).
+  std::size_t overloads = 0;
+  for (const json& s : doc["scenarios"]) {
+    bool over = false;
+    for (const json& line : s["droop"]["lines"])
+      over = over || line["max_abs_flow"].get<double>() > line["pmax"].get<double>() * 1.001;
+    if (over && s["droop"]["synchronized"] == true) ++overloads;
+  }
+  CHECK(doc["verdict"]["droop_overloads"] == overloads);
+  for (std::size_t l = 0; l < rows.size(); ++l) {
+    double ced = 0.0, droop = 0.0;
+    for (const json& s : doc["scenarios"]) {
+      const json& cl = s["ced"]["lines"][l];
+      const json& dl = s["droop"]["lines"][l];
+      ced = std::max(ced, cl["max_abs_flow"].get<double>() / cl["pmax"].get<double>());
+      droop = std::max(droop, dl["max_abs_flow"].get<double>() / dl["pmax"].get<double>());
+    }
+    CHECK(rows[l]["ced_max_loading"].get<double>() == Approx(ced).epsilon(1e-12));
+    CHECK(rows[l]["droop_max_loading"].get<double>() == Approx(droop).epsilon(1e-12));
+  }
+  // CED keeps every line within pmax; plain droop does not (line 3-4 in the file's scenario).
+  for (const json& row : rows) CHECK(row["ced_max_loading"].get<double>() <= 1.001);
+  CHECK(rows[2]["line"] == "3-4");
+  CHECK(rows[2]["droop_max_loading"].get<double>() > 1.0);
+  CHECK_THAT(r.err, Catch::Contains("plain droop overloaded a line in " + std::to_string(overloads) + " of them"));
+  // The CSV: a header and one row per line, the same numbers.
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  CHECK(header == "line,ced_max_loading,ced_scenario,droop_max_loading,droop_scenario\r");
+  std::size_t n = 0;
+  while (std::getline(in, line)) {
+    REQUIRE(n < rows.size());
+    CHECK(line.rfind(rows[n]["line"].get<std::string>() + ",", 0) == 0);
+    ++n;
+  }
+  CHECK(n == rows.size());
+  std::filesystem::remove(report);
+  std::filesystem::remove(csv);
+}

@@ -55,7 +55,9 @@ struct DutyExtreme {
   double bound = 0.0;     // no steady state in the range gives more (supply) / less (sink)
   double attained = 0.0;  // P_G at `point` of the relaxation that satisfies the gain law exactly
   Injections point;       // the range point attaining it (a stress scenario for the simulation)
-  bool proven = false;    // |bound - attained| <= tolerance
+  // |bound - attained| <= tolerance on a radial network, where `point` is a steady state; never on
+  // a meshed one (the relaxation's point need not obey the angle law).
+  bool proven = false;
   std::size_t lps = 0;    // LPs solved for this extreme
 };
 

@@ -24,6 +24,11 @@ namespace cedplan {
                                                const MainJob& job, bool series);
 
 // A few lines for people: the design, what the verification showed, and the verdict.
+// `run --csv`: the line loading table (Verification::line_loading) as RFC 4180 CSV with a header
+// row: line,ced_max_loading,ced_scenario,droop_max_loading,droop_scenario (shortest round-trip
+// numbers; an empty scenario field where no run of that control succeeded).
+[[nodiscard]] std::string lineLoadingCsv(const Network& network, const Verification& verification);
+
 [[nodiscard]] std::string runSummaryText(const Network& network, const MainJob& job);
 
 }  // namespace cedplan

@@ -82,13 +82,28 @@ struct ScenarioVerification {
   [[nodiscard]] bool cedHolds() const;    // ok, synchronized, no violation
 };
 
+// One line's worst loading over the verified scenarios, under each control: max over time and
+// scenarios of max |P| / pmax (both ends), and the scenario attaining it. Scenarios whose run
+// failed (status not ok) are not counted; an unset scenario means none ran.
+struct LineLoading {
+  LineIndex line;
+  double ced_max_loading = 0.0;
+  std::optional<std::size_t> ced_scenario;    // index into Verification::scenarios
+  double droop_max_loading = 0.0;
+  std::optional<std::size_t> droop_scenario;
+};
+
 struct Verification {
   std::vector<ScenarioVerification> scenarios;
+  std::vector<LineLoading> line_loading;  // one row per line, in line order
   std::vector<std::string> problems;      // e.g. stress LPs that failed
   double generated_duration = 0.0;        // longest generated scenario, s
   std::size_t ced_failures = 0;           // scenarios where cedHolds() is false
   std::size_t rating_failures = 0;        // scenarios with an under-rated CED inverter
   std::size_t droop_losses = 0;           // scenarios where plain droop ran and lost synchronization
+  // Scenarios where plain droop stayed synchronized but some line exceeded pmax by more than
+  // flow_tolerance: the overloads CED exists to prevent.
+  std::size_t droop_overloads = 0;
   std::size_t droop_inconclusive = 0;     // ... and had not settled by its end (Synchronization::Inconclusive)
   std::size_t droop_failures = 0;         // scenarios where plain droop could not be simulated
                                           // (integrator failure, non-finite state): not a loss
