@@ -1,6 +1,8 @@
 #include "cedplan/simulation/equilibrium.hpp"
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -51,23 +53,28 @@ class EquilibriumEquations {
     return r;
   }
 
-  Eigen::MatrixXd jacobian(const Eigen::VectorXd& x) {
+  // The Jacobian of the mismatch on the network's line pattern (plus the frequency column when
+  // it is free), in compressed-column form: what a sparse LU factors in O(nnz) per iteration.
+  const Eigen::SparseMatrix<double>& jacobian(const Eigen::VectorXd& x) {
     double omega = 0.0;
     unpack(x, omega);
     dynamics_.jacobianValues(state_, jac_values_);
     const JacobianPattern& p = dynamics_.jacobianPattern();
-    Eigen::MatrixXd j = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n_), static_cast<Eigen::Index>(n_));
     const std::size_t offset = free_frequency_ ? 1 : 0;
+    triplets_.clear();
     for (std::size_t row = 0; row < n_; ++row) {
       const double d = dynamics_.dampingOf(row);
+      const auto r = static_cast<Eigen::Index>(row);
       for (std::size_t k = p.row_start[row]; k < p.row_start[row + 1]; ++k) {
         const std::size_t col = p.column[k];
         if (free_frequency_ && col == 0) continue;  // reference angle is fixed
-        j(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(col - offset)) = d * jac_values_[k];
+        triplets_.emplace_back(r, static_cast<Eigen::Index>(col - offset), d * jac_values_[k]);
       }
-      if (free_frequency_) j(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(n_ - 1)) = -d;
+      if (free_frequency_) triplets_.emplace_back(r, static_cast<Eigen::Index>(n_ - 1), -d);
     }
-    return j;
+    jacobian_.resize(static_cast<Eigen::Index>(n_), static_cast<Eigen::Index>(n_));
+    jacobian_.setFromTriplets(triplets_.begin(), triplets_.end());
+    return jacobian_;
   }
 
   [[nodiscard]] const std::vector<double>& state() const { return state_; }
@@ -79,6 +86,8 @@ class EquilibriumEquations {
   std::vector<double> state_;
   std::vector<double> rate_;
   std::vector<double> jac_values_;
+  std::vector<Eigen::Triplet<double>> triplets_;
+  Eigen::SparseMatrix<double> jacobian_;
 };
 
 struct NewtonOutcome {
@@ -98,9 +107,11 @@ NewtonOutcome solveNewton(EquilibriumEquations& eq, Eigen::VectorXd& x) {
       out.converged = true;
       return out;
     }
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(eq.jacobian(x));
+    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+    lu.compute(eq.jacobian(x));
+    if (lu.info() != Eigen::Success) return out;  // singular Jacobian: no Newton step
     const Eigen::VectorXd dx = lu.solve(-r);
-    if (!dx.allFinite()) return out;
+    if (lu.info() != Eigen::Success || !dx.allFinite()) return out;
     const double norm = r.norm();
     double step = 1.0;
     bool accepted = false;

@@ -1,12 +1,12 @@
 #include "cedplan/simulation/verification.hpp"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
 #include "cedplan/analysis/range_points.hpp"
 #include "cedplan/simulation/droop_dynamics.hpp"
 #include "cedplan/simulation/equilibrium.hpp"
+#include "cedplan/simulation/slowest_mode.hpp"
 
 namespace cedplan {
 
@@ -17,16 +17,8 @@ namespace {
 constexpr double kSettleTimeConstants = 12.0;
 constexpr double kMinGeneratedDuration = 20.0;  // s
 constexpr double kMaxGeneratedDuration = 600.0; // s
-// Dense eigen-decomposition for the decay-rate estimate up to this many states.
-constexpr std::size_t kMaxStatesForDecayRate = 400;
 // A final P_G this far outside [pg_min, pg_max] counts as under-rated (p.u.).
 constexpr double kRatingTolerance = 1e-6;
-
-std::vector<double> stateOf(const DroopDynamics& dynamics, const std::vector<double>& bus_angles) {
-  std::vector<double> state(dynamics.numStates());
-  for (std::size_t s = 0; s < state.size(); ++s) state[s] = bus_angles[dynamics.busOf(s).value()];
-  return state;
-}
 
 // Long enough for plain droop to settle at the target point (Theorem 3.2's slowest mode there:
 // points near the loadability limit settle slowly), unless the user fixed the duration.
@@ -86,55 +78,6 @@ DroopPrediction predictDroop(const Network& network, const Scenario& scenario) {
   prediction.at = worst.at;
   prediction.critical_cut = worst.check.critical_cut;
   return prediction;
-}
-
-namespace {
-
-// The slowest nonzero rate of -D^-1 L_W (Theorem 3.2) with L_W the Jacobian of `dynamics` at
-// `state`: J = -D^-1 L is similar to the symmetric -D^-1/2 L D^-1/2 = D^1/2 J D^-1/2.
-std::optional<double> slowestRate(const DroopDynamics& dynamics, const std::vector<double>& state) {
-  const std::size_t n = dynamics.numStates();
-  if (n == 0 || n > kMaxStatesForDecayRate) return std::nullopt;
-  const JacobianPattern& pattern = dynamics.jacobianPattern();
-  std::vector<double> values(pattern.column.size());
-  dynamics.jacobianValues(state, values);
-  Eigen::MatrixXd sym = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  for (std::size_t r = 0; r < n; ++r)
-    for (std::size_t p = pattern.row_start[r]; p < pattern.row_start[r + 1]; ++p) {
-      const std::size_t c = pattern.column[p];
-      sym(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
-          values[p] * std::sqrt(dynamics.dampingOf(r) / dynamics.dampingOf(c));
-    }
-  sym = 0.5 * (sym + sym.transpose());
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(sym, Eigen::EigenvaluesOnly);
-  if (solver.info() != Eigen::Success) return std::nullopt;
-  const Eigen::VectorXd rates = -solver.eigenvalues();
-  const double scale = rates.cwiseAbs().maxCoeff();
-  std::optional<double> slowest;
-  for (const double r : rates)
-    if (r > 1e-9 * scale && (!slowest || r < *slowest)) slowest = r;
-  return slowest;
-}
-
-}  // namespace
-
-// Theorem 3.2: the slowest nonzero eigenvalue of -D^-1 L_W at the steady state
-std::optional<double> slowestDecayRate(const Network& network, const Injections& inputs) {
-  const ControlConfiguration droop;
-  const Equilibrium eq = findEquilibrium(network, droop, inputs);
-  if (!eq.converged()) return std::nullopt;
-  DroopDynamics dynamics(network, droop);
-  dynamics.setInputs(inputs);
-  return slowestRate(dynamics, stateOf(dynamics, eq.angles));
-}
-
-// The same at zero line angles: L_W's weights B V V cos(theta) are largest there, so no state of
-// the principal region decays faster (an upper bound on the rate, a lower bound on the time
-// constant; no steady state needed).
-std::optional<double> fastestSlowestDecayRate(const Network& network) {
-  const ControlConfiguration droop;
-  const DroopDynamics dynamics(network, droop);
-  return slowestRate(dynamics, std::vector<double>(dynamics.numStates(), 0.0));
 }
 
 VerificationPoints verificationPoints(const Network& network, const VerificationOptions& options) {

@@ -15,6 +15,7 @@
 #include "cedplan/simulation/control.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
 #include "cedplan/simulation/simulator.hpp"
+#include "cedplan/simulation/slowest_mode.hpp"  // slowestDecayRate, fastestSlowestDecayRate
 
 namespace cedplan {
 
@@ -115,15 +116,5 @@ struct VerificationPoints {
 
 // Theorem 3.1 at every piece of the scenario.
 [[nodiscard]] DroopPrediction predictDroop(const Network& network, const Scenario& scenario);
-
-// Slowest nonzero decay rate of the linearized plain-droop dynamics at the steady state of
-// `inputs` (Theorem 3.2), 1/s; empty when there is no steady state.
-[[nodiscard]] std::optional<double> slowestDecayRate(const Network& network, const Injections& inputs);
-
-// Theorem 3.2's slowest rate at zero line angles, where every line is stiffest: no principal
-// state decays faster, so 1 / this rate is a lower bound on the slowest time constant (plain
-// droop; CED gains >= 1 only add stiffness at their buses). Needs no steady state; nullopt above
-// 400 states.
-[[nodiscard]] std::optional<double> fastestSlowestDecayRate(const Network& network);
 
 }  // namespace cedplan
