@@ -9,3 +9,8 @@ target_compile_options(bench_simulation PRIVATE -Wall -Wextra)
 add_executable(bench_bounds bench_bounds.cpp)
 target_link_libraries(bench_bounds PRIVATE cedplan::core benchmark::benchmark)
 target_compile_options(bench_bounds PRIVATE -Wall -Wextra)
+
+# Loading a 10,000-bus file, whole and by stage (issue 13); the stages are private io headers.
+add_executable(bench_loading bench_loading.cpp)
+target_link_libraries(bench_loading PRIVATE cedplan::core benchmark::benchmark)
+target_compile_options(bench_loading PRIVATE -Wall -Wextra)

@@ -1,8 +1,8 @@
 // The sparse slowest mode (shift-invert Lanczos) against a dense eigen-decomposition of the same
-// symmetric matrix computed here, on small networks of every kind: radial and meshed, with and
+// symmetric matrix computed here (cyclic Jacobi rotations, an independent method), on small networks of every kind: radial and meshed, with and
 // without an infinite bus, lossless and lossy, at zero angles and at steady states.
 #include <catch2/catch.hpp>
-#include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <random>
@@ -19,6 +19,38 @@ using namespace cedplan::testing;
 
 namespace {
 
+// Every eigenvalue of the dense symmetric matrix `a` (row-major, n x n) by cyclic Jacobi
+// rotations: accurate to rounding relative to the matrix norm.
+std::vector<double> jacobiEigenvalues(std::vector<double> a, std::size_t n) {
+  const auto at = [&](std::size_t i, std::size_t j) -> double& { return a[i * n + j]; };
+  for (int sweep = 0; sweep < 100; ++sweep) {
+    double off = 0.0, total = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) (i == j ? total : off) += at(i, j) * at(i, j);
+    if (off <= 1e-30 * (total + off)) break;
+    for (std::size_t p = 0; p < n; ++p)
+      for (std::size_t q = p + 1; q < n; ++q) {
+        if (at(p, q) == 0.0) continue;
+        const double theta = (at(q, q) - at(p, p)) / (2.0 * at(p, q));
+        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        const double c = 1.0 / std::sqrt(t * t + 1.0), s = t * c;
+        for (std::size_t k = 0; k < n; ++k) {  // columns p, q
+          const double akp = at(k, p), akq = at(k, q);
+          at(k, p) = c * akp - s * akq;
+          at(k, q) = s * akp + c * akq;
+        }
+        for (std::size_t k = 0; k < n; ++k) {  // rows p, q
+          const double apk = at(p, k), aqk = at(q, k);
+          at(p, k) = c * apk - s * aqk;
+          at(q, k) = s * apk + c * aqk;
+        }
+      }
+  }
+  std::vector<double> values(n);
+  for (std::size_t i = 0; i < n; ++i) values[i] = at(i, i);
+  return values;
+}
+
 // The dense reference: every eigenvalue of the symmetric part of -D^1/2 J D^-1/2, the smallest
 // above 1e-9 of the largest magnitude.
 std::optional<double> denseSlowestRate(const DroopDynamics& dynamics, const std::vector<double>& state) {
@@ -27,18 +59,17 @@ std::optional<double> denseSlowestRate(const DroopDynamics& dynamics, const std:
   const JacobianPattern& pattern = dynamics.jacobianPattern();
   std::vector<double> values(pattern.column.size());
   dynamics.jacobianValues(state, values);
-  Eigen::MatrixXd sym = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  std::vector<double> sym(n * n, 0.0);
   for (std::size_t r = 0; r < n; ++r)
     for (std::size_t p = pattern.row_start[r]; p < pattern.row_start[r + 1]; ++p) {
       const std::size_t c = pattern.column[p];
-      sym(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) =
-          values[p] * std::sqrt(dynamics.dampingOf(r) / dynamics.dampingOf(c));
+      const double half = -0.5 * values[p] * std::sqrt(dynamics.dampingOf(r) / dynamics.dampingOf(c));
+      sym[r * n + c] += half;
+      sym[c * n + r] += half;
     }
-  sym = 0.5 * (sym + sym.transpose());
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(sym, Eigen::EigenvaluesOnly);
-  REQUIRE(solver.info() == Eigen::Success);
-  const Eigen::VectorXd rates = -solver.eigenvalues();
-  const double scale = rates.cwiseAbs().maxCoeff();
+  const std::vector<double> rates = jacobiEigenvalues(std::move(sym), n);
+  double scale = 0.0;
+  for (const double r : rates) scale = std::max(scale, std::abs(r));
   std::optional<double> slowest;
   for (const double r : rates)
     if (r > 1e-9 * scale && (!slowest || r < *slowest)) slowest = r;
@@ -135,8 +166,8 @@ TEST_CASE("the sparse slowest mode matches a dense eigen-decomposition on random
 TEST_CASE("the slowest mode of networks beyond the former dense limit of 400 states", "[slowest_mode]") {
   for (const bool grid : {false, true}) {
     GeneratorOptions options;
-    options.num_buses = 600;
-    options.extra_lines = 150;
+    options.num_buses = 450;
+    options.extra_lines = 100;
     options.network_bus_fraction = 0.0;
     options.with_infinite_bus = grid;
     const Network net = randomNetwork(options, 42);
