@@ -18,7 +18,6 @@ class Converter {
         nlohmann::json array = nlohmann::json::array();
         for (std::size_t i = 0; i < node.items.size(); ++i) {
           path.push_back(std::to_string(i));
-          document_.index.add(path, {node.items[i].get(), false, {}});
           array.push_back(convert(*node.items[i], path));
           path.pop_back();
         }
@@ -28,7 +27,6 @@ class Converter {
         nlohmann::json object = nlohmann::json::object();
         for (const YamlMember& member : node.members) {
           path.push_back(member.key);
-          document_.index.add(path, {member.value.get(), true, member.key_position});
           object[member.key] = convert(*member.value, path);
           path.pop_back();
         }
@@ -67,15 +65,69 @@ bool isIndex(const std::string& segment) {
 
 }  // namespace
 
-const PathIndex::Entry* PathIndex::find(const DocumentPath& path) const {
-  const auto it = entries_.find(path);
-  return it == entries_.end() ? nullptr : &it->second;
+// Mappings up to this size are searched member by member.
+constexpr std::size_t kLinearSearchMembers = 16;
+
+PathIndex::PathIndex(const YamlNode* root) : root_(root) {
+  if (root_ != nullptr) indexLargeMappings(*root_);
+}
+
+void PathIndex::indexLargeMappings(const YamlNode& node) {
+  // Iterative: a document nests at most kMaxNestingDepth levels, but the stack is explicit anyway.
+  std::vector<const YamlNode*> pending{&node};
+  while (!pending.empty()) {
+    const YamlNode* current = pending.back();
+    pending.pop_back();
+    if (current->kind == YamlNode::Kind::Mapping && current->members.size() > kLinearSearchMembers) {
+      auto& keys = large_mappings_[current];
+      if (keys.empty()) {
+        keys.reserve(current->members.size());
+        for (std::size_t i = 0; i < current->members.size(); ++i) keys.emplace(current->members[i].key, i);
+      } else {
+        continue;  // an alias to a mapping already indexed
+      }
+    }
+    for (const YamlNodePtr& item : current->items) pending.push_back(item.get());
+    for (const YamlMember& m : current->members) pending.push_back(m.value.get());
+  }
+}
+
+const YamlMember* PathIndex::member(const YamlNode& mapping, const std::string& key) const {
+  if (const auto large = large_mappings_.find(&mapping); large != large_mappings_.end()) {
+    const auto it = large->second.find(key);
+    return it == large->second.end() ? nullptr : &mapping.members[it->second];
+  }
+  for (const YamlMember& m : mapping.members)
+    if (m.key == key) return &m;
+  return nullptr;
+}
+
+std::optional<PathIndex::Entry> PathIndex::find(const DocumentPath& path) const {
+  if (root_ == nullptr) return std::nullopt;
+  Entry entry{root_, false, {}};
+  for (const std::string& segment : path) {
+    const YamlNode& node = *entry.node;
+    if (node.kind == YamlNode::Kind::Sequence) {
+      // Items are named by their index as std::to_string writes it.
+      if (!isIndex(segment) || (segment.size() > 1 && segment[0] == '0') || segment.size() > 18) return std::nullopt;
+      const std::size_t i = std::stoull(segment);
+      if (i >= node.items.size()) return std::nullopt;
+      entry = {node.items[i].get(), false, {}};
+    } else if (node.kind == YamlNode::Kind::Mapping) {
+      const YamlMember* m = member(node, segment);
+      if (m == nullptr) return std::nullopt;
+      entry = {m->value.get(), true, m->key_position};
+    } else {
+      return std::nullopt;
+    }
+  }
+  return entry;
 }
 
 Position PathIndex::position(const DocumentPath& path, Anchor anchor) const {
   DocumentPath prefix = path;
   while (true) {
-    if (const Entry* entry = find(prefix)) {
+    if (const std::optional<Entry> entry = find(prefix)) {
       const bool exact = prefix.size() == path.size();
       const Anchor use = exact ? anchor : Anchor::Element;
       const bool is_container = entry->node->kind != YamlNode::Kind::Scalar;
@@ -93,8 +145,8 @@ std::string PathIndex::keyText(const DocumentPath& path) const {
   std::string text;
   DocumentPath prefix;
   for (const std::string& segment : path) {
-    const Entry* parent = find(prefix);
-    const bool in_sequence = parent != nullptr ? parent->node->kind == YamlNode::Kind::Sequence : isIndex(segment);
+    const std::optional<Entry> parent = find(prefix);
+    const bool in_sequence = parent.has_value() ? parent->node->kind == YamlNode::Kind::Sequence : isIndex(segment);
     if (in_sequence) {
       text += '[' + segment + ']';
     } else {
@@ -110,7 +162,7 @@ JsonDocument toJsonDocument(YamlNodePtr root) {
   JsonDocument document;
   document.root = std::move(root);
   if (!document.root) return document;
-  document.index.add({}, {document.root.get(), false, {}});
+  document.index = PathIndex(document.root.get());
   DocumentPath path;
   Converter converter(document);
   document.json = converter.convert(*document.root, path);

@@ -1,9 +1,12 @@
 #pragma once
 // The YAML tree as nlohmann::json for schema validation, with an index from every document
 // path back to its position in the file.
-#include <map>
+#include <cstddef>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "io/source_position.hpp"
@@ -11,6 +14,9 @@
 
 namespace cedplan::io::detail {
 
+// Paths are resolved by walking the located tree (lists by index, mappings by key), so that the
+// index costs nothing per node: only large mappings (scenario injections of every bus) keep a
+// hash of their keys.
 class PathIndex {
  public:
   struct Entry {
@@ -24,15 +30,20 @@ class PathIndex {
     Element,  // the element as a whole (missing keys, semantic problems)
   };
 
-  void add(const DocumentPath& path, Entry entry) { entries_.emplace(path, entry); }
-  [[nodiscard]] const Entry* find(const DocumentPath& path) const;
+  explicit PathIndex(const YamlNode* root = nullptr);
+  [[nodiscard]] std::optional<Entry> find(const DocumentPath& path) const;
   // Position of `path`, or of its longest existing prefix as an element.
   [[nodiscard]] Position position(const DocumentPath& path, Anchor anchor) const;
   // User-facing key path: buses[2].R, scenarios[0].initial.pref.3
   [[nodiscard]] std::string keyText(const DocumentPath& path) const;
 
  private:
-  std::map<DocumentPath, Entry> entries_;
+  [[nodiscard]] const YamlMember* member(const YamlNode& mapping, const std::string& key) const;
+  void indexLargeMappings(const YamlNode& node);
+
+  const YamlNode* root_ = nullptr;
+  // Member position by key, for mappings of more than kLinearSearchMembers members.
+  std::unordered_map<const YamlNode*, std::unordered_map<std::string_view, std::size_t>> large_mappings_;
 };
 
 struct JsonDocument {

@@ -151,8 +151,8 @@ class Builder {
   // Injection maps are read from the YAML tree to keep the file's order.
   std::vector<std::pair<BusIndex, double>> readInjections(const DocumentPath& path, const std::string& referrer) {
     std::vector<std::pair<BusIndex, double>> values;
-    const PathIndex::Entry* entry = document_.index.find(path);
-    if (entry == nullptr || entry->node->kind != YamlNode::Kind::Mapping) return values;
+    const std::optional<PathIndex::Entry> entry = document_.index.find(path);
+    if (!entry || entry->node->kind != YamlNode::Kind::Mapping) return values;
     for (const YamlMember& item : entry->node->members) {
       DocumentPath item_path = path;
       item_path.push_back(item.key);

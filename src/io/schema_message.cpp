@@ -159,8 +159,8 @@ std::vector<SchemaProblem> SchemaMessages::rewrite(const RawSchemaError& error) 
 std::vector<SchemaProblem> SchemaMessages::unknownKeys(const DocumentPath& object_path) const {
   std::vector<SchemaProblem> problems;
   const nlohmann::ordered_json* subschema = walker_.at(object_path);
-  const PathIndex::Entry* entry = document_.index.find(object_path);
-  if (subschema == nullptr || entry == nullptr) return problems;
+  const std::optional<PathIndex::Entry> entry = document_.index.find(object_path);
+  if (subschema == nullptr || !entry) return problems;
   const std::vector<std::string> allowed = walker_.propertyNames(*subschema);
   for (const YamlMember& member : entry->node->members) {
     if (walker_.isProperty(*subschema, member.key)) continue;
@@ -204,16 +204,16 @@ SchemaProblem SchemaMessages::missingKey(const DocumentPath& object_path, const 
 
 SchemaProblem SchemaMessages::wrongType(const DocumentPath& path) const {
   const nlohmann::ordered_json* subschema = walker_.at(path);
-  const PathIndex::Entry* entry = document_.index.find(path);
+  const std::optional<PathIndex::Entry> entry = document_.index.find(path);
   const std::string expected = subschema != nullptr ? describeTypes(*subschema) : "another type";
-  const std::string got = entry != nullptr ? describeValue(*entry->node) : "something else";
+  const std::string got = entry.has_value() ? describeValue(*entry->node) : "something else";
   return located(path, PathIndex::Anchor::Value, "wrong type", "expected " + expected + ", got " + got);
 }
 
 SchemaProblem SchemaMessages::outOfRange(const DocumentPath& path) const {
   const nlohmann::ordered_json* subschema = walker_.at(path);
-  const PathIndex::Entry* entry = document_.index.find(path);
-  const std::string value = entry != nullptr ? entry->node->text : "?";
+  const std::optional<PathIndex::Entry> entry = document_.index.find(path);
+  const std::string value = entry.has_value() ? entry->node->text : "?";
   const std::string key = path.empty() ? "value" : path.back();
   std::string rule = "a value within range";
   if (subschema != nullptr) {
@@ -229,19 +229,19 @@ SchemaProblem SchemaMessages::outOfRange(const DocumentPath& path) const {
 
 SchemaProblem SchemaMessages::notInEnum(const DocumentPath& path) const {
   const nlohmann::ordered_json* subschema = walker_.at(path);
-  const PathIndex::Entry* entry = document_.index.find(path);
+  const std::optional<PathIndex::Entry> entry = document_.index.find(path);
   std::vector<std::string> options;
   if (subschema != nullptr && subschema->contains("enum"))
     for (const auto& option : subschema->at("enum")) options.push_back(option.is_string() ? option.get<std::string>() : option.dump());
-  const std::string got = entry != nullptr ? describeValue(*entry->node) : "this value";
+  const std::string got = entry.has_value() ? describeValue(*entry->node) : "this value";
   const std::string key = path.empty() ? "value" : path.back();
   return located(path, PathIndex::Anchor::Value, "invalid " + key + " " + got, "expected one of " + joinNames(options));
 }
 
 SchemaProblem SchemaMessages::notConst(const DocumentPath& path) const {
   const nlohmann::ordered_json* subschema = walker_.at(path);
-  const PathIndex::Entry* entry = document_.index.find(path);
-  const std::string got = entry != nullptr ? describeValue(*entry->node) : "this value";
+  const std::optional<PathIndex::Entry> entry = document_.index.find(path);
+  const std::string got = entry.has_value() ? describeValue(*entry->node) : "this value";
   const std::string wanted = subschema != nullptr && subschema->contains("const") ? subschema->at("const").dump() : "?";
   const std::string key = path.empty() ? "value" : path.back();
   if (path == DocumentPath{"cedplan"})

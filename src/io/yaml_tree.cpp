@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "io/input_limits.hpp"
+#include "io/plain_yaml_reader.hpp"
 #include "io/yaml_scalar.hpp"
 #include "cedplan/model/printable_text.hpp"
 
@@ -298,9 +299,26 @@ LocatedProblem syntaxProblem(const YAML::Exception& e, const std::string& path) 
   return {toPosition(e.mark), "YAML syntax error: " + e.msg, path, syntaxHint(e.msg)};
 }
 
+// The tree from the plain reader, when the text is in its subset and the tree has no problem
+// at all: every diagnostic (and every limit) is then yaml-cpp's path's own.
+std::optional<YamlTree> readPlainTree(std::string_view text, const InputLimits& limits) {
+  YamlTree tree;
+  TreeBuilder builder(text, limits, tree.problems);
+  try {
+    if (!readPlainYaml(text, builder)) return std::nullopt;
+  } catch (const FatalTreeError&) {
+    return std::nullopt;
+  }
+  if (!tree.problems.empty() || !builder.root()) return std::nullopt;
+  tree.root = builder.root();
+  return tree;
+}
+
 }  // namespace
 
-YamlTree parseYamlTree(std::string_view text, const InputLimits& limits) {
+YamlTree parseYamlTree(std::string_view text, const InputLimits& limits, YamlReading reading) {
+  if (reading == YamlReading::PlainFirst)
+    if (std::optional<YamlTree> plain = readPlainTree(text, limits)) return std::move(*plain);
   YamlTree tree;
   std::istringstream input{std::string(text)};
   try {

@@ -47,10 +47,16 @@ struct YamlTree {
   std::vector<LocatedProblem> problems;   // every problem found while reading
 };
 
+// How parseYamlTree reads: the plain reader first (plain_yaml_reader.hpp; the same tree, ~20x
+// faster) and yaml-cpp's event parser when the text leaves its subset or has any problem, or
+// yaml-cpp's event parser only (for tests comparing the two).
+enum class YamlReading { PlainFirst, EventParserOnly };
+
 // Reads the first document of `text`; never throws. Stops at the first of: more nodes than
 // maxDocumentNodes(limits) (aliases expanded), more than limits.max_buses items under the
 // top-level 'buses' or limits.max_lines under 'lines', nesting deeper than kMaxNestingDepth.
-[[nodiscard]] YamlTree parseYamlTree(std::string_view text, const InputLimits& limits = {});
+[[nodiscard]] YamlTree parseYamlTree(std::string_view text, const InputLimits& limits = {},
+                                     YamlReading reading = YamlReading::PlainFirst);
 
 // "string \"abc\"", "number 1.5", "a mapping", ... for messages.
 [[nodiscard]] std::string describeValue(const YamlNode& node);
