@@ -92,8 +92,12 @@ std::optional<double> asFloat(std::string_view s) {
     if (i == exponent_start) return std::nullopt;
   }
   if (i != body.size()) return std::nullopt;
-  // strtod in the "C" locale semantics for this restricted grammar; overflow gives +-inf,
-  // which the converter reports as "not a finite number".
+  // Correctly rounded, like strtod in the "C" locale (which it falls back to for what
+  // from_chars refuses: a leading '+', overflow to +-inf, which the converter reports as "not a
+  // finite number", and underflow).
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value, std::chars_format::general);
+  if (ec == std::errc() && end == s.data() + s.size()) return value;
   const std::string copy(s);
   return std::strtod(copy.c_str(), nullptr);
 }
@@ -109,7 +113,8 @@ std::string shortTag(const std::string& tag) {
 
 std::optional<std::string> resolveScalar(YamlNode& node, const std::string& tag) {
   const std::string_view text = node.text;
-  if (tag == "!" || tag == kCoreTagPrefix.data() + std::string("str")) {
+  const std::string_view tag_view = tag;
+  if (tag_view == "!" || (tag_view.starts_with(kCoreTagPrefix) && tag_view.substr(kCoreTagPrefix.size()) == "str")) {
     setString(node);
     return std::nullopt;
   }

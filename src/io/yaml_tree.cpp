@@ -118,8 +118,32 @@ class TreeBuilder final : public YAML::EventHandler {
     std::shared_ptr<YamlNode> node;
     YAML::anchor_t anchor = 0;
     std::optional<PendingKey> pending_key;             // mappings: key waiting for its value
-    std::unordered_map<std::string, Position> seen;    // mappings: keys so far
+    // Mappings of more than kLinearKeySearch keys: key -> member; smaller ones search `members`.
+    std::unordered_map<std::string, std::size_t> keys;
   };
+  static constexpr std::size_t kLinearKeySearch = 16;
+
+  // The member of the open mapping with this key, if any.
+  [[nodiscard]] static const YamlMember* findMember(const OpenNode& open, const std::string& key) {
+    const std::vector<YamlMember>& members = open.node->members;
+    if (members.size() <= kLinearKeySearch) {
+      for (const YamlMember& m : members)
+        if (m.key == key) return &m;
+      return nullptr;
+    }
+    const auto it = open.keys.find(key);
+    return it == open.keys.end() ? nullptr : &members[it->second];
+  }
+
+  static void addMember(OpenNode& open, YamlMember member) {
+    std::vector<YamlMember>& members = open.node->members;
+    members.push_back(std::move(member));
+    if (members.size() == kLinearKeySearch + 1) {
+      for (std::size_t i = 0; i < members.size(); ++i) open.keys.emplace(members[i].key, i);
+    } else if (members.size() > kLinearKeySearch + 1) {
+      open.keys.emplace(members.back().key, members.size() - 1);
+    }
+  }
 
   // yaml-cpp 0.7 accepts a quoted scalar that runs to the end of the file: check that the
   // quote opened at `mark` is closed.
@@ -222,14 +246,13 @@ class TreeBuilder final : public YAML::EventHandler {
     PendingKey key = std::move(*parent.pending_key);
     parent.pending_key.reset();
     if (!key.usable) return;
-    const auto [it, inserted] = parent.seen.emplace(key.key, key.position);
-    if (!inserted) {
+    if (const YamlMember* first = findMember(parent, key.key)) {
       problems_.push_back({key.position, "duplicate key '" + key.key + "'", currentPathWith(key.key),
-                           "each key once per mapping (first given at line " + std::to_string(it->second.line) +
-                               ", column " + std::to_string(it->second.column) + ")"});
+                           "each key once per mapping (first given at line " + std::to_string(first->key_position.line) +
+                               ", column " + std::to_string(first->key_position.column) + ")"});
       return;
     }
-    parent.node->members.push_back({std::move(key.key), key.position, std::move(node)});
+    addMember(parent, {std::move(key.key), key.position, std::move(node)});
   }
 
   std::string currentPathWith(const std::string& key) const {
