@@ -14,3 +14,8 @@ target_compile_options(bench_bounds PRIVATE -Wall -Wextra)
 add_executable(bench_loading bench_loading.cpp)
 target_link_libraries(bench_loading PRIVATE cedplan::core benchmark::benchmark)
 target_compile_options(bench_loading PRIVATE -Wall -Wextra)
+
+# Equilibria and the slowest mode on 1k / 3k / 10k-bus meshes (issue 13).
+add_executable(bench_equilibrium bench_equilibrium.cpp)
+target_link_libraries(bench_equilibrium PRIVATE cedplan::core benchmark::benchmark)
+target_compile_options(bench_equilibrium PRIVATE -Wall -Wextra)

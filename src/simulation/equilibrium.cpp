@@ -100,6 +100,9 @@ struct NewtonOutcome {
 NewtonOutcome solveNewton(EquilibriumEquations& eq, Eigen::VectorXd& x) {
   NewtonOutcome out;
   Eigen::VectorXd r = eq.residual(x);
+  // The pattern is the same at every iteration: its column ordering is computed once.
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
+  bool analyzed = false;
   for (; out.iterations < tol::kNewtonMaxIterations; ++out.iterations) {
     out.residual = r.lpNorm<Eigen::Infinity>();
     if (!std::isfinite(out.residual)) return out;
@@ -107,8 +110,12 @@ NewtonOutcome solveNewton(EquilibriumEquations& eq, Eigen::VectorXd& x) {
       out.converged = true;
       return out;
     }
-    Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-    lu.compute(eq.jacobian(x));
+    const Eigen::SparseMatrix<double>& jacobian = eq.jacobian(x);
+    if (!analyzed) {
+      lu.analyzePattern(jacobian);
+      analyzed = true;
+    }
+    lu.factorize(jacobian);
     if (lu.info() != Eigen::Success) return out;  // singular Jacobian: no Newton step
     const Eigen::VectorXd dx = lu.solve(-r);
     if (lu.info() != Eigen::Success || !dx.allFinite()) return out;
