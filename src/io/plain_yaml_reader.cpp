@@ -38,6 +38,11 @@ bool isIndicator(char c) {
   }
 }
 
+bool isFlowScalarChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' ||
+         c == '-' || c == '+' || c == ' ' || c == '/' || c == '(' || c == ')';
+}
+
 bool isFlowIndicator(char c) { return c == ',' || c == '[' || c == ']' || c == '{' || c == '}'; }
 
 bool isNullText(std::string_view s) { return s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL"; }
@@ -278,7 +283,9 @@ class PlainReader {
         if (i + 1 < end && text_[i + 1] == ' ') return i;
         throw OutsideSubset{};
       }
-      if (c == '#') throw OutsideSubset{};
+      // yaml-cpp ends or refuses flow scalars at some characters YAML allows inside them ("1?2"
+      // is "unknown token"): only ids, numbers and words are read here.
+      if (!isFlowScalarChar(c)) throw OutsideSubset{};
     }
     throw OutsideSubset{};  // the flow collection continues on the next line
   }

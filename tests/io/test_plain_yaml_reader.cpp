@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -167,4 +168,37 @@ TEST_CASE("plain reader: hand-made texts in and out of its subset give the same 
   CHECK(inPlainSubset(texts[2]));
   CHECK(inPlainSubset(texts[4]));
   CHECK_FALSE(inPlainSubset(texts[10]));  // an anchor
+}
+
+TEST_CASE("plain reader: randomly mutated network files give the same tree and problems", "[io][plain_yaml]") {
+  // Differential check: whatever the plain reader accepts must read exactly as yaml-cpp reads it.
+  NetworkGeneratorOptions options;
+  options.buses = 12;
+  options.extra_lines = 3;
+  const std::vector<std::string> bases = {readText(kSource / "examples" / "six_bus_radial.yaml"),
+                                          readText(kSource / "examples" / "grid_tied3.yaml"),
+                                          cedplan::io::writeNetworkYaml(generateNetwork(options, 7))};
+  const std::string alphabet = " :,-{}[]#'\"\n\tab1.&*!?|>~";
+  std::mt19937_64 rng(2026);
+  int accepted = 0;
+  for (int trial = 0; trial < 6000; ++trial) {
+    std::string text = bases[static_cast<std::size_t>(trial) % bases.size()];
+    const int edits = 1 + static_cast<int>(rng() % 3);
+    for (int e = 0; e < edits && !text.empty(); ++e) {
+      const std::size_t at = rng() % text.size();
+      switch (rng() % 4) {
+        case 0: text.erase(at, 1); break;
+        case 1: text.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+        case 2: text[at] = alphabet[rng() % alphabet.size()]; break;
+        default: {  // duplicate the line holding `at`
+          const std::size_t begin = text.rfind('\n', at) == std::string::npos ? 0 : text.rfind('\n', at) + 1;
+          const std::size_t end = text.find('\n', at) == std::string::npos ? text.size() : text.find('\n', at) + 1;
+          text.insert(begin, text.substr(begin, end - begin));
+        }
+      }
+    }
+    if (inPlainSubset(text)) ++accepted;
+    requireSameTree(text, "trial " + std::to_string(trial) + ":\n" + text);
+  }
+  CHECK(accepted > 300);  // the plain reader was exercised, not only yaml-cpp
 }
