@@ -54,7 +54,7 @@ class EquilibriumEquations {
   }
 
   // The Jacobian of the mismatch on the network's line pattern (plus the frequency column when
-  // it is free), in compressed-column form: what a sparse LU factors in O(nnz) per iteration.
+  // it is free), in compressed-column form for the sparse LU (no dense n x n matrix).
   const Eigen::SparseMatrix<double>& jacobian(const Eigen::VectorXd& x) {
     double omega = 0.0;
     unpack(x, omega);
