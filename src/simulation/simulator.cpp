@@ -78,7 +78,7 @@ void judgeTimeScale(const Network& network, const Scenario& scenario, const Simu
   const std::optional<double> rate =
       options.slowest_time_constant ? std::optional<double>(1.0 / *options.slowest_time_constant)
                                     : fastestSlowestDecayRate(network);
-  if (!rate || !(*rate > 0.0)) return;  // more than 400 states: judged on the spread alone
+  if (!rate || !(*rate > 0.0)) return;  // no slowest mode found: judged on the spread alone
   result.slowest_time_constant = 1.0 / *rate;
   const double last_step = scenario.steps.empty() ? 0.0 : scenario.steps.back().at;
   if ((result.end_time - last_step) * *rate >= tol::kSettleTimeConstants) return;
