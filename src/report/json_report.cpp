@@ -53,7 +53,10 @@ json boundsReport(const Network& network, const KeyLineSet& key, BoundMethod met
   doc["method"] = toString(method);
   doc["key_lines"] = lineIdsJson(network, key);
   doc["status"] = toString(bounds.status);
-  if (bounds.status == BoundsStatus::UnboundedCycle) doc["cycle"] = lineIdsJson(network, bounds.cycle);
+  if (bounds.status == BoundsStatus::UnboundedCycle) {
+    doc["cycle"] = lineIdsJson(network, bounds.cycle);
+    doc["hint"] = std::string(kUnboundedCycleHint);
+  }
   if (!bounds.message.empty()) doc["message"] = bounds.message;
   doc["satisficing"] = bounds.satisficing;
   json lines = json::array();

@@ -318,3 +318,19 @@ TEST_CASE("cuts on a lossy network: exact is false and the lossy note says why (
   CHECK(parsedOutput(lossless)["exact"] == true);
   CHECK_FALSE(parsedOutput(lossless).contains("lossy_note"));
 }
+
+TEST_CASE("bounds on a meshed network without a key line says unbounded_cycle with what to do (issue 11)",
+          "[cli][bounds][issue11]") {
+  const CliResult r = runCli({"bounds", sourcePath("examples/six_bus_meshed.yaml")});
+  REQUIRE(r.exit_code == 0);
+  const nlohmann::json doc = nlohmann::json::parse(r.out);
+  CHECK(doc["status"] == "unbounded_cycle");
+  CHECK(schemaViolations(doc, "bounds.schema.json").empty());
+  CHECK_THAT(doc["hint"].get<std::string>(), Catch::Contains("--method lp") && Catch::Contains("--key"));
+  CHECK_THAT(r.err, Catch::StartsWith("cedplan bounds: unbounded_cycle: Procedure 5.1"));
+  // With the hint's advice it answers.
+  const CliResult lp = runCli({"bounds", sourcePath("examples/six_bus_meshed.yaml"), "--method", "lp"});
+  REQUIRE(lp.exit_code == 0);
+  CHECK(nlohmann::json::parse(lp.out)["status"] == "ok");
+  CHECK(lp.err.empty());
+}

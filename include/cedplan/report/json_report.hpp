@@ -23,6 +23,12 @@ class NumericalError : public std::runtime_error {
 };
 
 // A finite number as itself, +-inf as "inf"/"-inf"; NaN throws NumericalError naming `what`.
+// What to do when Procedure 5.1 meets a cycle without a key line (bounds JSON "hint", issue 11).
+inline constexpr const char* kUnboundedCycleHint =
+    "Procedure 5.1 (faithful, tightened) needs a key line on every cycle: key a line of this cycle "
+    "(--key), or use --method lp (the default of design and run), which bounds loop flows by the "
+    "lines' capacity rows";
+
 [[nodiscard]] nlohmann::ordered_json jsonNumber(double value, const char* what);
 
 [[nodiscard]] nlohmann::ordered_json lineIdsJson(const Network& network, const KeyLineSet& set);
