@@ -25,18 +25,7 @@ Network withDroopGains(const Network& net, double factor) {
 // Theorem 3.2 at zero angles on two inverter buses joined by one line: -D^-1 L has the
 // nonzero eigenvalue B V^2 (1/D1 + 1/D2).
 TEST_CASE("the settling time scale: Theorem 3.2 at zero angles, by hand on two buses", "[settling]") {
-  Bus a;
-  a.id = "a";
-  a.kind = BusKind::Inverter;
-  a.droop_gain = 0.5;  // D = 1/R + D' = 2.001
-  a.load_damping = 0.001;
-  a.pg_min = -1;
-  a.pg_max = 1;
-  a.pl_max = 1;
-  Bus b = a;
-  b.id = "b";
-  b.droop_gain = 0.25;  // D = 4.001
-  const Network net("pair", {a, b}, {{"a-b", BusIndex{0}, BusIndex{1}, 3.0, 1.0, 0.0}}, {});
+  const Network net = cedplan::testing::twoInverters(0.001, 1.0);  // D = 2.001 and 4.001
   const auto rate = fastestSlowestDecayRate(net);
   REQUIRE(rate.has_value());
   CHECK(*rate == Approx(3.0 * (1.0 / 2.001 + 1.0 / 4.001)).epsilon(1e-12));

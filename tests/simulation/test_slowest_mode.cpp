@@ -101,22 +101,29 @@ void compareAtZeroAngles(const Network& net) {
   if (dense) CHECK(*fastest == Approx(*dense).epsilon(1e-9));
 }
 
+// Sparse vs dense at the plain-droop steady state of `x`; the dense rate when both were compared
+// (no steady state, or no nonzero rate: nullopt).
+std::optional<double> compareAtSteadyState(const Network& net, const Injections& x) {
+  const Equilibrium eq = findEquilibrium(net, {}, x);
+  if (!eq.converged()) return std::nullopt;
+  DroopDynamics dynamics(net, {});
+  dynamics.setInputs(x);
+  const std::vector<double> state = stateAt(dynamics, eq.angles);
+  const auto dense = denseSlowestRate(dynamics, state);
+  const auto sparse = slowestRate(dynamics, state);
+  REQUIRE(dense.has_value() == sparse.has_value());
+  if (dense) CHECK(*sparse == Approx(*dense).epsilon(1e-9));
+  return dense;
+}
+
 // At the plain-droop steady states of a few random points of the range (those that have one).
 int compareAtSteadyStates(const Network& net, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   int compared = 0;
   for (int k = 0; k < 3; ++k) {
     const Injections x = randomInjections(net, rng);
-    const Equilibrium eq = findEquilibrium(net, {}, x);
-    if (!eq.converged()) continue;
-    DroopDynamics dynamics(net, {});
-    dynamics.setInputs(x);
-    const std::vector<double> state = stateAt(dynamics, eq.angles);
-    const auto dense = denseSlowestRate(dynamics, state);
-    const auto sparse = slowestRate(dynamics, state);
-    REQUIRE(dense.has_value() == sparse.has_value());
+    const std::optional<double> dense = compareAtSteadyState(net, x);
     if (!dense) continue;
-    CHECK(*sparse == Approx(*dense).epsilon(1e-9));
     const auto through_equilibrium = slowestDecayRate(net, x);
     REQUIRE(through_equilibrium.has_value());
     CHECK(*through_equilibrium == Approx(*dense).epsilon(1e-9));
@@ -132,18 +139,8 @@ TEST_CASE("the sparse slowest mode matches a dense eigen-decomposition on the ex
     INFO(net.name());
     compareAtZeroAngles(net);
     compareAtZeroAngles(lossy(net, 0.3));
-    for (const Scenario& scenario : net.scenarios()) {
-      const Injections x = inputsAt(scenario, net.numBuses(), scenario.duration);
-      const Equilibrium eq = findEquilibrium(net, {}, x);
-      if (!eq.converged()) continue;
-      DroopDynamics dynamics(net, {});
-      dynamics.setInputs(x);
-      const std::vector<double> state = stateAt(dynamics, eq.angles);
-      const auto dense = denseSlowestRate(dynamics, state);
-      const auto sparse = slowestRate(dynamics, state);
-      REQUIRE(dense.has_value() == sparse.has_value());
-      if (dense) CHECK(*sparse == Approx(*dense).epsilon(1e-9));
-    }
+    for (const Scenario& scenario : net.scenarios())
+      (void)compareAtSteadyState(net, inputsAt(scenario, net.numBuses(), scenario.duration));
   }
 }
 
@@ -177,21 +174,12 @@ TEST_CASE("the slowest mode of networks beyond the former dense limit of 400 sta
 }
 
 TEST_CASE("the slowest mode of two buses is the closed form, and one bus has none", "[slowest_mode]") {
-  // -D^-1 L on two inverter buses: the nonzero eigenvalue B (1/D1 + 1/D2).
-  Bus a;
-  a.id = "a";
-  a.droop_gain = 0.5;  // D = 2
-  a.pg_min = -1;
-  a.pg_max = 1;
-  a.pl_max = 1;
-  Bus b = a;
-  b.id = "b";
-  b.droop_gain = 0.25;  // D = 4
-  const Network pair("pair", {a, b}, {{"a-b", BusIndex{0}, BusIndex{1}, 3.0, 1.0, 0.0}}, {});
+  // -D^-1 L on two inverter buses: the nonzero eigenvalue B (1/D1 + 1/D2), D = 2 and 4.
+  const Network pair = cedplan::testing::twoInverters(0.0, 1.0);
   const auto rate = fastestSlowestDecayRate(pair);
   REQUIRE(rate.has_value());
   CHECK(*rate == Approx(3.0 * (0.5 + 0.25)).epsilon(1e-12));
 
-  const Network single("single", {a}, {}, {});
+  const Network single("single", {pair.bus(BusIndex{0})}, {}, {});
   CHECK_FALSE(fastestSlowestDecayRate(single).has_value());
 }

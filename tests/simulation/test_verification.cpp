@@ -72,23 +72,8 @@ TEST_CASE("radial examples: plain droop loses synchronization exactly when Theor
 }
 
 TEST_CASE("the slowest decay rate estimate matches the two-bus closed form", "[verification]") {
-  // Two inverters, D = 1/R each, line B: linearized rate = B cos(theta) (1/D1 + 1/D2).
-  Bus a;
-  a.id = "a";
-  a.droop_gain = 0.5;  // D = 2
-  a.pg_min = -1;
-  a.pg_max = 1;
-  a.pl_max = 1;
-  Bus b = a;
-  b.id = "b";
-  b.droop_gain = 0.25;  // D = 4
-  Line line;
-  line.from = BusIndex{0};
-  line.to = BusIndex{1};
-  line.id = "a-b";
-  line.susceptance = 3.0;
-  line.pmax = 2.0;
-  const Network net("two", {a, b}, {line});
+  // Two inverters, D = 1/R each (2 and 4), line B: linearized rate = B cos(theta) (1/D1 + 1/D2).
+  const Network net = cedplan::testing::twoInverters(0.0, 2.0);
   Injections x{{0.6, 0.0}, {0.0, 0.6}};  // 0.6 p.u. from a to b: sin(theta) = 0.2
   const auto rate = slowestDecayRate(net, x);
   REQUIRE(rate.has_value());

@@ -106,4 +106,19 @@ BusIndex busId(const Network& network, const char* id) {
   return *b;
 }
 
+Network twoInverters(double load_damping, double pmax) {
+  Bus a;
+  a.id = "a";
+  a.kind = BusKind::Inverter;
+  a.droop_gain = 0.5;
+  a.load_damping = load_damping;
+  a.pg_min = -1;
+  a.pg_max = 1;
+  a.pl_max = 1;
+  Bus b = a;
+  b.id = "b";
+  b.droop_gain = 0.25;
+  return Network("pair", {a, b}, {{"a-b", BusIndex{0}, BusIndex{1}, 3.0, pmax, 0.0}}, {});
+}
+
 }  // namespace cedplan::testing
