@@ -70,7 +70,8 @@ std::optional<NoDeployableSetProof> noDeployableSetProof(FlowBoundEvaluator& eva
   return NoDeployableSetProof{capable.size(), bounds.method};
 }
 
-// Steps 2-3 for a key set whose placements are already made (chooseKeySet filters on them first).
+}  // namespace
+
 KeySetDeployment deployPlaced(FlowBoundEvaluator& evaluator, const KeyLineSet& key,
                               std::vector<KeyLinePlacement> placements, const DesignOptions& options) {
   KeySetDeployment deployment;
@@ -81,8 +82,6 @@ KeySetDeployment deployPlaced(FlowBoundEvaluator& evaluator, const KeyLineSet& k
   return deployment;
 }
 
-// The smallest satisficing set that admits a Definition 6.6 placement; among equals the one
-// needing the least gamma_max, then the first in search order. Its deployment is kept.
 std::optional<KeySetDeployment> chooseKeySet(FlowBoundEvaluator& evaluator, const SearchResult& search,
                                              const DesignOptions& options) {
   const Network& network = evaluator.network();
@@ -106,8 +105,6 @@ std::optional<KeySetDeployment> chooseKeySet(FlowBoundEvaluator& evaluator, cons
   }
   return best;
 }
-
-}  // namespace
 
 bool KeySetDeployment::deployable() const {
   return std::all_of(placements.begin(), placements.end(), [](const KeyLinePlacement& p) { return !p.options.empty(); });
@@ -291,7 +288,10 @@ std::vector<DesignCheck> checkDesign(const Network& network, const Design& desig
 // Theorem 5.1 with Definitions 6.6, 6.7 and Lemma 6.1
 Design designConfiguration(const Network& network, const DesignOptions& given) {
   const DesignOptions options = withWholeTimeLimit(given);
-  KeySelection selection = selectKeySet(network, options);
+  return assembleDesign(network, options, selectKeySet(network, options));
+}
+
+Design assembleDesign(const Network& network, const DesignOptions& options, KeySelection selection) {
   Design design;
   design.key = selection.deployment.key;
   design.key_source = options.key ? KeySource::Given : KeySource::Search;

@@ -5,6 +5,8 @@
 
 #include "cedplan/analysis/cut_check.hpp"
 #include "cedplan/analysis/design.hpp"
+#include "cedplan/analysis/rated_design.hpp"
+#include "cedplan/report/verdict_summary.hpp"
 #include "cedplan/analysis/flow_bounds.hpp"
 #include "cedplan/analysis/key_line_search.hpp"
 #include "cedplan/io/configuration_loader.hpp"
@@ -145,13 +147,16 @@ int runDesign(const GlobalOptions& global, const DesignCommand& command) {
   DesignOptions options = checkedDesignOptions(network, command.design, command.key);
   ProgressLine progress(progressWanted(global.quiet));  // Ctrl-C kills design as usual
   options.search.progress = Progress(progress);
-  const Design design = designConfiguration(network, options);
+  RatedDesignOptions rated_options;
+  rated_options.fixed_epsilon = command.fixed_epsilon;
+  const RatedDesign rated = designByWorstCase(network, options, rated_options);
   progress.finish();
-  emit(designReport(network, options, design), command.io.output);
-  if (!design.valid) {
-    std::cerr << "cedplan design: no valid configuration: " << designReason(network, design) << "\n";
+  emit(ratedDesignReport(network, options, rated), command.io.output);
+  if (!rated.design.valid) {
+    std::cerr << "cedplan design: no valid configuration: " << designReason(network, rated.design) << "\n";
     return kNoValidConfiguration;
   }
+  std::cerr << "cedplan design: " << ratedDesignSummary(network, rated) << "\n";
   return kDone;
 }
 

@@ -56,6 +56,7 @@ struct DesignCommand {
   NetworkOutput io;
   std::optional<std::string> key;  // --key: comma-separated line ids
   DesignOptions design;
+  bool fixed_epsilon = false;      // --epsilon was given: the ramp width is not searched
 };
 
 struct SimulateCommand {

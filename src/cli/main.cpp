@@ -133,7 +133,10 @@ int dispatch(int argc, char** argv) {
   if (bounds_cmd->parsed()) return runBounds(global, bounds);
   if (search_cmd->parsed()) return runSearch(global, search);
   if (cuts_cmd->parsed()) return runCuts(global, cuts);
-  if (design_cmd->parsed()) return runDesign(global, design);
+  if (design_cmd->parsed()) {
+    design.fixed_epsilon = design_cmd->count("--epsilon") > 0;  // given: no epsilon search
+    return runDesign(global, design);
+  }
   if (simulate_cmd->parsed()) return runSimulate(global, simulate);
   if (run_cmd->parsed()) return runRun(global, run);
   if (batch_cmd->parsed()) {

@@ -8,6 +8,7 @@
 #include "cedplan/report/outcome_text.hpp"
 #include "cedplan/simulation/main_job.hpp"
 #include "cedplan/report/svg_writer.hpp"
+#include "cedplan/report/verdict_summary.hpp"
 #include "html_diagram_input.hpp"
 #include "html_json_access.hpp"
 #include "html_scenario_plots.hpp"
@@ -46,12 +47,6 @@ std::string joined(const std::vector<std::string>& items, const std::string& emp
 std::string setText(const std::vector<std::string>& items) { return "{" + joined(items, "") + "}"; }
 std::string range(double lo, double hi) { return "[" + num(lo) + ", " + num(hi) + "]"; }
 
-const Json* topologyBus(const Json& report, const std::string& id) {
-  for (const Json& b : member(member(report, "topology"), "buses"))
-    if (text(b, "id") == id) return &b;
-  return nullptr;
-}
-
 std::string verdictExplanation(const std::string& status) {
   switch (parseEnum<Verdict>(status).value_or(Verdict::Invalid)) {
     case Verdict::Valid:
@@ -84,29 +79,25 @@ std::string cedSummary(const Json& report, const NetworkDiagramSpec& diagram) {
   return out.empty() ? "none" : out;
 }
 
-std::string ratingNeeds(const Json& report) {
-  std::string out;
-  for (const Json& c : member(report, "configuration")) {
-    if (flag(c, "within_rating", true)) continue;
-    const Json& need = member(c, "rating_needed");
-    if (!need.is_array() || need.size() != 2) continue;
-    const std::string bus = text(c, "bus");
-    if (!out.empty()) out += "<br>";
-    out += "bus " + esc(bus) + " needs P_G in " + range(number(need[0]), number(need[1])) + " p.u.";
-    if (const Json* b = topologyBus(report, bus))
-      out += " (the file rates it " + range(number(*b, "pg_min"), number(*b, "pg_max")) + ")";
-  }
-  return out.empty() ? "none: every CED inverter within its rating" : "<span class=\"warn\">" + out + "</span>";
+// The rating row: what the worst-case duty bound says, from the verdict itself.
+std::string ratingRow(const VerdictSummary& verdict) {
+  const bool within = verdict.rating_status == RatingStatus::WithinRating;
+  if (within || verdict.rating_status == RatingStatus::NotBounded) return esc(ratingSentence(verdict));
+  return "<span class=\"warn\">" + esc(ratingSentence(verdict)) + "</span>";
 }
 
 std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
-  const Json& v = member(report, "verdict");
+  const VerdictSummary verdict = verdictFromJson(member(report, "verdict"));
   const Json& design = member(report, "design");
-  std::string status = text(v, "status", "invalid");
+  std::string status = toString(verdict.status);
   if (flag(report, "interrupted")) status = "interrupted";
-  const double n = number(v, "scenarios");
-  const double failures = number(v, "ced_failures");
+  // The figures as data attributes: the same values the JSON verdict holds (checked by the tests).
   std::string out = "<section id=\"verdict\" class=\"verdict " + esc(status) + "\" data-verdict=\"" + esc(status) +
+                    "\" data-control=\"" + esc(toString(verdict.control)) + "\" data-scenarios=\"" +
+                    std::to_string(verdict.scenarios) + "\" data-held=\"" + std::to_string(verdict.ced_held) +
+                    "\" data-droop-overloads=\"" + std::to_string(verdict.droop_overloads) +
+                    "\" data-droop-losses=\"" + std::to_string(verdict.droop_losses) + "\" data-rating-status=\"" +
+                    esc(toString(verdict.rating_status)) + "\" data-rating-excess=\"" + num(verdict.rating_excess, 12) +
                     "\">\n<div class=\"status\">Verdict: " + esc(status) + "</div>\n<p class=\"why\">" +
                     esc(verdictExplanation(status)) + "</p>\n<table>\n";
   const auto row = [&](const std::string& what, const std::string& value) {
@@ -119,20 +110,23 @@ std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
                    : flag(design, "valid") ? esc(setText(key))
                                            : esc(setText(key)) + " (the smallest satisficing set; not deployable)");
   row("CED inverters", cedSummary(report, diagram));
-  row("scenarios held under CED",
-      (failures == 0 ? "<span class=\"ok\">" : "<span class=\"bad\">") + num(n - failures) + " of " + num(n) + "</span>");
-  if (member(v, "droop_overloads").is_number())
-    row("plain droop overloaded a line", num(number(v, "droop_overloads")) + " of " + num(n));
-  row("plain droop lost synchronization", num(number(v, "droop_losses")) + " of " + num(n));
-  const Json& worst = member(v, "worst_line_loading");
-  if (worst.is_object() && !text(worst, "line").empty())
-    row("worst line loading under CED", "max |P|/pmax = " + num(number(worst, "max_abs_flow_over_pmax")) + " on " +
-                                            esc(text(worst, "line")) + " in scenario " + esc(text(worst, "scenario")));
-  row("rating needed", ratingNeeds(report));
-  if (member(v, "theorem_3_1_mismatches").is_number())
-    row("Theorem 3.1 vs plain droop", num(number(v, "theorem_3_1_mismatches")) + " disagreements");
+  const bool held_all = verdict.ced_held == verdict.scenarios;
+  row(verdict.control == VerifiedControl::DroopOnly ? "verified"
+      : verdict.ced_inverters == 0                  ? "scenarios held (plain droop everywhere)"
+                                                    : "scenarios held under CED",
+      verdict.control == VerifiedControl::DroopOnly
+          ? esc(heldSentence(verdict))
+          : (held_all ? "<span class=\"ok\">" : "<span class=\"bad\">") + std::to_string(verdict.ced_held) + " of " +
+                std::to_string(verdict.scenarios) + "</span>" +
+                (verdict.worst_ced_loading ? ", max |P|/pmax = " + num(verdict.worst_ced_loading->ratio) + " on " +
+                                                 esc(verdict.worst_ced_loading->line) + " in scenario " +
+                                                 esc(verdict.worst_ced_loading->scenario)
+                                           : std::string()));
+  row("plain droop", esc(droopSentence(verdict)));
+  row("rating (worst case over the range)", ratingRow(verdict));
+  row("Theorem 3.1 vs plain droop", std::to_string(verdict.theorem_3_1_mismatches) + " disagreements");
   out += "</table>\n";
-  const std::vector<std::string> reasons = strings(member(v, "reasons"));
+  const std::vector<std::string>& reasons = verdict.reasons;
   if (!reasons.empty()) {
     out += "<h4>Why</h4>\n<ul>\n";
     for (std::size_t i = 0; i < reasons.size() && i < kReasonsShown; ++i) out += "<li>" + esc(reasons[i]) + "</li>\n";
@@ -271,9 +265,12 @@ std::string scenarioTable(const Json& report, const std::vector<html::PlottedSce
     const Json& t31 = member(s, "theorem_3_1");
     out += "<tr><td class=\"num\">" + std::to_string(i + 1) + "</td>" +
            td(is_plotted ? "<a href=\"#scenario-" + std::to_string(i) + "\">" + name + "</a>" : name) +
-           td(esc(text(s, "origin"))) + yesNoCell(flag(ced, "synchronized"), true) +
-           "<td class=\"num" + std::string(loading.ratio > 1.001 ? " bad" : "") + "\">" + num(loading.ratio) +
-           " (" + esc(loading.line) + ")</td>" + yesNoCell(within, true) + yesNoCell(flag(droop, "synchronized"), true) +
+           td(esc(text(s, "origin"))) +
+           (ced.is_null() ? td("not run") + td("") + td("")
+                          : yesNoCell(flag(ced, "synchronized"), true) + "<td class=\"num" +
+                                std::string(loading.ratio > 1.001 ? " bad" : "") + "\">" + num(loading.ratio) + " (" +
+                                esc(loading.line) + ")</td>" + yesNoCell(within, true)) +
+           yesNoCell(flag(droop, "synchronized"), true) +
            td(flag(slip, "detected") ? "t = " + formatNumber(number(slip, "time"), 2) + " s, " +
                                            esc(joined(strings(member(slip, "lines"))))
                                      : "") +
@@ -294,7 +291,9 @@ std::string lineLoadingTable(const Json& report) {
     return "<td class=\"num" + std::string(ratio > 1.001 ? " bad" : "") + "\">" + num(ratio) + "</td>";
   };
   for (const Json& r : rows)
-    out += "<tr>" + td(esc(text(r, "line"))) + cell(number(r, "ced_max_loading")) + td(esc(text(r, "ced_scenario"))) +
+    out += "<tr>" + td(esc(text(r, "line"))) +
+           (member(r, "ced_max_loading").is_null() ? td("not run") : cell(number(r, "ced_max_loading"))) +
+           td(esc(text(r, "ced_scenario"))) +
            cell(number(r, "droop_max_loading")) + td(esc(text(r, "droop_scenario"))) + "</tr>\n";
   return out + "</table>\n</section>\n";
 }

@@ -26,6 +26,7 @@ std::string num(double v) { return formatSignificant(std::fabs(v) < 1e-9 ? 0.0 :
 
 bool cedFailed(const Json& scenario) {
   const Json& ced = member(scenario, "ced");
+  if (ced.is_null()) return false;  // a droop-only audit: no CED run to fail
   if (parseEnum<SimulationStatus>(text(ced, "status")) != SimulationStatus::Ok || !flag(ced, "synchronized")) return true;
   for (const Json& l : member(ced, "lines"))
     if (flag(l, "violated")) return true;
@@ -210,7 +211,8 @@ std::string scenarioSection(const Json& scenario, const PlottedScenario& plotted
                     " <span class=\"tag\">" + escapeXml(text(scenario, "origin")) + "</span> <span class=\"why\">" +
                     escapeXml(plotted.why) + "</span></h3>\n";
   const Json& t31 = member(scenario, "theorem_3_1");
-  out += "<div class=\"facts\"><div><h4>CED configuration</h4><ul>" + runFacts(ced, true) +
+  out += "<div class=\"facts\"><div><h4>CED configuration</h4><ul>" +
+         (ced.is_null() ? std::string("<li>not run: no valid design, plain droop audited only</li>") : runFacts(ced, true)) +
          "</ul></div><div><h4>Plain droop</h4><ul>" + runFacts(droop, false) +
          "</ul></div><div><h4>Theorem 3.1</h4><ul><li>loadability λ* = " +
          formatSignificant(number(t31, "loadability"), 4) + (flag(t31, "exact") ? " (exact: radial)" : "") +

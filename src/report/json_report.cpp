@@ -147,6 +147,58 @@ json cutsReport(const Network& network, const CutCheck& check) {
   return doc;
 }
 
+json dutyBoundJson(const Network& network, const InverterDuty& d) {
+  const Bus& bus = network.bus(d.bus);
+  const double slack = kDutyBoundSlack;
+  return {{"bus", bus.id},
+          {"pg_min", jsonNumber(bus.pg_min, "pg_min")},
+          {"pg_max", jsonNumber(bus.pg_max, "pg_max")},
+          {"duty_min", jsonNumber(d.sink.bound, "duty_min")},
+          {"duty_max", jsonNumber(d.supply.bound, "duty_max")},
+          {"proven", d.sink.proven && d.supply.proven},
+          {"within_rating", d.supplyExcess(bus) <= slack && d.sinkExcess(bus) <= slack},
+          {"excess", jsonNumber(d.supplyExcess(bus) + d.sinkExcess(bus), "excess")}};
+}
+
+json ratingReport(const Network& network, const DutyBounds& duties, const RatingAssessment& rating,
+                  const std::vector<DesignAlternative>& alternatives, std::optional<std::size_t> chosen) {
+  json inverters = json::array();
+  for (const InverterDuty& d : duties.inverters) {
+    json row = dutyBoundJson(network, d);
+    row["control"] = d.ced_line ? "ced" : "droop";
+    inverters.push_back(std::move(row));
+  }
+  json compared = json::array();
+  for (const DesignAlternative& a : alternatives) {
+    json ced = json::array();
+    for (const CedAssignment& c : a.ced)
+      ced.push_back({{"bus", network.bus(c.bus).id}, {"line", network.line(c.line).id},
+                     {"placement", toString(c.placement)}});
+    compared.push_back({{"key_lines", lineIdsJson(network, a.key)},
+                        {"ced", std::move(ced)},
+                        {"epsilon", jsonNumber(a.epsilon, "epsilon")},
+                        {"rating_status", toString(a.rating.status)},
+                        {"rating_excess", jsonNumber(a.rating.rating_excess, "rating_excess")},
+                        {"ced_duty", jsonNumber(a.rating.ced_duty, "ced_duty")}});
+  }
+  json out = {{"status", toString(rating.status)},
+              {"rating_excess", jsonNumber(rating.rating_excess, "rating_excess")},
+              {"ced_duty", jsonNumber(rating.ced_duty, "ced_duty")},
+              {"bound_status", toString(duties.status)},
+              {"inverters", std::move(inverters)},
+              {"alternatives", std::move(compared)},
+              {"chosen", chosen ? json(*chosen) : json(nullptr)}};
+  if (!duties.message.empty()) out["bound_message"] = duties.message;
+  return out;
+}
+
+json ratedDesignReport(const Network& network, const DesignOptions& options, const RatedDesign& rated) {
+  json doc = designReport(network, options, rated.design);
+  if (rated.design.valid)
+    doc["rating"] = ratingReport(network, rated.duties, rated.rating, rated.alternatives, rated.chosen);
+  return doc;
+}
+
 json designReport(const Network& network, const DesignOptions& options, const Design& design) {
   json doc;
   doc["command"] = "design";

@@ -15,8 +15,6 @@ std::string joinLineIds(const Network& network, const std::vector<LineIndex>& li
   return out;
 }
 
-namespace {
-
 std::string significant(double x) {
   std::ostringstream s;
   s.precision(7);
@@ -30,6 +28,8 @@ std::string fixed4(double x) {
   s << std::fixed << x;
   return s.str();
 }
+
+namespace {
 
 std::string exhaustiveNote(const SearchOptions& options, const SearchResult& result) {
   std::string note =

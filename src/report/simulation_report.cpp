@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cedplan/report/json_report.hpp"
+#include "cedplan/report/verdict_summary.hpp"
 
 namespace cedplan {
 
@@ -15,21 +16,6 @@ using json = nlohmann::ordered_json;
 namespace {
 
 bool isLossy(const Network& network) { return !network.isLossless(); }
-
-// One inverter's worst-case duty (analysis/duty_bounds.hpp): the bounds, whether each is attained
-// within the tolerance, and its rating against them.
-json dutyBoundJson(const Network& network, const InverterDuty& d) {
-  const Bus& bus = network.bus(d.bus);
-  const double slack = rating_tolerance::kDutySlack;
-  return {{"bus", bus.id},
-          {"pg_min", jsonNumber(bus.pg_min, "pg_min")},
-          {"pg_max", jsonNumber(bus.pg_max, "pg_max")},
-          {"duty_min", jsonNumber(d.sink.bound, "duty_min")},
-          {"duty_max", jsonNumber(d.supply.bound, "duty_max")},
-          {"proven", d.sink.proven && d.supply.proven},
-          {"within_rating", d.supplyExcess(bus) <= slack && d.sinkExcess(bus) <= slack},
-          {"excess", jsonNumber(d.supplyExcess(bus) + d.sinkExcess(bus), "excess")}};
-}
 
 // Rows of a flattened series block as arrays.
 json seriesRows(const std::vector<double>& block, std::size_t width, const char* what) {
@@ -184,18 +170,6 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
 json runReport(const Network& network, const DesignOptions& design_options, const MainJob& job, bool series) {
   const Verification& v = job.verification;
   const ControlConfiguration& control = job.rating.control;
-  // The figures that matter: worst line loading under CED, droop losses, Theorem 3.1 agreement.
-  double worst_ratio = 0.0;
-  std::string worst_line, worst_scenario;
-  for (const ScenarioVerification& sv : v.scenarios)
-    for (std::size_t l = 0; l < sv.ced.lines.size(); ++l) {
-      const double ratio = sv.ced.lines[l].max_abs_flow / network.line(LineIndex{l}).pmax;
-      if (ratio > worst_ratio) {
-        worst_ratio = ratio;
-        worst_line = network.line(LineIndex{l}).id;
-        worst_scenario = sv.scenario.name;
-      }
-    }
   json doc;
   doc["command"] = "run";
   doc["network"] = network.name();
@@ -203,23 +177,11 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     doc["interrupted"] = true;
     doc["stopped_by"] = toString(job.stopped_by);
   }
-  json reasons = json::array();
-  for (const std::string& r : verdictReasons(network, job)) reasons.push_back(r);
-  doc["verdict"] = {
-      {"status", toString(job.verdict)},
-      {"valid", job.verdict == Verdict::Valid},
-      {"reasons", std::move(reasons)},
-      {"scenarios", v.scenarios.size()},
-      {"ced_failures", v.ced_failures},
-      {"rating_failures", v.rating_failures},
-      {"droop_losses", v.droop_losses},
-      {"droop_inconclusive", v.droop_inconclusive},
-      {"droop_overloads", v.droop_overloads},
-      {"rating_excess", jsonNumber(job.rating_excess, "rating_excess")},
-      {"theorem_3_1_mismatches", v.prediction_mismatches},
-      {"worst_line_loading", {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
-  if (job.interrupted) doc["verdict"]["scenarios_planned"] = v.planned;
+  doc["verdict"] = verdictJson(summarizeVerdict(network, job));
   doc["design"] = designReport(network, design_options, job.design);
+  if (job.design.valid)
+    doc["design"]["rating"] = ratingReport(network, job.duties, assessRating(network, job.duties), job.alternatives,
+                                           job.chosen_alternative);
   json configuration = json::array();
   for (std::size_t i = 0; i < control.ced.size(); ++i) {
     const CedControl& c = control.ced[i];
@@ -252,7 +214,8 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
       return v.scenarios[*i].scenario.name;
     };
     line_loading.push_back({{"line", network.line(row.line).id},
-                            {"ced_max_loading", jsonNumber(row.ced_max_loading, "ced_max_loading")},
+                            {"ced_max_loading", row.ced_scenario ? jsonNumber(row.ced_max_loading, "ced_max_loading")
+                                                                 : json(nullptr)},
                             {"ced_scenario", name(row.ced_scenario)},
                             {"droop_max_loading", jsonNumber(row.droop_max_loading, "droop_max_loading")},
                             {"droop_scenario", name(row.droop_scenario)}});
@@ -285,7 +248,8 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     p["droop_outcome_consistent"] = sv.prediction.exact ? (sv.prediction.equilibrium_excluded != sv.droop.synchronized)
                                                         : consistent;
     json entry = {{"name", sv.scenario.name}, {"origin", toString(sv.origin)}, {"theorem_3_1", std::move(p)}};
-    json ced = simulationReport(network, control, sv.scenario, sv.ced, "ced", series);
+    // A droop-only audit (no valid design) has no CED run: null, not an empty run.
+    json ced = sv.ced_ran ? simulationReport(network, control, sv.scenario, sv.ced, "ced", series) : json(nullptr);
     json droop = simulationReport(network, ControlConfiguration{}, sv.scenario, sv.droop, "droop", series);
     entry["ced"] = std::move(ced);
     entry["droop"] = std::move(droop);
@@ -308,7 +272,8 @@ std::string lineLoadingCsv(const Network& network, const Verification& verificat
   };
   std::string out = "line,ced_max_loading,ced_scenario,droop_max_loading,droop_scenario\r\n";
   for (const LineLoading& row : verification.line_loading)
-    out += field(network.line(row.line).id) + "," + number(row.ced_max_loading) + "," + scenario(row.ced_scenario) +
+    out += field(network.line(row.line).id) + "," + (row.ced_scenario ? number(row.ced_max_loading) : std::string()) + "," +
+           scenario(row.ced_scenario) +
            "," + number(row.droop_max_loading) + "," + scenario(row.droop_scenario) + "\r\n";
   return out;
 }
@@ -328,32 +293,21 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
   if (job.rating.control.ced.size() > kListedLines)
     out << "    ... and " << job.rating.control.ced.size() - kListedLines << " more CED inverters (see the JSON)\n";
   const Verification& v = job.verification;
+  const VerdictSummary verdict = summarizeVerdict(network, job);
   std::size_t file = 0, stress = 0, samples = 0;
-  double worst = 0.0;
-  std::string worst_line;
-  for (const ScenarioVerification& sv : v.scenarios) {
+  for (const ScenarioVerification& sv : v.scenarios)
     (sv.origin == ScenarioOrigin::File ? file : sv.origin == ScenarioOrigin::Stress ? stress : samples) += 1;
-    for (std::size_t l = 0; l < sv.ced.lines.size(); ++l) {
-      const double ratio = sv.ced.lines[l].max_abs_flow / network.line(LineIndex{l}).pmax;
-      if (ratio > worst) {
-        worst = ratio;
-        worst_line = network.line(LineIndex{l}).id;
-      }
-    }
-  }
   out << "  verified " << v.scenarios.size() << " scenarios (" << file << " from the file, " << stress << " stress, "
-      << samples << " samples): the configuration held " << v.scenarios.size() - v.ced_failures
-      << ", max |P|/pmax = " << worst << (worst_line.empty() ? "" : " on " + worst_line) << "\n";
-  out << "  plain droop overloaded a line in " << v.droop_overloads << " of them and lost synchronization in "
-      << v.droop_losses;
-  if (v.droop_inconclusive > 0) out << " (" << v.droop_inconclusive << " more had not settled by their end)";
+      << samples << " samples): " << heldSentence(verdict) << "\n";
+  out << "  " << droopSentence(verdict);
   if (network.isRadial() && network.isLossless())
     out << "; Theorem 3.1 (exact on this radial network) disagreed in " << v.prediction_mismatches;
   else if (network.isRadial())
     out << "; Theorem 3.1 (exact only without losses: this network has lines with G > 0) disagreed in "
         << v.prediction_mismatches;
+  out << "\n  " << ratingSentence(verdict);
   out << "\n  verdict: " << toString(job.verdict) << "\n";
-  const std::vector<std::string> reasons = verdictReasons(network, job);
+  const std::vector<std::string>& reasons = verdict.reasons;
   for (std::size_t i = 0; i < reasons.size() && i < 5; ++i) out << "    - " << reasons[i] << "\n";
   if (reasons.size() > 5) out << "    - ... and " << reasons.size() - 5 << " more in the report\n";
   return out.str();

@@ -7,25 +7,6 @@ namespace cedplan {
 
 namespace {
 
-std::string fixed(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << std::fixed << x;
-  return s.str();
-}
-
-// Every point the configuration must serve: the generated ones and each piece of each scenario.
-std::vector<RangePoint> ratingPoints(const Network& network, const VerificationPoints& generated) {
-  std::vector<RangePoint> points = generated.stress;
-  points.insert(points.end(), generated.samples.begin(), generated.samples.end());
-  for (const Scenario& s : network.scenarios()) {
-    points.push_back({s.name + " at 0", inputsAt(s, network.numBuses(), 0.0)});
-    for (const ScenarioStep& step : s.steps)
-      points.push_back({s.name + " at " + fixed(step.at), inputsAt(s, network.numBuses(), step.at)});
-  }
-  return points;
-}
-
 // Rating from the worst-case bound: each CED choice's rating_min/max and within_rating, and the
 // total excess over all inverters.
 void rateByBound(const Network& network, MainJob& job) {
@@ -119,6 +100,27 @@ void judge(const Network& network, MainJob& job) {
                                 : Verdict::Valid;
 }
 
+// The rating choices of the chosen design: its epsilon and gamma_max per CED inverter and why
+// (rateByBound fills in the rating each needs).
+RatingResult ratingOf(const RatedDesign& rated, bool fixed_epsilon) {
+  RatingResult rating;
+  rating.control = rated.control;
+  const bool within = rated.rating.status == RatingStatus::WithinRating;
+  for (const CedControl& c : rated.control.ced) {
+    CedRatingChoice choice;
+    choice.bus = c.bus;
+    choice.line = c.line;
+    choice.epsilon = c.epsilon;
+    choice.gamma_max = c.gamma_max;
+    choice.reason = fixed_epsilon ? "epsilon fixed by --epsilon"
+                    : within      ? "the largest candidate epsilon whose worst-case duty bound stays within rating"
+                                  : "no candidate epsilon keeps the worst-case duty within rating: the one with the "
+                                    "least rating excess";
+    rating.choices.push_back(std::move(choice));
+  }
+  return rating;
+}
+
 }  // namespace
 
 MainJob runMainJob(const Network& network, const MainJobOptions& options) {
@@ -130,35 +132,36 @@ MainJob runMainJob(const Network& network, const MainJobOptions& options) {
   DesignOptions design_options = options.design;
   design_options.search.progress = progress;
   if (options.epsilon) design_options.epsilon = *options.epsilon;  // fixed: the design starts there too
-  job.design = designConfiguration(network, design_options);
-  RatingOptions rating_options;
-  if (options.epsilon) rating_options.epsilons = {*options.epsilon};
-  rating_options.progress = progress;
+  // The design chosen by its worst-case duties (key set, placement, epsilon); the bound decides
+  // the rating, and its corners are simulated too.
+  RatedDesignOptions rated_options;
+  rated_options.fixed_epsilon = options.epsilon.has_value();
+  RatedDesign rated = designByWorstCase(network, design_options, rated_options);
   VerificationOptions verification_options = options.verification;
   verification_options.progress = progress;
   VerificationPoints generated = verificationPoints(network, verification_options);
-  // Each stage ends early on a stop request; the later ones are then skipped.
   const auto interrupted = [&] {
-    return progress.stopRequested() || (job.design.search && job.design.search->interrupted());
+    return progress.stopRequested() || rated.stopped || (rated.design.search && rated.design.search->interrupted());
   };
-  if (job.design.valid && !interrupted()) {
-    job.rating = rateCedInverters(network, job.design, ratingPoints(network, generated), rating_options);
-  } else {
-    job.rating.control = controlFromDesign(job.design);
-  }
-  // The worst case over the whole range decides the rating; its corners are simulated too.
-  if (job.design.valid && !interrupted()) {
-    DutyBoundOptions duty_options;
-    duty_options.stop = progress;
-    job.duties = boundInverterDuties(network, job.rating.control, duty_options);
+  job.design = std::move(rated.design);
+  job.rating = ratingOf(rated, options.epsilon.has_value());
+  if (!job.design.valid) job.rating = RatingResult{};  // nothing to deploy: the run audits plain droop
+  job.alternatives = std::move(rated.alternatives);
+  job.chosen_alternative = rated.chosen;
+  if (job.design.valid) {
+    job.duties = std::move(rated.duties);
     rateByBound(network, job);
     for (RangePoint& p : dutyCorners(network, job.duties)) generated.stress.push_back(std::move(p));
   }
   if (interrupted()) {
     job.interrupted = true;
     job.verification.planned = network.scenarios().size() + generated.stress.size() + generated.samples.size();
-  } else {
+  } else if (job.design.valid) {
     job.verification = verifyConfiguration(network, job.rating.control, verification_options, generated);
+    job.interrupted = job.verification.interrupted;
+  } else {
+    // No valid design: there is no configuration to verify, so plain droop alone is audited.
+    job.verification = verifyDroopOnly(network, verification_options, generated);
     job.interrupted = job.verification.interrupted;
   }
   if (job.interrupted) job.stopped_by = progress.interruptRequested() ? StopCause::Interrupted : StopCause::TimeLimit;

@@ -56,7 +56,7 @@ std::vector<LineLoading> lineLoading(const Network& network, const std::vector<S
     }
   };
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
-    take(scenarios[i].ced, i, &LineLoading::ced_max_loading, &LineLoading::ced_scenario);
+    if (scenarios[i].ced_ran) take(scenarios[i].ced, i, &LineLoading::ced_max_loading, &LineLoading::ced_scenario);
     take(scenarios[i].droop, i, &LineLoading::droop_max_loading, &LineLoading::droop_scenario);
   }
   return rows;
@@ -74,6 +74,9 @@ std::vector<std::size_t> underRated(const Network& network, const ControlConfigu
   return out;
 }
 
+Verification verifyScenarios(const Network& network, const ControlConfiguration* control,
+                             const VerificationOptions& options, VerificationPoints points);
+
 }  // namespace
 
 std::vector<OptionProblem> verificationOptionProblems(const VerificationOptions& options) {
@@ -85,7 +88,7 @@ std::vector<OptionProblem> verificationOptionProblems(const VerificationOptions&
 }
 
 bool ScenarioVerification::cedHolds() const {
-  return ced.status == SimulationStatus::Ok && ced.synchronized && ced_violations.empty();
+  return ced_ran && ced.status == SimulationStatus::Ok && ced.synchronized && ced_violations.empty();
 }
 
 // Theorem 3.1 (SPEC §4) at each piece of the scenario
@@ -121,7 +124,19 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
 
 Verification verifyConfiguration(const Network& network, const ControlConfiguration& control,
                                  const VerificationOptions& options, VerificationPoints points) {
+  return verifyScenarios(network, &control, options, std::move(points));
+}
+
+Verification verifyDroopOnly(const Network& network, const VerificationOptions& options, VerificationPoints points) {
+  return verifyScenarios(network, nullptr, options, std::move(points));
+}
+
+namespace {
+
+Verification verifyScenarios(const Network& network, const ControlConfiguration* control,
+                             const VerificationOptions& options, VerificationPoints points) {
   Verification out;
+  out.droop_only = control == nullptr;
   // The file's scenarios, then one step scenario per generated point, made when its turn comes
   // (its duration needs a steady state and its slowest mode: work that a stop must also cut).
   struct Planned {
@@ -161,18 +176,21 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
     Scenario scenario = scenarioOf(planned);
     ScenarioVerification v;
     v.origin = planned.origin;
-    v.ced = simulate(network, control, scenario, simulation);
+    v.ced_ran = control != nullptr;
+    if (v.ced_ran) v.ced = simulate(network, *control, scenario, simulation);
     v.droop = simulate(network, droop, scenario, simulation);
     if (v.ced.status == SimulationStatus::Stopped || v.droop.status == SimulationStatus::Stopped) {
       out.interrupted = true;  // a run cut short proves nothing: the scenario is not counted
       break;
     }
     v.prediction = predictDroop(network, scenario);
-    v.ced_violations = violations(network, v.ced, options.flow_tolerance);
-    v.under_rated = underRated(network, control, v.ced);
+    if (v.ced_ran) {
+      v.ced_violations = violations(network, v.ced, options.flow_tolerance);
+      v.under_rated = underRated(network, *control, v.ced);
+      if (!v.cedHolds()) ++out.ced_failures;
+      if (!v.under_rated.empty()) ++out.rating_failures;
+    }
     v.scenario = std::move(scenario);
-    if (!v.cedHolds()) ++out.ced_failures;
-    if (!v.under_rated.empty()) ++out.rating_failures;
     const bool droop_ran = v.droop.status == SimulationStatus::Ok ||
                            v.droop.status == SimulationStatus::NoInitialEquilibrium;
     if (!droop_ran) ++out.droop_failures;
@@ -190,5 +208,7 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
   out.line_loading = lineLoading(network, out.scenarios);
   return out;
 }
+
+}  // namespace
 
 }  // namespace cedplan

@@ -340,9 +340,11 @@ TEST_CASE("progress: run --time-limit bounds the whole run, which ends stopped b
   CHECK(doc["stopped_by"] == "time_limit");
   CHECK(doc["verdict"]["status"] == "interrupted");
   CHECK(doc["verdict"]["valid"] == false);
-  // 2015 with the 4 duty corners; 2011 when the limit ran out before the duty bound (slow builds).
+  // 1 from the file + 2000 samples, with up to 10 stress points and 4 duty corners: fewer of those
+  // when the limit ran out during the design's comparison of alternatives or the stress LPs.
   const std::size_t planned = doc["verdict"]["scenarios_planned"].get<std::size_t>();
-  CHECK((planned == 2015 || planned == 2011));
+  CHECK(planned >= 2001);
+  CHECK(planned <= 2015);
   CHECK(doc["verdict"]["scenarios"].get<std::size_t>() < planned);
   for (const json& s : doc["scenarios"]) CHECK(s["ced"]["status"] == "ok");  // a cut-short run is never kept
   CHECK_THAT(doc["verdict"]["reasons"][0].get<std::string>(), Catch::Contains("stopped by the time limit after"));

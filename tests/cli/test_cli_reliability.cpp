@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cedplan/analysis/design.hpp"
+#include "cedplan/analysis/rated_design.hpp"
 #include "cedplan/analysis/flow_bounds.hpp"
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/report/json_report.hpp"
@@ -249,10 +250,10 @@ TEST_CASE("reliability: JSON numbers round-trip to the library's doubles bit for
       CHECK(bitsOf(numberOf(doc["lines"][l]["lb"])) == bitsOf(bounds.lines[l].lb));
     }
   }
-  SECTION("design vs designConfiguration: tau, gamma_max, epsilon") {
+  SECTION("design vs designByWorstCase: tau, gamma_max, epsilon") {
     const std::string path = sourcePath("examples/grid_tied3.yaml");
     const cedplan::Network network = cedplan::loadNetwork(path);
-    const cedplan::Design design = cedplan::designConfiguration(network, cedplan::DesignOptions{});
+    const cedplan::Design design = cedplan::designByWorstCase(network, cedplan::DesignOptions{}).design;
     REQUIRE(design.valid);
     const CliResult cli = runCli({"design", path});
     REQUIRE(cli.exit_code == 0);

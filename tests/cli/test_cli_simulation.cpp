@@ -45,7 +45,8 @@ const json& byId(const json& rows, const std::string& key, const std::string& id
 
 TEST_CASE("simulate: the designed grid-tied configuration holds the tie line and synchronizes at 0", "[cli][simulate]") {
   const std::string cfg = tempPath("cfg.json");
-  REQUIRE(runCli({"design", kGrid, "--method", "faithful", "-o", cfg}).exit_code == 0);  // gamma_max 1.1*19/3.5
+  // gamma_max 1.1*19/3.5; --epsilon fixes the ramp (no search over the candidates)
+  REQUIRE(runCli({"design", kGrid, "--method", "faithful", "--epsilon", "0.2", "-o", cfg}).exit_code == 0);
   const CliResult r = runCli({"simulate", kGrid, "--config", cfg, "--scenario", "table-6.6"});
   REQUIRE(r.exit_code == 0);
   const json doc = parse(r);

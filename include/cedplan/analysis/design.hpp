@@ -167,6 +167,15 @@ struct Design {
 [[nodiscard]] std::vector<CedDesign> sizeGains(const Network& network, const KeyLineSet& key, const FlowBounds& bounds,
                                                const std::vector<KeyLinePlacement>& placements,
                                                const DesignOptions& options);
+// Steps 2 and 3 for a key set whose placements are already made (each KeyLinePlacement's options
+// are the ones sizeGains may choose among).
+[[nodiscard]] KeySetDeployment deployPlaced(FlowBoundEvaluator& evaluator, const KeyLineSet& key,
+                                            std::vector<KeyLinePlacement> placements, const DesignOptions& options);
+// Among the search's candidates, the smallest satisficing set that admits a Definition 6.6
+// placement under options.placement; among equals the one needing the least gamma_max, then the
+// first in search order. Its deployment is kept. None when no candidate is deployable.
+[[nodiscard]] std::optional<KeySetDeployment> chooseKeySet(FlowBoundEvaluator& evaluator, const SearchResult& search,
+                                                           const DesignOptions& options);
 // Steps 2 and 3 with the bounds, for one key set; `evaluator` bounds the design's network with
 // options.bounds() (one per network, reused across the candidate key sets).
 [[nodiscard]] KeySetDeployment deployKeySet(FlowBoundEvaluator& evaluator, const KeyLineSet& key,
@@ -182,6 +191,10 @@ inline constexpr double kSearchShareOfTimeLimit = 0.5;
 // deadline S from now (every later step stops at it, marked incomplete) and the search S/2.
 // Unchanged without a time limit (the search then stops at its default_time_limit).
 [[nodiscard]] DesignOptions withWholeTimeLimit(const DesignOptions& options);
+
+// Step 4 on a finished selection: the Design with its checks (designConfiguration without the
+// search). `options` already carries its whole time limit (withWholeTimeLimit).
+[[nodiscard]] Design assembleDesign(const Network& network, const DesignOptions& options, KeySelection selection);
 
 // Key set, placement and gains: Theorem 5.1, Definitions 6.6 and 6.7, Lemma 6.1.
 // Precondition: optionProblems(options) is empty. search.time_limit bounds the whole design

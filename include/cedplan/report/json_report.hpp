@@ -10,6 +10,7 @@
 
 #include "cedplan/analysis/cut_check.hpp"
 #include "cedplan/analysis/design.hpp"
+#include "cedplan/analysis/rated_design.hpp"
 #include "cedplan/analysis/flow_bounds.hpp"
 #include "cedplan/analysis/key_line_search.hpp"
 #include "cedplan/model/network.hpp"
@@ -44,6 +45,18 @@ inline constexpr const char* kUnboundedCycleHint =
                                           const Design& design);
 
 // Pretty-printed with a final newline; numbers round-trip (shortest representation).
+// One inverter's worst-case duty (analysis/duty_bounds.hpp) against its rating.
+[[nodiscard]] nlohmann::ordered_json dutyBoundJson(const Network& network, const InverterDuty& duty);
+// The design's `rating` block (issue 11 items 5, 6): what the worst-case duty bound says of the
+// chosen configuration, per inverter, and every alternative designByWorstCase compared.
+[[nodiscard]] nlohmann::ordered_json ratingReport(const Network& network, const DutyBounds& duties,
+                                                  const RatingAssessment& rating,
+                                                  const std::vector<DesignAlternative>& alternatives,
+                                                  std::optional<std::size_t> chosen);
+// designReport of the chosen design with its `rating` block.
+[[nodiscard]] nlohmann::ordered_json ratedDesignReport(const Network& network, const DesignOptions& options,
+                                                       const RatedDesign& rated);
+
 [[nodiscard]] std::string toJsonText(const nlohmann::ordered_json& document);
 
 }  // namespace cedplan

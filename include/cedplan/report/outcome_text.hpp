@@ -17,6 +17,10 @@ namespace cedplan {
 inline constexpr std::size_t kListedLines = 20;
 [[nodiscard]] std::string joinLineIds(const Network& network, const std::vector<LineIndex>& lines);
 
+// Numbers in sentences: 7 significant digits; 4 decimals (powers in p.u.).
+[[nodiscard]] std::string significant(double x);
+[[nodiscard]] std::string fixed4(double x);
+
 [[nodiscard]] std::string stopText(SearchStop stop, const SearchOptions& options);
 
 // What the search's answer means for its test, and how it ended (the JSON `note`).

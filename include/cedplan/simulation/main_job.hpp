@@ -10,6 +10,7 @@
 
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/duty_bounds.hpp"
+#include "cedplan/analysis/rated_design.hpp"
 #include "cedplan/simulation/ced_rating.hpp"
 #include "cedplan/simulation/verification.hpp"
 
@@ -74,10 +75,14 @@ struct VerdictReason {
 struct MainJob {
   Design design;
   RatingResult rating;           // epsilon and gamma_max per CED inverter; ratings needed from `duties`
+                                 // (designByWorstCase chose them; rating.duties stays empty)
   // Worst-case steady P_G of every inverter under rating.control over the whole range (a bound;
   // rating.choices[].rating_min/max and within_rating come from it, not from samples).
   DutyBounds duties;
   double rating_excess = 0.0;    // sum over inverters of how far their duty bound leaves their rating
+  // The alternatives designByWorstCase bounded (key set, placement, epsilon) and the one chosen.
+  std::vector<DesignAlternative> alternatives;
+  std::optional<std::size_t> chosen_alternative;
   Verification verification;
   Verdict verdict = Verdict::Invalid;
   std::vector<VerdictReason> reasons;  // why the verdict is not Valid, in the order found

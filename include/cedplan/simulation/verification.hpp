@@ -75,12 +75,13 @@ struct DroopPrediction {
 struct ScenarioVerification {
   Scenario scenario;
   ScenarioOrigin origin = ScenarioOrigin::File;
+  bool ced_ran = true;   // false in a droop-only audit (verifyDroopOnly): `ced` is empty
   SimulationResult ced;
   SimulationResult droop;
   DroopPrediction prediction;
   std::vector<LineIndex> ced_violations;  // lines whose max |P| exceeded pmax (beyond tolerance)
   std::vector<std::size_t> under_rated;   // CED entries whose final P_G left [pg_min, pg_max]
-  [[nodiscard]] bool cedHolds() const;    // ok, synchronized, no violation
+  [[nodiscard]] bool cedHolds() const;    // ran, ok, synchronized, no violation
 };
 
 // One line's worst loading over the verified scenarios, under each control: max over time and
@@ -111,6 +112,7 @@ struct Verification {
   std::size_t prediction_mismatches = 0;  // radial: droop outcome differs from Theorem 3.1
   std::size_t planned = 0;                // scenarios to verify; scenarios.size() unless interrupted
   bool interrupted = false;               // stopped by options.progress: `scenarios` is a prefix
+  bool droop_only = false;                // no configuration was verified (verifyDroopOnly)
 };
 
 // The generated operating points: per-line stress extremes and seeded random points.
@@ -128,6 +130,11 @@ struct VerificationPoints {
 // The same over points already generated (verificationPoints with the same options).
 [[nodiscard]] Verification verifyConfiguration(const Network& network, const ControlConfiguration& control,
                                                const VerificationOptions& options, VerificationPoints points);
+
+// The same scenarios under plain droop alone: the audit of a network with no valid design
+// (ScenarioVerification::ced_ran false, CED counters 0).
+[[nodiscard]] Verification verifyDroopOnly(const Network& network, const VerificationOptions& options,
+                                           VerificationPoints points);
 
 // Theorem 3.1 at every piece of the scenario.
 [[nodiscard]] DroopPrediction predictDroop(const Network& network, const Scenario& scenario);
