@@ -570,6 +570,8 @@ DutyBounds boundInverterDuties(const Network& network, const ControlConfiguratio
   for (std::size_t b = 0; b < network.numBuses(); ++b) {
     const BusIndex bus{b};
     if (network.bus(bus).kind != BusKind::Inverter) continue;
+    if (!options.buses.empty() && std::find(options.buses.begin(), options.buses.end(), bus) == options.buses.end())
+      continue;
     InverterDuty duty;
     duty.bus = bus;
     for (const CedControl& c : control.ced)

@@ -46,6 +46,9 @@ struct DutyBoundOptions {
   // The same on a meshed network, where free loop flows keep the relaxation loose whatever the
   // branching (the angle law is not in it): more LPs would not tighten the bound much.
   std::size_t max_nodes_meshed = 60;
+  // The inverters to bound (bus order kept); empty: every inverter. An oracle that needs one
+  // inverter's duty (a bisection on a range limit, analysis/remedies.hpp) solves only its LPs.
+  std::vector<BusIndex> buses;
   // Looked at before each LP; a stop leaves the status Stopped.
   Progress stop;
 };
@@ -90,7 +93,7 @@ struct EnumNames<DutyBoundsStatus> {
 struct DutyBounds {
   DutyBoundsStatus status = DutyBoundsStatus::Ok;
   std::string message;
-  std::vector<InverterDuty> inverters;  // every inverter bus, in bus order
+  std::vector<InverterDuty> inverters;  // every inverter bus (or options.buses), in bus order
 
   [[nodiscard]] const InverterDuty* find(BusIndex bus) const;
 };

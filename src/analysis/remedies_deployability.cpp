@@ -1,0 +1,219 @@
+// Remedies for a design without a deployable key set (include/cedplan/analysis/remedies.hpp):
+// add_ced_inverter and uprate_line.
+#include <algorithm>
+#include <cmath>
+
+#include "cedplan/analysis/remedies.hpp"
+#include "remedy_support.hpp"
+
+namespace cedplan {
+
+using namespace remedy_detail;
+
+namespace {
+
+std::string busName(const Network& network, BusIndex bus) { return "bus " + network.bus(bus).id; }
+
+// One bus set with the ratings its added inverters settled at, and the design that uses them.
+struct Settled {
+  std::vector<BusChange> changes;
+  Design design;
+  DutyBounds duties;
+  double added_range = 0.0;  // sum of the added ratings' widths
+  std::size_t passes = 0;
+};
+
+// The fixed point of the added inverters' ratings (Lemma 6.2's assumption for them): design,
+// bound the duties, widen each added rating to its duty bound (rounded outward), until the
+// design is valid and every added inverter's duty bound lies within its rating. Ratings only
+// widen, so the flow bounds only grow: a pass whose design is not valid ends the attempt.
+std::optional<Settled> settleAddedRatings(const Network& network, const DesignOptions& options,
+                                          const std::vector<BusIndex>& buses, const RemedyOptions& remedy_options,
+                                          std::size_t& designs) {
+  const double gain = typicalDroopGain(network);
+  Settled s;
+  for (const BusIndex b : buses) s.changes.push_back({b, network.bus(b).pg_min, network.bus(b).pg_max, gain});
+  for (s.passes = 1; s.passes <= remedy_options.max_duty_iterations; ++s.passes) {
+    if (remedy_options.progress.stopRequested()) return std::nullopt;
+    const Network converted = withBusChanges(network, s.changes);
+    s.design = designConfiguration(converted, options);
+    ++designs;
+    if (!s.design.valid) return std::nullopt;
+    s.duties = boundInverterDuties(converted, controlFromDesign(s.design), remedy_options.duty);
+    if (s.duties.status != DutyBoundsStatus::Ok) return std::nullopt;
+    bool widened = false;
+    for (BusChange& c : s.changes) {
+      const InverterDuty* d = s.duties.find(c.bus);
+      if (d == nullptr) return std::nullopt;
+      if (!withinDutyTolerance(d->supply.bound - c.pg_max, c.pg_max, remedy_options.duty)) {
+        c.pg_max = roundUp(d->supply.bound, remedy_options.rating_step);
+        widened = true;
+      }
+      if (!withinDutyTolerance(c.pg_min - d->sink.bound, c.pg_min, remedy_options.duty)) {
+        c.pg_min = roundDown(d->sink.bound, remedy_options.rating_step);
+        widened = true;
+      }
+    }
+    if (!widened) {
+      s.added_range = 0.0;
+      for (const BusChange& c : s.changes)
+        s.added_range += (c.pg_max - c.pg_min) - (network.bus(c.bus).pg_max - network.bus(c.bus).pg_min);
+      return s;
+    }
+  }
+  return std::nullopt;
+}
+
+// The remedies of a settled bus set: the line each added inverter serves in its design.
+std::vector<Remedy> addedInverters(const Network& network, const Settled& s) {
+  std::vector<Remedy> out;
+  for (const BusChange& c : s.changes) {
+    Remedy r;
+    r.kind = RemedyKind::AddCedInverter;
+    r.bus = c.bus;
+    r.pg_min = c.pg_min;
+    r.pg_max = c.pg_max;
+    r.droop_gain = c.droop_gain;
+    r.enforces_line = false;
+    for (const CedDesign& d : s.design.ced)
+      if (d.assignment.bus == c.bus) {
+        r.line = d.assignment.line;
+        r.enforces_line = true;
+      }
+    if (!r.line)
+      for (const Incidence& inc : network.incident(c.bus))
+        if (s.design.key.contains(inc.line)) r.line = inc.line;
+    const InverterDuty* d = s.duties.find(c.bus);
+    const std::string role = !r.line ? std::string("on no key line")
+                             : r.enforces_line ? "enforcing key line " + network.line(*r.line).id
+                                               : "as the droop end of key line " + network.line(*r.line).id;
+    r.why = busName(network, c.bus) + " is a network bus: an inverter there (R " + number(c.droop_gain) + ") " + role +
+            " makes the key set deployable; its worst-case duty is [" + number(d->sink.bound) + ", " +
+            number(d->supply.bound) + "], so it is rated [" + number(c.pg_min) + ", " + number(c.pg_max) + "]";
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+// The next k-subset of {0..n-1} in lexicographic order; false after the last.
+bool nextSubset(std::vector<std::size_t>& pick, std::size_t n) {
+  const std::size_t k = pick.size();
+  for (std::size_t i = k; i-- > 0;) {
+    if (pick[i] < n - k + i) {
+      ++pick[i];
+      for (std::size_t j = i + 1; j < k; ++j) pick[j] = pick[j - 1] + 1;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+// Definitions 6.2, 6.6: both ends of a deployed key line are inverters (or the far end infinite)
+RemedySearch addInverterRemedies(const Network& network, const DesignOptions& options,
+                                 const RemedyOptions& remedy_options) {
+  RemedySearch out;
+  std::vector<BusIndex> passive;
+  for (std::size_t b = 0; b < network.numBuses(); ++b)
+    if (network.bus(BusIndex{b}).kind == BusKind::Network) passive.push_back(BusIndex{b});
+  const double gain = typicalDroopGain(network);
+  const std::size_t largest = std::min(remedy_options.max_added_inverters, passive.size());
+  for (std::size_t k = 1; k <= largest; ++k) {
+    std::optional<Settled> best;
+    std::vector<std::size_t> pick(k);
+    for (std::size_t i = 0; i < k; ++i) pick[i] = i;
+    do {
+      if (out.bus_sets_tried >= remedy_options.max_bus_sets || remedy_options.progress.stopRequested()) {
+        out.complete = false;
+        break;
+      }
+      ++out.bus_sets_tried;
+      std::vector<BusIndex> buses;
+      for (const std::size_t i : pick) buses.push_back(passive[i]);
+      // With their present ratings the flow bounds, and so the satisficing sets, are unchanged:
+      // only deployability is new. Wider ratings can only lose satisficing sets (the bounds are
+      // monotone in the box), so a set that deploys nothing here cannot be made to.
+      std::vector<BusChange> plain;
+      for (const BusIndex b : buses) plain.push_back({b, network.bus(b).pg_min, network.bus(b).pg_max, gain});
+      const KeySelection selection = selectKeySet(withBusChanges(network, plain), options);
+      if (selection.outcome != KeySelectionOutcome::Chosen) continue;
+      std::optional<Settled> settled = settleAddedRatings(network, options, buses, remedy_options, out.designs);
+      if (settled && (!best || settled->added_range < best->added_range - remedy_options.rating_step))
+        best = std::move(settled);
+    } while (nextSubset(pick, passive.size()));
+    if (best) {
+      out.remedies = addedInverters(network, *best);
+      return out;
+    }
+    if (!out.complete) break;
+  }
+  out.note = passive.empty() ? "the network has no passive bus to add an inverter at"
+             : !out.complete ? "no bus set found within the limits (" + std::to_string(out.bus_sets_tried) + " tried)"
+                             : "no set of at most " + std::to_string(largest) +
+                                   " added inverters makes a satisficing key set deployable";
+  return out;
+}
+
+// Lemma 3.4 (pmax < B*V*V) and Theorem 5.1 with the deployable lines of the shown key set
+std::vector<Remedy> uprateRemedies(const Network& network, const DesignOptions& options, const Design& design,
+                                   const RemedyOptions& remedy_options) {
+  std::vector<Line> lines = network.lines();
+  std::vector<bool> uprated(lines.size(), false);
+  const auto vv = [&](const Line& l) { return network.bus(l.from).voltage * network.bus(l.to).voltage; };
+  const auto uprate = [&](std::size_t l, double pmax) {
+    lines[l].pmax = pmax;
+    if (!(pmax < lines[l].susceptance * vv(lines[l])))
+      lines[l].susceptance = pmax / (kUpratedPmaxShareOfCapacity * vv(lines[l]));
+    uprated[l] = true;
+  };
+  for (std::size_t l = 0; l < lines.size(); ++l)
+    if (!(lines[l].pmax < network.capacity(LineIndex{l}))) uprate(l, lines[l].pmax);
+  const bool undeployable = design.selection == KeySelectionOutcome::NoneDeployable ||
+                            design.selection == KeySelectionOutcome::NoneSatisficing;
+  // The shown key set without its undeployable lines: removing key lines only lowers key degrees,
+  // so the lines kept stay deployable (Definition 6.6).
+  KeyLineSet key = design.key;
+  if (undeployable)
+    for (const KeyLinePlacement& p : placeKeyLines(network, design.key, options.placement))
+      if (p.options.empty()) key.erase(p.line);
+  const auto current = [&] { return Network(network.name(), network.buses(), lines, network.scenarios()); };
+  std::vector<double> needed(lines.size(), 0.0);
+  for (std::size_t pass = 0; undeployable; ++pass) {
+    if (pass >= remedy_options.max_duty_iterations || remedy_options.progress.stopRequested()) return {};
+    const FlowBounds bounds = boundLineFlows(current(), key, options.bounds());
+    if (bounds.status != BoundsStatus::Ok) return {};
+    bool raised = false;
+    for (std::size_t l = 0; l < lines.size(); ++l) {
+      if (bounds.lines[l].ok || key.contains(LineIndex{l})) continue;
+      needed[l] = std::max(bounds.lines[l].ub, -bounds.lines[l].lb);
+      if (!std::isfinite(needed[l])) return {};
+      uprate(l, roundUp(needed[l], remedy_options.rating_step));
+      raised = true;
+    }
+    if (!raised) break;
+  }
+  const Network result = current();
+  if (!std::any_of(uprated.begin(), uprated.end(), [](bool u) { return u; })) return {};
+  if (!designConfiguration(result, options).valid) return {};
+  std::vector<Remedy> out;
+  for (std::size_t l = 0; l < lines.size(); ++l) {
+    if (!uprated[l]) continue;
+    const Line& was = network.line(LineIndex{l});
+    Remedy r;
+    r.kind = RemedyKind::UprateLine;
+    r.line = LineIndex{l};
+    r.pmax = lines[l].pmax;
+    if (lines[l].susceptance != was.susceptance) r.susceptance = lines[l].susceptance;
+    r.why = "line " + was.id +
+            (needed[l] > 0.0 ? ": its flow reaches " + number(needed[l]) + " over the range (pmax " + number(was.pmax) +
+                                   ") with the " + std::to_string(key.size()) + " deployable key line(s) kept"
+                             : ": pmax " + number(was.pmax) + " is not below its capacity " +
+                                   number(network.capacity(LineIndex{l})) + " (Lemma 3.4)") +
+            "; pmax " + number(r.pmax) + (r.susceptance ? ", B " + number(*r.susceptance) + " so that pmax < B*V*V" : "");
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace cedplan

@@ -1,0 +1,242 @@
+// Remedies (analysis/remedies.hpp) against the contract of issue 11 item 7: applied to the network,
+// each alternative makes the design valid and every duty bound lie within its rating. Expected
+// numbers by hand (KCL on a tree), by brute force over bus sets, or by the duty bound re-run.
+#include <catch2/catch.hpp>
+
+#include <numbers>
+#include <sstream>
+
+#include "cedplan/analysis/remedies.hpp"
+#include "support/example_networks.hpp"
+#include "support/generators.hpp"
+
+using namespace cedplan;
+using cedplan::testing::busId;
+using cedplan::testing::lineId;
+
+namespace {
+
+constexpr double kR = std::numbers::pi / 10.0;
+
+Bus inverterBus(const char* id, double pg_min, double pg_max, double pl_max) {
+  Bus b;
+  b.id = id;
+  b.kind = BusKind::Inverter;
+  b.droop_gain = kR;
+  b.load_damping = 0.001;
+  b.pg_min = pg_min;
+  b.pg_max = pg_max;
+  b.pl_max = pl_max;
+  return b;
+}
+
+Bus networkBus(const char* id, double pl_max) {
+  Bus b;
+  b.id = id;
+  b.kind = BusKind::Network;
+  b.load_damping = 0.01;
+  b.pl_max = pl_max;
+  return b;
+}
+
+Line lineOf(std::size_t from, std::size_t to, double b, double pmax) {
+  Line l;
+  l.from = BusIndex{from - 1};
+  l.to = BusIndex{to - 1};
+  l.id = std::to_string(from) + "-" + std::to_string(to);
+  l.susceptance = b;
+  l.pmax = pmax;
+  return l;
+}
+
+// A path 1 - 2 - 3 - 4: inverter 1 generates [0, 2], passive buses 2 and 3 carry nothing of
+// their own, inverter 4 generates [0, 0.5] and loads up to 2. On the balanced range
+// P_Ref1 = P_L4 - P_Ref4 in [0, 2] flows unchanged along the path, so only line 2-3
+// (pmax 1 < 2; the others have pmax 3) can be overloaded.
+Network passivePath() {
+  return Network("passive path",
+                 {inverterBus("1", 0.0, 2.0, 0.0), networkBus("2", 0.0), networkBus("3", 0.0),
+                  inverterBus("4", 0.0, 0.5, 2.0)},
+                 {lineOf(1, 2, 4.0, 3.0), lineOf(2, 3, 2.0, 1.0), lineOf(3, 4, 4.0, 3.0)});
+}
+
+const Remedy* findRemedy(const std::vector<Remedy>& remedies, RemedyKind kind, BusIndex bus) {
+  for (const Remedy& r : remedies)
+    if (r.kind == kind && r.bus == bus) return &r;
+  return nullptr;
+}
+
+// Every inverter's duty bound within its rating, to the bound's own tolerance.
+bool dutiesWithin(const Network& net, const DutyBounds& duties, const std::vector<BusIndex>& buses, std::string& where) {
+  const DutyBoundOptions options;
+  for (const InverterDuty& d : duties.inverters) {
+    if (!buses.empty() && std::find(buses.begin(), buses.end(), d.bus) == buses.end()) continue;
+    const Bus& bus = net.bus(d.bus);
+    if (!withinDutyTolerance(d.supply.bound - bus.pg_max, bus.pg_max, options) ||
+        !withinDutyTolerance(bus.pg_min - d.sink.bound, bus.pg_min, options)) {
+      std::ostringstream s;
+      s << "bus " << bus.id << " duty [" << d.sink.bound << ", " << d.supply.bound << "] rating [" << bus.pg_min
+        << ", " << bus.pg_max << "]";
+      where = s.str();
+      return false;
+    }
+  }
+  return true;
+}
+
+// The network with `buses` made inverters with their present ratings (the same R rule as the
+// remedies: the median R of the network's inverters).
+Network converted(const Network& net, const std::vector<BusIndex>& buses) {
+  std::vector<Remedy> add;
+  std::vector<double> gains;
+  for (const Bus& b : net.buses())
+    if (b.kind == BusKind::Inverter) gains.push_back(b.droop_gain);
+  std::sort(gains.begin(), gains.end());
+  for (const BusIndex b : buses) {
+    Remedy r;
+    r.kind = RemedyKind::AddCedInverter;
+    r.bus = b;
+    r.pg_min = net.bus(b).pg_min;
+    r.pg_max = net.bus(b).pg_max;
+    r.droop_gain = gains.empty() ? kR : gains[gains.size() / 2];
+    add.push_back(r);
+  }
+  return applyRemedies(net, add);
+}
+
+}  // namespace
+
+TEST_CASE("remedies: a key line between two passive buses needs an inverter at both ends, each rated by hand",
+          "[remedies]") {
+  const Network net = passivePath();
+  const Design design = designConfiguration(net, DesignOptions{});
+  REQUIRE_FALSE(design.valid);
+  REQUIRE(design.selection == KeySelectionOutcome::NoneDeployable);
+  REQUIRE(design.key.lines() == std::vector<LineIndex>{lineId(net, "2-3")});
+
+  const RemedySearch search = addInverterRemedies(net, DesignOptions{});
+  INFO(search.note);
+  CHECK(search.complete);
+  // Only 2-3 can be overloaded, so every satisficing set keys it (keying a line whose flow never
+  // exceeds its pmax changes no bound), and Definition 6.6 needs an inverter at both its ends:
+  // one added inverter (2 sets tried) cannot do, {2, 3} can.
+  REQUIRE(search.remedies.size() == 2);
+  CHECK(search.bus_sets_tried == 3);
+  const Remedy* at2 = findRemedy(search.remedies, RemedyKind::AddCedInverter, busId(net, "2"));
+  const Remedy* at3 = findRemedy(search.remedies, RemedyKind::AddCedInverter, busId(net, "3"));
+  REQUIRE(at2 != nullptr);
+  REQUIRE(at3 != nullptr);
+  CHECK(at2->line == lineId(net, "2-3"));
+  CHECK(at3->line == lineId(net, "2-3"));
+  CHECK(at2->enforces_line);  // no infinite bus: auto places the pair symmetric
+  CHECK(at3->enforces_line);
+  CHECK(at2->droop_gain == Approx(kR).epsilon(1e-15));
+  // By hand. Symmetric pair, balanced range: r2 = -r3 and dw = 0, so P_G2 = P_Ref2 - g(P23) with
+  // the residue g of eq. (138), and KCL at bus 2 gives h(P23) = P23 + g(P23) = P12 + P_Ref2,
+  // P12 = P_Ref1 in [0, 2]. dP_G2/dP_Ref2 = 1 - g'/(1 + g') > 0, so the least P_G2 has P_Ref2 at
+  // its lower end L and P12 = 2: P_G2 = L - g(h^-1(2 + L)). It equals L (a rating that holds its
+  // own duty) exactly when 2 + L <= (1 - eps) pmax = 0.8, where g = 0: L = -1.2. Bus 3 mirrors
+  // it: P_G3 = P_Ref3 + g(P23) <= 1.2. The upper duty of 2 (and lower of 3) is 0, at P12 = 0.
+  // The fixed point is approached from inside and rounded outward to 1e-4.
+  CHECK(at2->pg_min == Approx(-1.2).margin(1e-4 + 1e-9));
+  CHECK(at2->pg_max == Approx(0.0).margin(1e-9));
+  CHECK(at3->pg_min == Approx(0.0).margin(1e-9));
+  CHECK(at3->pg_max == Approx(1.2).margin(1e-4 + 1e-9));
+
+  // The contract: applied, the design is valid and the new inverters' duties lie in their ratings.
+  const Network remedied = applyRemedies(net, search.remedies);
+  const Design after = designConfiguration(remedied, DesignOptions{});
+  REQUIRE(after.valid);
+  CHECK(after.key.lines() == std::vector<LineIndex>{lineId(net, "2-3")});
+  const DutyBounds duties = boundInverterDuties(remedied, controlFromDesign(after));
+  REQUIRE(duties.status == DutyBoundsStatus::Ok);
+  std::string where;
+  CHECK(dutiesWithin(remedied, duties, {busId(net, "2"), busId(net, "3")}, where));
+  INFO(where);
+  CHECK(duties.find(busId(net, "2"))->sink.bound == Approx(at2->pg_min).margin(1e-6));
+  CHECK(duties.find(busId(net, "3"))->supply.bound == Approx(at3->pg_max).margin(1e-6));
+}
+
+TEST_CASE("remedies: on random trees without a deployable key set, the added inverters make the design valid and "
+          "no smaller bus set can",
+          "[remedies][property]") {
+  std::size_t tested = 0;
+  std::size_t two_or_more = 0;
+  for (std::uint64_t seed = 1; seed < 3000 && tested < 12; ++seed) {
+    cedplan::testing::GeneratorOptions g;
+    g.num_buses = 5 + seed % 2;
+    g.network_bus_fraction = 0.45;
+    const Network net = cedplan::testing::randomNetwork(g, seed);
+    const Design design = designConfiguration(net, DesignOptions{});
+    if (design.valid || design.selection != KeySelectionOutcome::NoneDeployable) continue;
+    INFO("seed " << seed);
+    const RemedySearch search = addInverterRemedies(net, DesignOptions{});
+    INFO(search.note);
+    REQUIRE(search.complete);
+    if (search.remedies.empty()) continue;  // beyond max_added_inverters or no fixed point: not this test's subject
+    ++tested;
+    std::vector<BusIndex> added;
+    for (const Remedy& r : search.remedies) {
+      CHECK(r.kind == RemedyKind::AddCedInverter);
+      CHECK(net.bus(*r.bus).kind == BusKind::Network);
+      REQUIRE(r.line.has_value());
+      CHECK(r.pg_min <= net.bus(*r.bus).pg_min);
+      CHECK(r.pg_max >= net.bus(*r.bus).pg_max);
+      added.push_back(*r.bus);
+    }
+    if (added.size() >= 2) ++two_or_more;
+    const Network remedied = applyRemedies(net, search.remedies);
+    const Design after = designConfiguration(remedied, DesignOptions{});
+    REQUIRE(after.valid);
+    const DutyBounds duties = boundInverterDuties(remedied, controlFromDesign(after));
+    REQUIRE(duties.status == DutyBoundsStatus::Ok);
+    std::string where;
+    CHECK(dutiesWithin(remedied, duties, added, where));
+    INFO(where);
+    // Brute force over every smaller set of passive buses: made inverters with their present
+    // ratings, none gives a valid design. That is the most favourable rating: a wider one only
+    // widens the range, and the flow bounds (lp) are monotone in it, so a key set that is not
+    // satisficing there is not with any rating the remedy rule could give.
+    std::vector<BusIndex> passive;
+    for (std::size_t b = 0; b < net.numBuses(); ++b)
+      if (net.bus(BusIndex{b}).kind == BusKind::Network) passive.push_back(BusIndex{b});
+    for (std::uint64_t mask = 0; mask < (std::uint64_t{1} << passive.size()); ++mask) {
+      std::vector<BusIndex> subset;
+      for (std::size_t i = 0; i < passive.size(); ++i)
+        if ((mask >> i) & 1) subset.push_back(passive[i]);
+      if (subset.size() >= added.size()) continue;
+      INFO("smaller set of " << subset.size());
+      CHECK_FALSE(designConfiguration(converted(net, subset), DesignOptions{}).valid);
+    }
+  }
+  CHECK(tested >= 10);
+  CHECK(two_or_more >= 1);
+}
+
+TEST_CASE("remedies: six-bus radial, both CED inverters rated to their worst-case duty, which the rating then "
+          "holds (issue 11: 'an upper duty of about 3.0')",
+          "[remedies]") {
+  const Network net = cedplan::testing::sixBusRadial();
+  const Design design = designConfiguration(net, DesignOptions{});
+  REQUIRE(design.valid);
+  const ControlConfiguration control = controlFromDesign(design);
+  const DutyBounds duties = boundInverterDuties(net, control);
+  REQUIRE(duties.status == DutyBoundsStatus::Ok);
+  const std::vector<Remedy> remedies = ratingRemedies(net, design, duties);
+  for (const Remedy& r : remedies) WARN(toString(r.kind) << " bus " << net.bus(*r.bus).id << " [" << r.pg_min << ", " << r.pg_max << "] " << r.why);
+  REQUIRE(remedies.size() == 2);
+  for (const char* id : {"3", "4"}) {
+    const Remedy* r = findRemedy(remedies, RemedyKind::RateCedInverter, busId(net, id));
+    REQUIRE(r != nullptr);
+    const InverterDuty* d = duties.find(busId(net, id));
+    CHECK(r->pg_max >= d->supply.bound);
+    CHECK(r->pg_min <= d->sink.bound);
+  }
+  // Applied, under the same configuration every duty bound lies within its rating.
+  const Network remedied = applyRemedies(net, remedies);
+  const DutyBounds after = boundInverterDuties(remedied, control);
+  REQUIRE(after.status == DutyBoundsStatus::Ok);
+  std::string where;
+  CHECK(dutiesWithin(remedied, after, {}, where));
+  INFO(where);
+}
