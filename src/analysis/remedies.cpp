@@ -63,7 +63,14 @@ namespace {
 
 std::string busName(const Network& network, BusIndex bus) { return "bus " + network.bus(bus).id; }
 
-std::string range(double lo, double hi) { return "[" + number(lo) + ", " + number(hi) + "]"; }
+std::string range(double lo, double hi) {
+  std::string text = "[";
+  text += number(lo);
+  text += ", ";
+  text += number(hi);
+  text += "]";
+  return text;
+}
 
 // The one narrowing of a bus quantity towards `extreme` by the share t of its range.
 struct Narrowing {
@@ -197,10 +204,9 @@ std::optional<Remedy> narrowRangeRemedy(const Network& network, const ControlCon
 }
 
 // Lemma 6.2's assumption over the range: the rating each inverter needs, as a fixed point
-std::vector<Remedy> ratingRemedies(const Network& network, const Design& design, const DutyBounds& duties,
-                                   const RemedyOptions& options) {
-  if (!design.valid || duties.status != DutyBoundsStatus::Ok) return {};
-  const ControlConfiguration control = controlFromDesign(design);
+std::vector<Remedy> ratingRemedies(const Network& network, const ControlConfiguration& control,
+                                   const DutyBounds& duties, const RemedyOptions& options) {
+  if (duties.status != DutyBoundsStatus::Ok) return {};
   Network current = network;
   DutyBounds bound = duties;
   std::vector<Remedy> narrowings_made;
@@ -248,6 +254,8 @@ std::vector<Remedy> ratingRemedies(const Network& network, const Design& design,
     r.kind = before->ced_line ? RemedyKind::RateCedInverter : RemedyKind::RateDroopInverter;
     r.pg_min = current.bus(bus).pg_min;
     r.pg_max = current.bus(bus).pg_max;
+    r.duty_min = before->sink.bound;
+    r.duty_max = before->supply.bound;
     const Bus& was = network.bus(bus);
     r.why = busName(network, bus) + (before->ced_line ? " (CED on line " + network.line(*before->ced_line).id + ")" : " (droop)") +
             ": duty bound " + range(before->sink.bound, before->supply.bound) + " over the range, rating " +
@@ -261,7 +269,7 @@ std::vector<Remedy> ratingRemedies(const Network& network, const Design& design,
 
 // Definition 6.6: the alternatives' duty bounds compared
 std::vector<Remedy> placementRemedies(const Network& network, const DesignOptions& options, const Design& design,
-                                      const DutyBounds& duties, const RemedyOptions& remedy_options) {
+                                      const RemedyOptions& remedy_options) {
   std::vector<Remedy> out;
   if (!design.valid) {
     // Another policy may deploy what this one cannot (e.g. symmetric needs two CED ends).
@@ -285,6 +293,7 @@ std::vector<Remedy> placementRemedies(const Network& network, const DesignOption
     }
     return out;
   }
+  const DutyBounds duties = boundInverterDuties(network, controlFromDesign(design), remedy_options.duty);
   if (duties.status != DutyBoundsStatus::Ok) return out;
   const double base = totalExcess(network, duties, remedy_options.duty);
   if (base <= 0.0) return out;
@@ -333,7 +342,8 @@ std::vector<Remedy> placementRemedies(const Network& network, const DesignOption
 }
 
 RemedySearch designRemedies(const Network& network, const DesignOptions& options, const Design& design,
-                            const DutyBounds& duties, const RemedyOptions& remedy_options) {
+                            const ControlConfiguration& control, const DutyBounds& duties,
+                            const RemedyOptions& remedy_options) {
   RemedySearch out;
   std::size_t alternative = 0;
   const auto add = [&](std::vector<Remedy> remedies) {
@@ -346,12 +356,12 @@ RemedySearch designRemedies(const Network& network, const DesignOptions& options
   };
   if (design.valid) {
     if (totalExcess(network, duties, remedy_options.duty) <= 0.0) return out;
-    add(ratingRemedies(network, design, duties, remedy_options));
-    for (Remedy& r : placementRemedies(network, options, design, duties, remedy_options)) add({std::move(r)});
+    add(ratingRemedies(network, control, duties, remedy_options));
+    for (Remedy& r : placementRemedies(network, options, design, remedy_options)) add({std::move(r)});
     if (out.remedies.empty()) out.note = "no rating, range or placement change found that keeps every duty within rating";
     return out;
   }
-  for (Remedy& r : placementRemedies(network, options, design, duties, remedy_options)) add({std::move(r)});
+  for (Remedy& r : placementRemedies(network, options, design, remedy_options)) add({std::move(r)});
   const bool undeployable = design.selection == KeySelectionOutcome::NoneDeployable ||
                             design.selection == KeySelectionOutcome::NoneSatisficing;
   if (undeployable) {

@@ -104,6 +104,33 @@ Network converted(const Network& net, const std::vector<BusIndex>& buses) {
   return applyRemedies(net, add);
 }
 
+// The remedies' rating rule written out once more: convert `buses` with their present ratings,
+// then design, bound the duties and widen each added rating to its duty bound (outward to 1e-4)
+// until the design is valid with every added duty in its rating. True if that happens.
+bool settlesByRule(const Network& net, const std::vector<BusIndex>& buses) {
+  Network current = converted(net, buses);
+  for (int pass = 0; pass < 25; ++pass) {
+    const Design d = designConfiguration(current, DesignOptions{});
+    if (!d.valid) return false;  // wider ratings only lose satisficing sets: no later pass is valid
+    const DutyBounds duties = boundInverterDuties(current, controlFromDesign(d));
+    if (duties.status != DutyBoundsStatus::Ok) return false;
+    std::string where;
+    if (dutiesWithin(current, duties, buses, where)) return true;
+    std::vector<Remedy> widen;
+    for (const BusIndex b : buses) {
+      const InverterDuty* x = duties.find(b);
+      Remedy r;
+      r.kind = RemedyKind::RateDroopInverter;
+      r.bus = b;
+      r.pg_min = std::min(current.bus(b).pg_min, std::floor(x->sink.bound * 1e4) / 1e4);
+      r.pg_max = std::max(current.bus(b).pg_max, std::ceil(x->supply.bound * 1e4) / 1e4);
+      widen.push_back(r);
+    }
+    current = applyRemedies(current, widen);
+  }
+  return false;
+}
+
 }  // namespace
 
 TEST_CASE("remedies: a key line between two passive buses needs an inverter at both ends, each rated by hand",
@@ -162,6 +189,7 @@ TEST_CASE("remedies: on random trees without a deployable key set, the added inv
           "[remedies][property]") {
   std::size_t tested = 0;
   std::size_t two_or_more = 0;
+  std::size_t settled_by_rule_only = 0;  // smaller sets excluded only by the rating rule
   for (std::uint64_t seed = 1; seed < 3000 && tested < 12; ++seed) {
     cedplan::testing::GeneratorOptions g;
     g.num_buses = 5 + seed % 2;
@@ -193,10 +221,10 @@ TEST_CASE("remedies: on random trees without a deployable key set, the added inv
     std::string where;
     CHECK(dutiesWithin(remedied, duties, added, where));
     INFO(where);
-    // Brute force over every smaller set of passive buses: made inverters with their present
-    // ratings, none gives a valid design. That is the most favourable rating: a wider one only
-    // widens the range, and the flow bounds (lp) are monotone in it, so a key set that is not
-    // satisficing there is not with any rating the remedy rule could give.
+    // Brute force over every smaller set of passive buses: none settles by the same rating rule.
+    // Where the design with the present ratings is not valid that is proven without the rule:
+    // wider ratings only widen the range, the flow bounds (lp) are monotone in it, and so no
+    // rating makes a key set satisficing that is not satisficing there.
     std::vector<BusIndex> passive;
     for (std::size_t b = 0; b < net.numBuses(); ++b)
       if (net.bus(BusIndex{b}).kind == BusKind::Network) passive.push_back(BusIndex{b});
@@ -206,37 +234,64 @@ TEST_CASE("remedies: on random trees without a deployable key set, the added inv
         if ((mask >> i) & 1) subset.push_back(passive[i]);
       if (subset.size() >= added.size()) continue;
       INFO("smaller set of " << subset.size());
-      CHECK_FALSE(designConfiguration(converted(net, subset), DesignOptions{}).valid);
+      if (!designConfiguration(converted(net, subset), DesignOptions{}).valid) continue;
+      ++settled_by_rule_only;
+      CHECK_FALSE(settlesByRule(net, subset));
     }
   }
   CHECK(tested >= 10);
   CHECK(two_or_more >= 1);
+  WARN(tested << " networks, " << two_or_more << " needing two or more inverters, " << settled_by_rule_only
+              << " smaller sets deployable but not settling");
 }
 
-TEST_CASE("remedies: six-bus radial, both CED inverters rated to their worst-case duty, which the rating then "
-          "holds (issue 11: 'an upper duty of about 3.0')",
+TEST_CASE("remedies: six-bus radial, both CED inverters rated to the fixed point of their worst-case duty, which "
+          "the rating then holds (issue 11: 'an upper duty of about 3.0')",
           "[remedies]") {
   const Network net = cedplan::testing::sixBusRadial();
   const Design design = designConfiguration(net, DesignOptions{});
   REQUIRE(design.valid);
-  const ControlConfiguration control = controlFromDesign(design);
-  const DutyBounds duties = boundInverterDuties(net, control);
-  REQUIRE(duties.status == DutyBoundsStatus::Ok);
-  const std::vector<Remedy> remedies = ratingRemedies(net, design, duties);
-  for (const Remedy& r : remedies) WARN(toString(r.kind) << " bus " << net.bus(*r.bus).id << " [" << r.pg_min << ", " << r.pg_max << "] " << r.why);
-  REQUIRE(remedies.size() == 2);
-  for (const char* id : {"3", "4"}) {
-    const Remedy* r = findRemedy(remedies, RemedyKind::RateCedInverter, busId(net, id));
-    REQUIRE(r != nullptr);
-    const InverterDuty* d = duties.find(busId(net, id));
-    CHECK(r->pg_max >= d->supply.bound);
-    CHECK(r->pg_min <= d->sink.bound);
+  REQUIRE(design.ced.size() == 2);  // symmetric on 3-4
+  // eps 0.2 is the design's; run's rating step picks eps 0.01 on this network (the issue's numbers).
+  for (const double eps : {0.2, 0.01}) {
+    INFO("epsilon " << eps);
+    ControlConfiguration control = controlFromDesign(design);
+    for (CedControl& c : control.ced) c.epsilon = eps;
+    const DutyBounds duties = boundInverterDuties(net, control);
+    REQUIRE(duties.status == DutyBoundsStatus::Ok);
+    const std::vector<Remedy> remedies = ratingRemedies(net, control, duties);
+    REQUIRE(remedies.size() == 2);  // the droop inverters keep [0, 1]: dw = 0 under the symmetric pair
+    for (const char* id : {"3", "4"}) {
+      INFO("bus " << id);
+      const Remedy* r = findRemedy(remedies, RemedyKind::RateCedInverter, busId(net, id));
+      REQUIRE(r != nullptr);
+      const InverterDuty* d = duties.find(busId(net, id));
+      CHECK(r->duty_max == d->supply.bound);
+      CHECK(r->duty_min == d->sink.bound);
+      if (eps == 0.01) {  // the issue's numbers: about [-1.0100, 3.0055] with the present range
+        CHECK(r->duty_max == Approx(3.0055).margin(1e-4));
+        CHECK(r->duty_min == Approx(-1.0100).margin(1e-4));
+      }
+      // By hand. The rating is also the set-point box, so the remedy is the fixed point: with
+      // P_Ref3 in [L, U], dw = 0 and r3 = -r4, P_G3 = P_Ref3 - g(P34) and KCL at bus 3 gives
+      // h(P34) = P34 + g(P34) = P_Ref3 - P_L3 - P31 - P32 with P_L3 <= 4 and P31 = P_L1 - P_Ref1
+      // in [-1, 1] (bus 2 alike). P_G3 grows with P_Ref3 (slope 1 - g'/(1 + g') > 0), so its
+      // largest value has P_Ref3 = U and is U exactly when h(P34) >= U - 6 never falls below
+      // -(1 - eps) pmax, where g < 0: U = 6 - (1 - eps) = 5 + eps. Likewise the least is L when
+      // h(P34) <= L + 2 never passes (1 - eps): L = -1 - eps. Bus 4 mirrors bus 3.
+      CHECK(r->pg_max == Approx(5.0 + eps).margin(1e-4 + 1e-9));
+      CHECK(r->pg_min == Approx(-1.0 - eps).margin(1e-4 + 1e-9));
+    }
+    // Applied, the same configuration's duty bounds lie within every rating; the first bound
+    // does not (re-rating moves the duty: the set-points may now reach the new rating).
+    const Network remedied = applyRemedies(net, remedies);
+    const DutyBounds after = boundInverterDuties(remedied, control);
+    REQUIRE(after.status == DutyBoundsStatus::Ok);
+    std::string where;
+    CHECK(dutiesWithin(remedied, after, {}, where));
+    INFO(where);
+    CHECK(after.find(busId(net, "3"))->supply.bound > duties.find(busId(net, "3"))->supply.bound + 1.0);
+    // A new design of the re-rated network is still valid (its gains grow with the range).
+    CHECK(designConfiguration(remedied, DesignOptions{}).valid);
   }
-  // Applied, under the same configuration every duty bound lies within its rating.
-  const Network remedied = applyRemedies(net, remedies);
-  const DutyBounds after = boundInverterDuties(remedied, control);
-  REQUIRE(after.status == DutyBoundsStatus::Ok);
-  std::string where;
-  CHECK(dutiesWithin(remedied, after, {}, where));
-  INFO(where);
 }

@@ -61,6 +61,10 @@ struct Remedy {
   // rate_*, add_ced_inverter: the rating (= set-point range) to give the inverter, p.u.
   double pg_min = 0.0;
   double pg_max = 0.0;
+  // rate_*: the worst-case duty under the present range, the rating a device needs if its
+  // set-points stay where they are (the file cannot say that: pg_min/pg_max are both).
+  double duty_min = 0.0;
+  double duty_max = 0.0;
   // add_ced_inverter: the droop gain R of the new inverter (rad/s per p.u.), and whether it is
   // the CED inverter of `line` (false: the plain droop far end of an asymmetric key line).
   double droop_gain = 0.0;
@@ -107,10 +111,13 @@ struct RemedySearch {
 [[nodiscard]] bool withinDutyTolerance(double excess, double limit, const DutyBoundOptions& options);
 
 // Lemma 6.2's assumption: rate_ced_inverter / rate_droop_inverter for every inverter whose duty
-// bound leaves its rating, iterated to the fixed point of the re-rated network under the same
-// configuration; where a device cannot absorb (pg_min >= 0 and a negative sink bound) a
-// narrow_range remedy instead (narrowRangeRemedies). Empty when every duty is within rating.
-[[nodiscard]] std::vector<Remedy> ratingRemedies(const Network& network, const Design& design,
+// bound (`duties`, of `control` on `network`) leaves its rating. The rating is also the
+// set-point box, so it is iterated to the fixed point of the re-rated network under the same
+// configuration (rating = duty bound, rounded outward); duty_min/max keep the first bound.
+// Where a device cannot absorb (pg_min >= 0 and a negative sink bound) a narrow_range remedy
+// instead (narrowRangeRemedy). Empty when every duty is within rating, or no fixed point was
+// reached within options.max_duty_iterations.
+[[nodiscard]] std::vector<Remedy> ratingRemedies(const Network& network, const ControlConfiguration& control,
                                                  const DutyBounds& duties, const RemedyOptions& options = {});
 
 // The narrow_range remedy that brings the sink (sink = true) or supply duty of `bus` within its
@@ -120,11 +127,12 @@ struct RemedySearch {
 [[nodiscard]] std::optional<Remedy> narrowRangeRemedy(const Network& network, const ControlConfiguration& control,
                                                       BusIndex bus, bool sink, const RemedyOptions& options = {});
 
-// change_placement: the design under each other placement policy, compared by validity and then
-// by the total duty excess of its inverters (duty bounds of each). Empty when none is better.
+// change_placement: for an invalid design, the first other placement policy whose design is
+// valid; for a valid one, each key line's other Definition 6.6 deployments (one line at a time,
+// the rest as designed), compared by the total duty excess of all inverters over their ratings
+// (worst-case duty bounds of both, under the design's epsilon). The best that lowers the excess.
 [[nodiscard]] std::vector<Remedy> placementRemedies(const Network& network, const DesignOptions& options,
-                                                    const Design& design, const DutyBounds& duties,
-                                                    const RemedyOptions& remedy_options = {});
+                                                    const Design& design, const RemedyOptions& remedy_options = {});
 
 // uprate_line where no deployable key set exists, or pmax >= capacity (Lemma 3.4): keep the
 // deployable lines of the shown key set and raise the pmax of every line they leave above its
@@ -143,9 +151,11 @@ struct RemedySearch {
 
 // Every remedy for a finished design: rating (and narrow_range) and placement remedies when its
 // duties leave ratings, add_ced_inverter and uprate_line when it found no deployable key set.
-// `duties` is boundInverterDuties of the design's configuration (ignored for an invalid design).
+// `duties` is boundInverterDuties of `control` (the design's configuration, with run's epsilon);
+// both are ignored for an invalid design.
 [[nodiscard]] RemedySearch designRemedies(const Network& network, const DesignOptions& options, const Design& design,
-                                          const DutyBounds& duties, const RemedyOptions& remedy_options = {});
+                                          const ControlConfiguration& control, const DutyBounds& duties,
+                                          const RemedyOptions& remedy_options = {});
 
 // The network with `remedies` applied (all of them, whatever their alternative): buses re-rated
 // or converted to inverters, lines uprated, ranges narrowed. change_placement changes no file
