@@ -124,7 +124,8 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
     std::vector<std::size_t> pick(k);
     for (std::size_t i = 0; i < k; ++i) pick[i] = i;
     do {
-      if (out.bus_sets_tried >= remedy_options.max_bus_sets || remedy_options.progress.stopRequested()) {
+      if (out.bus_sets_tried >= remedy_options.max_bus_sets || remedy_options.progress.stopRequested() ||
+          options.search.progress.stopRequested()) {
         out.complete = false;
         break;
       }

@@ -295,3 +295,194 @@ TEST_CASE("remedies: six-bus radial, both CED inverters rated to the fixed point
     CHECK(designConfiguration(remedied, DesignOptions{}).valid);
   }
 }
+
+TEST_CASE("remedies: a CED inverter that cannot absorb is never rated below 0: the export that drives its sink duty "
+          "is narrowed instead, to the limit found by hand",
+          "[remedies]") {
+  // Six-bus radial with photovoltaic-like CED ends (P_G in [0, 1] at buses 3 and 4) and the outer
+  // inverters generating [0, 0.5].
+  std::vector<Bus> buses = cedplan::testing::sixBusRadial().buses();
+  for (const char* id : {"1", "2", "5", "6"}) buses[std::stoul(id) - 1].pg_max = 0.5;
+  for (const char* id : {"3", "4"}) buses[std::stoul(id) - 1].pg_min = 0.0;
+  const Network net("six-bus, CED ends cannot absorb", buses, cedplan::testing::sixBusRadial().lines());
+  const Design design = designConfiguration(net, DesignOptions{});
+  REQUIRE(design.valid);
+  const ControlConfiguration control = controlFromDesign(design);
+  const DutyBounds duties = boundInverterDuties(net, control);
+  REQUIRE(duties.status == DutyBoundsStatus::Ok);
+  REQUIRE(duties.find(busId(net, "3"))->sink.bound < -1e-3);  // it would have to absorb
+  const std::vector<Remedy> remedies = ratingRemedies(net, control, duties);
+  for (const Remedy& r : remedies) {
+    INFO(r.why);
+    if (r.kind == RemedyKind::RateCedInverter || r.kind == RemedyKind::RateDroopInverter)
+      CHECK(r.pg_min >= 0.0);
+  }
+  // By hand (as in the six-bus case): P_G3 = P_Ref3 - g(P34), least at P_Ref3 = 0, with
+  // h(P34) = -P_L3 - P31 - P32 <= pg_max1 + pg_max2 (buses 1 and 2 export at most their pg_max).
+  // It never needs to sink once h(P34) <= (1 - eps) pmax = 0.8, i.e. pg_max1 + pg_max2 <= 0.8:
+  // one quantity alone, pg_max of bus 1 (the first of the two equal choices) <= 0.3, removing
+  // 40% of its range. Bus 4 mirrors it with bus 5.
+  const Remedy* at1 = findRemedy(remedies, RemedyKind::NarrowRange, busId(net, "1"));
+  const Remedy* at5 = findRemedy(remedies, RemedyKind::NarrowRange, busId(net, "5"));
+  REQUIRE(at1 != nullptr);
+  REQUIRE(at5 != nullptr);
+  CHECK(at1->quantity == RangeQuantity::PgMax);
+  CHECK(at1->limit == Approx(0.3).margin(1e-4 + 1e-9));
+  CHECK(at5->quantity == RangeQuantity::PgMax);
+  CHECK(at5->limit == Approx(0.3).margin(1e-4 + 1e-9));
+  // The supply side is rated to its fixed point, 6 - 0.8 as before (the load side is unchanged).
+  const Remedy* at3 = findRemedy(remedies, RemedyKind::RateCedInverter, busId(net, "3"));
+  REQUIRE(at3 != nullptr);
+  CHECK(at3->pg_max == Approx(5.2).margin(1e-4 + 1e-9));
+  CHECK(at3->pg_min == 0.0);
+  const Network remedied = applyRemedies(net, remedies);
+  const DutyBounds after = boundInverterDuties(remedied, control);
+  std::string where;
+  CHECK(dutiesWithin(remedied, after, {}, where));
+  INFO(where);
+}
+
+TEST_CASE("remedies: uprate_line raises the passive key line to the flow it must carry, with B where that reaches "
+          "its capacity",
+          "[remedies]") {
+  const Network net = passivePath();
+  const Design design = designConfiguration(net, DesignOptions{});
+  REQUIRE(design.selection == KeySelectionOutcome::NoneDeployable);
+  const std::vector<Remedy> remedies = uprateRemedies(net, DesignOptions{}, design);
+  // 2-3 is the shown key set's only line and cannot be deployed, so no key line is kept: its flow
+  // P23 = P_Ref1 reaches 2 = its capacity B V V (the box, not the capacity row, binds), so pmax 2
+  // needs B > 2: B = 2 / 0.9.
+  REQUIRE(remedies.size() == 1);
+  CHECK(remedies[0].kind == RemedyKind::UprateLine);
+  CHECK(remedies[0].line == lineId(net, "2-3"));
+  CHECK(remedies[0].pmax == Approx(2.0).margin(1e-9));
+  REQUIRE(remedies[0].susceptance.has_value());
+  CHECK(*remedies[0].susceptance == Approx(2.0 / 0.9).epsilon(1e-12));
+  const Design after = designConfiguration(applyRemedies(net, remedies), DesignOptions{});
+  CHECK(after.valid);
+  CHECK(after.key.empty());  // plain droop keeps every line within its limit
+}
+
+TEST_CASE("remedies: a pmax at its capacity (Lemma 3.4) gets B with pmax 90% of the new capacity", "[remedies]") {
+  std::vector<Line> lines = cedplan::testing::sixBusRadial().lines();
+  lines[0].pmax = lines[0].susceptance;  // 1-3: pmax = B V V = 2
+  const Network net("six-bus, 1-3 at capacity", cedplan::testing::sixBusRadial().buses(), lines);
+  const Design design = designConfiguration(net, DesignOptions{});
+  REQUIRE_FALSE(design.valid);
+  const std::vector<Remedy> remedies = uprateRemedies(net, DesignOptions{}, design);
+  REQUIRE(remedies.size() == 1);
+  CHECK(remedies[0].line == lineId(net, "1-3"));
+  CHECK(remedies[0].pmax == 2.0);
+  CHECK(*remedies[0].susceptance == Approx(2.0 / 0.9).epsilon(1e-12));
+  CHECK(designConfiguration(applyRemedies(net, remedies), DesignOptions{}).valid);
+}
+
+TEST_CASE("remedies: change_placement names a policy whose design is valid when this one's is not", "[remedies]") {
+  // Grid-tied: the key line ends at the infinite bus, which cannot host a CED inverter, so the
+  // symmetric policy cannot deploy it; auto (asymmetric with an infinite bus) can.
+  const Network net = cedplan::testing::gridTied3();
+  DesignOptions symmetric;
+  symmetric.placement = PlacementPolicy::Symmetric;
+  const Design design = designConfiguration(net, symmetric);
+  REQUIRE_FALSE(design.valid);
+  const std::vector<Remedy> remedies = placementRemedies(net, symmetric, design);
+  REQUIRE(remedies.size() == 1);
+  CHECK(remedies[0].kind == RemedyKind::ChangePlacement);
+  CHECK(remedies[0].placement == PlacementPolicy::Auto);
+  DesignOptions other;
+  other.placement = remedies[0].placement;
+  CHECK(designConfiguration(net, other).valid);
+}
+
+TEST_CASE("remedies: change_placement on six-bus compares the one-CED deployments of 3-4 with the symmetric pair by "
+          "their duty excess",
+          "[remedies]") {
+  const Network net = cedplan::testing::sixBusRadial();
+  const Design design = designConfiguration(net, DesignOptions{});
+  REQUIRE(design.valid);
+  const DutyBounds base = boundInverterDuties(net, controlFromDesign(design));
+  const std::vector<Remedy> remedies = placementRemedies(net, DesignOptions{}, design);
+  // The second method: the asymmetric design (CED at bus 3: both ends need gamma 9, the from end
+  // is kept) bounded on its own.
+  DesignOptions asymmetric;
+  asymmetric.placement = PlacementPolicy::Asymmetric;
+  const Design alt = designConfiguration(net, asymmetric);
+  REQUIRE(alt.valid);
+  const DutyBounds alt_duties = boundInverterDuties(net, controlFromDesign(alt));
+  double base_excess = 0.0, alt_excess = 0.0;
+  for (const InverterDuty& d : base.inverters) base_excess += d.supplyExcess(net.bus(d.bus)) + d.sinkExcess(net.bus(d.bus));
+  for (const InverterDuty& d : alt_duties.inverters) alt_excess += d.supplyExcess(net.bus(d.bus)) + d.sinkExcess(net.bus(d.bus));
+  INFO("symmetric excess " << base_excess << ", asymmetric at bus 3 " << alt_excess);
+  // Asymmetric enforcement shifts dw (Lemma 6.4), so the droop inverters leave their ranges too:
+  // more than twice the symmetric excess. Bus 4's asymmetric deployment mirrors bus 3's on this
+  // mirror-symmetric network. So no change is proposed.
+  CHECK(alt_excess > 2.0 * base_excess);
+  CHECK(base_excess > 1.0);
+  CHECK(remedies.empty());
+}
+
+TEST_CASE("remedies: designRemedies gives the passive path two alternatives, each valid when applied alone",
+          "[remedies]") {
+  const Network net = passivePath();
+  const Design design = designConfiguration(net, DesignOptions{});
+  const RemedySearch search = designRemedies(net, DesignOptions{}, design, controlFromDesign(design), DutyBounds{});
+  CHECK(search.complete);
+  std::size_t alternatives = 0;
+  for (const Remedy& r : search.remedies) alternatives = std::max(alternatives, r.alternative + 1);
+  REQUIRE(alternatives == 2);
+  for (std::size_t a = 0; a < alternatives; ++a) {
+    std::vector<Remedy> one;
+    for (const Remedy& r : search.remedies)
+      if (r.alternative == a) one.push_back(r);
+    INFO("alternative " << a << ": " << toString(one.front().kind));
+    CHECK(designConfiguration(applyRemedies(net, one), DesignOptions{}).valid);
+  }
+}
+
+TEST_CASE("remedies: a stop request ends the bus set search incomplete, with nothing claimed", "[remedies]") {
+  const Network net = passivePath();
+  RemedyOptions options;
+  options.progress = Progress{}.withTimeLimit(1e-9);
+  const RemedySearch search = addInverterRemedies(net, DesignOptions{}, options);
+  CHECK_FALSE(search.complete);
+  CHECK(search.remedies.empty());
+  CHECK(search.bus_sets_tried == 0);
+}
+
+TEST_CASE("remedies: applyRemedies changes exactly what each remedy names", "[remedies]") {
+  const Network net = cedplan::testing::sixBusRadial();
+  Remedy rate;
+  rate.kind = RemedyKind::RateCedInverter;
+  rate.bus = busId(net, "3");
+  rate.pg_min = -2.0;
+  rate.pg_max = 4.0;
+  Remedy narrow;
+  narrow.kind = RemedyKind::NarrowRange;
+  narrow.bus = busId(net, "4");
+  narrow.quantity = RangeQuantity::PlMax;
+  narrow.limit = 2.5;
+  Remedy raise;
+  raise.kind = RemedyKind::NarrowRange;
+  raise.bus = busId(net, "5");
+  raise.quantity = RangeQuantity::PgMin;
+  raise.limit = 0.25;
+  Remedy uprate;
+  uprate.kind = RemedyKind::UprateLine;
+  uprate.line = lineId(net, "3-4");
+  uprate.pmax = 1.4;
+  Remedy placement;
+  placement.kind = RemedyKind::ChangePlacement;
+  const Network out = applyRemedies(net, {rate, narrow, raise, uprate, placement});
+  CHECK(out.bus(busId(net, "3")).pg_min == -2.0);
+  CHECK(out.bus(busId(net, "3")).pg_max == 4.0);
+  CHECK(out.bus(busId(net, "4")).pl_max == 2.5);
+  CHECK(out.bus(busId(net, "5")).pg_min == 0.25);
+  CHECK(out.line(lineId(net, "3-4")).pmax == 1.4);
+  CHECK(out.line(lineId(net, "3-4")).susceptance == 1.5);
+  CHECK(out.scenarios().size() == 1);
+  for (const char* id : {"1", "2", "6"}) {
+    CHECK(out.bus(busId(net, id)).pg_min == net.bus(busId(net, id)).pg_min);
+    CHECK(out.bus(busId(net, id)).pg_max == net.bus(busId(net, id)).pg_max);
+    CHECK(out.bus(busId(net, id)).pl_max == net.bus(busId(net, id)).pl_max);
+  }
+}
