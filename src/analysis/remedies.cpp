@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
+#include <set>
 
 #include "remedy_support.hpp"
 
@@ -41,6 +41,13 @@ Network withBusChanges(const Network& network, const std::vector<BusChange>& cha
     bus.pg_max = c.pg_max;
   }
   return Network(network.name(), std::move(buses), network.lines(), network.scenarios());
+}
+
+bool keySetUndeployable(const Design& design) {
+  if (design.selection == KeySelectionOutcome::NoneDeployable || design.selection == KeySelectionOutcome::NoneSatisficing)
+    return true;
+  return std::any_of(design.checks.begin(), design.checks.end(),
+                     [](const DesignCheck& c) { return c.id == DesignCheckId::KeyLinesDeployable && !c.pass; });
 }
 
 double totalExcess(const Network& network, const DutyBounds& duties, const DutyBoundOptions& options) {
@@ -210,7 +217,7 @@ std::vector<Remedy> ratingRemedies(const Network& network, const ControlConfigur
   Network current = network;
   DutyBounds bound = duties;
   std::vector<Remedy> narrowings_made;
-  std::map<BusIndex, std::pair<double, double>> rated;  // bus -> rating
+  std::set<BusIndex> rated;
   for (std::size_t pass = 0;; ++pass) {
     std::vector<BusChange> changes;
     std::optional<Remedy> narrowing;
@@ -232,7 +239,7 @@ std::vector<Remedy> ratingRemedies(const Network& network, const ControlConfigur
       }
       if (lo != bus.pg_min || hi != bus.pg_max) {
         changes.push_back({d.bus, lo, hi, bus.droop_gain});
-        rated[d.bus] = {lo, hi};
+        rated.insert(d.bus);
       }
     }
     if (changes.empty() && !narrowing) break;
@@ -246,7 +253,7 @@ std::vector<Remedy> ratingRemedies(const Network& network, const ControlConfigur
     if (bound.status != DutyBoundsStatus::Ok) return {};
   }
   std::vector<Remedy> out;
-  for (const auto& [bus, rating] : rated) {
+  for (const BusIndex bus : rated) {
     const InverterDuty* before = duties.find(bus);
     const InverterDuty* after = bound.find(bus);
     Remedy r;
@@ -362,9 +369,7 @@ RemedySearch designRemedies(const Network& network, const DesignOptions& options
     return out;
   }
   for (Remedy& r : placementRemedies(network, options, design, remedy_options)) add({std::move(r)});
-  const bool undeployable = design.selection == KeySelectionOutcome::NoneDeployable ||
-                            design.selection == KeySelectionOutcome::NoneSatisficing;
-  if (undeployable) {
+  if (keySetUndeployable(design)) {
     RemedySearch added = addInverterRemedies(network, options, remedy_options);
     out.complete = added.complete;
     out.bus_sets_tried = added.bus_sets_tried;

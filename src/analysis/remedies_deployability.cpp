@@ -138,7 +138,9 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
       std::vector<BusChange> plain;
       for (const BusIndex b : buses) plain.push_back({b, network.bus(b).pg_min, network.bus(b).pg_max, gain});
       const KeySelection selection = selectKeySet(withBusChanges(network, plain), options);
-      if (selection.outcome != KeySelectionOutcome::Chosen) continue;
+      const bool deploys = selection.outcome == KeySelectionOutcome::Chosen ||
+                           (selection.outcome == KeySelectionOutcome::Given && selection.deployment.deployable());
+      if (!deploys) continue;
       std::optional<Settled> settled = settleAddedRatings(network, options, buses, remedy_options, out.designs);
       if (settled && (!best || settled->added_range < best->added_range - remedy_options.rating_step))
         best = std::move(settled);
@@ -170,8 +172,7 @@ std::vector<Remedy> uprateRemedies(const Network& network, const DesignOptions& 
   };
   for (std::size_t l = 0; l < lines.size(); ++l)
     if (!(lines[l].pmax < network.capacity(LineIndex{l}))) uprate(l, lines[l].pmax);
-  const bool undeployable = design.selection == KeySelectionOutcome::NoneDeployable ||
-                            design.selection == KeySelectionOutcome::NoneSatisficing;
+  const bool undeployable = keySetUndeployable(design);
   // The shown key set without its undeployable lines: removing key lines only lowers key degrees,
   // so the lines kept stay deployable (Definition 6.6).
   KeyLineSet key = design.key;
@@ -196,7 +197,10 @@ std::vector<Remedy> uprateRemedies(const Network& network, const DesignOptions& 
   }
   const Network result = current();
   if (!std::any_of(uprated.begin(), uprated.end(), [](bool u) { return u; })) return {};
-  if (!designConfiguration(result, options).valid) return {};
+  // A given key set is given without its undeployable lines (the why says so).
+  DesignOptions verify = options;
+  if (verify.key) verify.key = key;
+  if (!designConfiguration(result, verify).valid) return {};
   std::vector<Remedy> out;
   for (std::size_t l = 0; l < lines.size(); ++l) {
     if (!uprated[l]) continue;
@@ -211,7 +215,8 @@ std::vector<Remedy> uprateRemedies(const Network& network, const DesignOptions& 
                                    ") with the " + std::to_string(key.size()) + " deployable key line(s) kept"
                              : ": pmax " + number(was.pmax) + " is not below its capacity " +
                                    number(network.capacity(LineIndex{l})) + " (Lemma 3.4)") +
-            "; pmax " + number(r.pmax) + (r.susceptance ? ", B " + number(*r.susceptance) + " so that pmax < B*V*V" : "");
+            "; pmax " + number(r.pmax) + (r.susceptance ? ", B " + number(*r.susceptance) + " so that pmax < B*V*V" : "") +
+            (options.key && key != *options.key ? " (key lines without the undeployable ones)" : "");
     out.push_back(std::move(r));
   }
   return out;

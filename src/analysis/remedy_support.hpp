@@ -36,6 +36,9 @@ struct BusChange {
 };
 [[nodiscard]] Network withBusChanges(const Network& network, const std::vector<BusChange>& changes);
 
+// The design found no deployable key set, or its given key set cannot be deployed.
+[[nodiscard]] bool keySetUndeployable(const Design& design);
+
 // The total excess of every inverter's duty bound over its rating, beyond the bound's tolerance.
 [[nodiscard]] double totalExcess(const Network& network, const DutyBounds& duties, const DutyBoundOptions& options);
 

@@ -486,3 +486,22 @@ TEST_CASE("remedies: applyRemedies changes exactly what each remedy names", "[re
     CHECK(out.bus(busId(net, id)).pl_max == net.bus(busId(net, id)).pl_max);
   }
 }
+
+TEST_CASE("remedies: with a given key set (--key), the inverters are added where that set needs them", "[remedies]") {
+  const Network net = passivePath();
+  DesignOptions given;
+  KeyLineSet key(net.numLines());
+  key.insert(lineId(net, "2-3"));
+  given.key = key;
+  const Design design = designConfiguration(net, given);
+  REQUIRE_FALSE(design.valid);
+  REQUIRE(design.selection == KeySelectionOutcome::Given);
+  const RemedySearch search = designRemedies(net, given, design, controlFromDesign(design), DutyBounds{});
+  std::vector<Remedy> added;
+  for (const Remedy& r : search.remedies)
+    if (r.kind == RemedyKind::AddCedInverter) added.push_back(r);
+  REQUIRE(added.size() == 2);
+  CHECK(added[0].bus == busId(net, "2"));
+  CHECK(added[1].bus == busId(net, "3"));
+  CHECK(designConfiguration(applyRemedies(net, added), given).valid);
+}

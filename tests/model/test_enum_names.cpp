@@ -7,6 +7,7 @@
 
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/flow_relaxation.hpp"
+#include "cedplan/analysis/remedies.hpp"
 #include "cedplan/io/importers.hpp"
 #include "cedplan/report/network_diagram.hpp"
 #include "cedplan/simulation/equilibrium.hpp"
@@ -58,6 +59,9 @@ TEST_CASE("every named enum has exactly one name per value, parsed back to it", 
   checkTable(ScenarioOrigin::Sample, {"file", "stress", "sample"});
   checkTable(Verdict::Interrupted, {"valid", "needs_larger_ced_rating", "invalid", "interrupted"});
   checkTable(DiagramBusKind::Infinite, {"inverter", "storage", "load", "passive", "infinite"});
+  checkTable(RemedyKind::AddCedInverter, {"rate_ced_inverter", "rate_droop_inverter", "change_placement",
+                                          "uprate_line", "narrow_range", "add_ced_inverter"});
+  checkTable(RangeQuantity::PlMax, {"pg_min", "pg_max", "pl_max"});
 }
 
 TEST_CASE("enumChoices lists the names in order, for messages and help", "[enum-names]") {
