@@ -118,14 +118,14 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
   for (std::size_t b = 0; b < network.numBuses(); ++b)
     if (network.bus(BusIndex{b}).kind == BusKind::Network) passive.push_back(BusIndex{b});
   const double gain = typicalDroopGain(network);
+  const auto stopped = [&] { return remedy_options.progress.stopRequested() || options.search.progress.stopRequested(); };
   const std::size_t largest = std::min(remedy_options.max_added_inverters, passive.size());
   for (std::size_t k = 1; k <= largest; ++k) {
     std::optional<Settled> best;
     std::vector<std::size_t> pick(k);
     for (std::size_t i = 0; i < k; ++i) pick[i] = i;
     do {
-      if (out.bus_sets_tried >= remedy_options.max_bus_sets || remedy_options.progress.stopRequested() ||
-          options.search.progress.stopRequested()) {
+      if (out.bus_sets_tried >= remedy_options.max_bus_sets || stopped()) {
         out.complete = false;
         break;
       }
@@ -150,6 +150,25 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
       return out;
     }
     if (!out.complete) break;
+  }
+  // Past max_bus_sets (not on a stop request): the passive ends of the smallest satisficing key
+  // set shown by the design, which deploy it if anything does for that set; not proven smallest.
+  if (!out.complete && !stopped()) {
+    const KeySelection shown = selectKeySet(network, options);
+    std::vector<BusIndex> ends;
+    for (const LineIndex l : shown.deployment.key.lines())
+      for (const BusIndex b : {network.line(l).from, network.line(l).to})
+        if (network.bus(b).kind == BusKind::Network && std::find(ends.begin(), ends.end(), b) == ends.end())
+          ends.push_back(b);
+    std::sort(ends.begin(), ends.end());
+    if (!ends.empty() && ends.size() <= remedy_options.max_added_inverters)
+      if (const std::optional<Settled> settled =
+              settleAddedRatings(network, options, ends, remedy_options, out.designs)) {
+        out.remedies = addedInverters(network, *settled);
+        out.note = "the passive ends of the smallest satisficing key set; not proven the smallest bus set (" +
+                   std::to_string(out.bus_sets_tried) + " sets tried before max_bus_sets)";
+        return out;
+      }
   }
   out.note = passive.empty() ? "the network has no passive bus to add an inverter at"
              : !out.complete ? "no bus set found within the limits (" + std::to_string(out.bus_sets_tried) + " tried)"

@@ -505,3 +505,19 @@ TEST_CASE("remedies: with a given key set (--key), the inverters are added where
   CHECK(added[1].bus == busId(net, "3"));
   CHECK(designConfiguration(applyRemedies(net, added), given).valid);
 }
+
+TEST_CASE("remedies: past max_bus_sets the passive ends of the shown key set are tried, marked not proven smallest",
+          "[remedies]") {
+  const Network net = passivePath();
+  RemedyOptions options;
+  options.max_bus_sets = 1;  // only {2} is tried
+  const RemedySearch search = addInverterRemedies(net, DesignOptions{}, options);
+  CHECK_FALSE(search.complete);
+  CHECK(search.bus_sets_tried == 1);
+  INFO(search.note);
+  REQUIRE(search.remedies.size() == 2);  // 2 and 3, the ends of the shown key line 2-3
+  CHECK(search.remedies[0].bus == busId(net, "2"));
+  CHECK(search.remedies[1].bus == busId(net, "3"));
+  CHECK(search.note.find("not proven") != std::string::npos);
+  CHECK(designConfiguration(applyRemedies(net, search.remedies), DesignOptions{}).valid);
+}

@@ -106,8 +106,9 @@ struct RemedySearch {
   std::string note;              // why nothing was found, when nothing was
 };
 
-// A duty counts as within its rating up to the bound's branch-and-bound tolerance (its bound is
-// proven only to that): `x` against the limit `limit`.
+// A duty bound that leaves its rating limit `limit` by `excess` (bound - pg_max, or pg_min -
+// bound) counts as within it up to the bound's branch-and-bound tolerance, relative to the limit
+// (the bound is proven only to that), and never below kDutyBoundSlack.
 [[nodiscard]] bool withinDutyTolerance(double excess, double limit, const DutyBoundOptions& options);
 
 // Lemma 6.2's assumption: rate_ced_inverter / rate_droop_inverter for every inverter whose duty
@@ -141,11 +142,13 @@ struct RemedySearch {
 [[nodiscard]] std::vector<Remedy> uprateRemedies(const Network& network, const DesignOptions& options,
                                                  const Design& design, const RemedyOptions& remedy_options = {});
 
-// add_ced_inverter (Definitions 6.2, 6.6): when the design found no deployable key set, the
-// smallest set of passive buses whose conversion to inverters makes a satisficing key set
-// deployable, each with the duty range its duty bound needs (fixed point), verified by a valid
-// design. Bus sets are tried by size, then in bus order; among equals the least total added
-// range wins.
+// add_ced_inverter (Definitions 6.2, 6.6): when the design found no deployable key set (or its
+// given one cannot be deployed), the smallest set of passive buses whose conversion to inverters
+// (R: the median of the network's) makes a satisficing key set deployable, each with the rating
+// its duty bound needs (the fixed point, as for ratingRemedies, with a new design each pass),
+// verified by a valid design. Bus sets are tried by size, then in bus order; among equals the
+// least total added range wins. Past max_bus_sets, the passive ends of the shown key set are
+// tried (complete = false). A stop request (remedy_options.progress or the design's) ends it.
 [[nodiscard]] RemedySearch addInverterRemedies(const Network& network, const DesignOptions& options,
                                                const RemedyOptions& remedy_options = {});
 
