@@ -540,14 +540,15 @@ ExtremeSearch searchExtreme(DutyRelaxation& lp, const ControlConfiguration& cont
 
 }  // namespace
 
-double InverterDuty::supplyExcess(const Bus& bus) const {
-  const double excess = supply.bound - bus.pg_max;
-  return excess > kDutyBoundSlack ? excess : 0.0;
+namespace {
+// Excess beyond `limit` that is more than the bound's own tolerance.
+double beyond(double excess, double limit) {
+  return excess > std::max(kDutyBoundSlack, kDutyBoundTolerance * (1.0 + std::abs(limit))) ? excess : 0.0;
 }
-double InverterDuty::sinkExcess(const Bus& bus) const {
-  const double excess = bus.pg_min - sink.bound;
-  return excess > kDutyBoundSlack ? excess : 0.0;
-}
+}  // namespace
+
+double InverterDuty::supplyExcess(const Bus& bus) const { return beyond(supply.bound - bus.pg_max, bus.pg_max); }
+double InverterDuty::sinkExcess(const Bus& bus) const { return beyond(bus.pg_min - sink.bound, bus.pg_min); }
 
 const InverterDuty* DutyBounds::find(BusIndex bus) const {
   for (const InverterDuty& d : inverters)

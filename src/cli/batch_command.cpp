@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "cedplan/analysis/design.hpp"
+#include "cedplan/analysis/rated_design.hpp"
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/model/enum_names.hpp"
 #include "cedplan/model/worker_pool.hpp"
@@ -64,7 +65,9 @@ struct BatchRow {
 
 int exitCodeOf(BatchStatus status) {
   switch (status) {
-    case BatchStatus::Ok: return kDone;
+    case BatchStatus::Ok:
+    case BatchStatus::NeedsLargerCedRating: return kDone;  // as run: the rating to give is stated
+    case BatchStatus::DroopOutOfRange:
     case BatchStatus::NoValidConfiguration: return kNoValidConfiguration;
     case BatchStatus::InvalidInput: return kBadInput;
     case BatchStatus::InternalError: break;
@@ -83,9 +86,14 @@ BatchRow designRow(const std::string& path, const GlobalOptions& global, const D
   try {
     const Network network = loadNetwork(path, global.limits);
     const DesignOptions options = checkedDesignOptions(network, design_options, std::nullopt);
-    const Design design = designConfiguration(network, options);
-    status = design.valid ? BatchStatus::Ok : BatchStatus::NoValidConfiguration;
-    result = designReport(network, options, design);
+    const RatedDesign rated = designByWorstCase(network, options);
+    status = !rated.design.valid                                         ? BatchStatus::NoValidConfiguration
+             : rated.rating.status == RatingStatus::WithinRating          ? BatchStatus::Ok
+             : rated.rating.status == RatingStatus::NeedsLargerCedRating  ? BatchStatus::NeedsLargerCedRating
+             : rated.rating.status == RatingStatus::DroopOutOfRange       ? BatchStatus::DroopOutOfRange
+                                                                          : BatchStatus::NoValidConfiguration;
+    result = ratedDesignReport(network, options, rated, RemedySearch{});
+    row["rating_excess"] = jsonNumber(rated.rating.rating_excess, "rating_excess");
   } catch (const InputError& e) {
     status = BatchStatus::InvalidInput;
     for (const Diagnostic& d : e.diagnostics()) errors.push_back(d.format());
@@ -236,11 +244,11 @@ int runBatch(const GlobalOptions& global, const BatchCommand& options) {
   progress.finish();
   if (written < todo.size()) {
     std::cerr << "cedplan batch: interrupted: " << written << " of " << todo.size() << " designed and written to "
-              << options.output << " (" << failed << " without a valid configuration or with errors); "
+              << options.output << " (" << failed << " not ok: without a valid configuration, outside a rating, or with errors); "
               << "run the same command again to continue\n";
     return interruptExitCode();
   }
-  std::cerr << "cedplan batch: " << todo.size() << " designed (" << failed << " without a valid configuration or with errors), "
+  std::cerr << "cedplan batch: " << todo.size() << " designed (" << failed << " not ok: without a valid configuration, outside a rating, or with errors), "
             << all.size() - todo.size() << " already in " << options.output << "\n";
   return kDone;
 }

@@ -150,14 +150,16 @@ int runDesign(const GlobalOptions& global, const DesignCommand& command) {
   RatedDesignOptions rated_options;
   rated_options.fixed_epsilon = command.fixed_epsilon;
   const RatedDesign rated = designByWorstCase(network, options, rated_options);
+  const RemedySearch remedies = remediesFor(network, options, rated);
   progress.finish();
-  emit(ratedDesignReport(network, options, rated), command.io.output);
-  if (!rated.design.valid) {
+  const nlohmann::ordered_json report = ratedDesignReport(network, options, rated, remedies);
+  emit(report, command.io.output);
+  if (!rated.design.valid)
     std::cerr << "cedplan design: no valid configuration: " << designReason(network, rated.design) << "\n";
-    return kNoValidConfiguration;
-  }
-  std::cerr << "cedplan design: " << ratedDesignSummary(network, rated) << "\n";
-  return kDone;
+  else
+    std::cerr << "cedplan design: " << ratedDesignSummary(network, rated) << "\n";
+  for (const std::string& line : remedyLines(report["remedies"])) std::cerr << "  remedy " << line << "\n";
+  return rated.design.valid ? kDone : kNoValidConfiguration;
 }
 
 int runSimulate(const GlobalOptions& global, const SimulateCommand& command) {

@@ -87,7 +87,9 @@ struct ReportCommand {
 inline constexpr std::uint64_t kBatchSearchBudget = 10000;
 
 // What became of one network of the batch (the `status` of its JSON line).
-enum class BatchStatus { Ok, NoValidConfiguration, InvalidInput, InternalError };
+// A row's outcome. A valid design is `ok` only when its worst-case duties stay within every rating
+// (what `run` would then decide from the bound); otherwise it says which rating fails.
+enum class BatchStatus { Ok, NeedsLargerCedRating, DroopOutOfRange, NoValidConfiguration, InvalidInput, InternalError };
 
 struct BatchCommand {
   std::vector<std::string> files;
@@ -141,5 +143,5 @@ void stripSeries(nlohmann::ordered_json& run_report);
 template <>
 struct cedplan::EnumNames<cedplan::cli::BatchStatus> {
   using S = cedplan::cli::BatchStatus;
-  static constexpr std::array<EnumName<S>, 4> entries{{{S::Ok, "ok"}, {S::NoValidConfiguration, "no_valid_configuration"}, {S::InvalidInput, "invalid_input"}, {S::InternalError, "internal_error"}}};
+  static constexpr std::array<EnumName<S>, 6> entries{{{S::Ok, "ok"}, {S::NeedsLargerCedRating, "needs_larger_ced_rating"}, {S::DroopOutOfRange, "droop_out_of_range"}, {S::NoValidConfiguration, "no_valid_configuration"}, {S::InvalidInput, "invalid_input"}, {S::InternalError, "internal_error"}}};
 };

@@ -192,10 +192,63 @@ json ratingReport(const Network& network, const DutyBounds& duties, const Rating
   return out;
 }
 
-json ratedDesignReport(const Network& network, const DesignOptions& options, const RatedDesign& rated) {
+json remediesJson(const Network& network, const RemedySearch& search) {
+  json list = json::array();
+  for (const Remedy& r : search.remedies) {
+    json row = {{"kind", toString(r.kind)}, {"alternative", r.alternative + 1}};
+    if (r.bus) row["bus"] = network.bus(*r.bus).id;
+    if (r.line) row["line"] = network.line(*r.line).id;
+    switch (r.kind) {
+      case RemedyKind::RateCedInverter:
+      case RemedyKind::RateDroopInverter:
+        row["pg_min"] = jsonNumber(r.pg_min, "pg_min");
+        row["pg_max"] = jsonNumber(r.pg_max, "pg_max");
+        row["duty_min"] = jsonNumber(r.duty_min, "duty_min");
+        row["duty_max"] = jsonNumber(r.duty_max, "duty_max");
+        break;
+      case RemedyKind::AddCedInverter:
+        row["pg_min"] = jsonNumber(r.pg_min, "pg_min");
+        row["pg_max"] = jsonNumber(r.pg_max, "pg_max");
+        row["droop_gain"] = jsonNumber(r.droop_gain, "droop_gain");
+        row["enforces_line"] = r.enforces_line;
+        break;
+      case RemedyKind::UprateLine:
+        row["pmax"] = jsonNumber(r.pmax, "pmax");
+        if (r.susceptance) row["B"] = jsonNumber(*r.susceptance, "B");
+        break;
+      case RemedyKind::NarrowRange:
+        row["quantity"] = toString(r.quantity);
+        row["limit"] = jsonNumber(r.limit, "limit");
+        break;
+      case RemedyKind::ChangePlacement: row["placement"] = toString(r.placement); break;
+    }
+    row["why"] = r.why;
+    list.push_back(std::move(row));
+  }
+  return list;
+}
+
+std::vector<std::string> remedyLines(const json& remedies) {
+  std::vector<std::string> out;
+  if (!remedies.is_array()) return out;
+  for (const json& r : remedies) {
+    if (!r.is_object()) continue;
+    const std::string alternative = r.contains("alternative") && r["alternative"].is_number_unsigned()
+                                        ? std::to_string(r["alternative"].get<std::size_t>())
+                                        : "?";
+    out.push_back("[" + alternative + "] " + r.value("kind", std::string()) + ": " + r.value("why", std::string()));
+  }
+  return out;
+}
+
+json ratedDesignReport(const Network& network, const DesignOptions& options, const RatedDesign& rated,
+                       const RemedySearch& remedies) {
   json doc = designReport(network, options, rated.design);
   if (rated.design.valid)
     doc["rating"] = ratingReport(network, rated.duties, rated.rating, rated.alternatives, rated.chosen);
+  doc["remedies"] = remediesJson(network, remedies);
+  if (!remedies.note.empty()) doc["remedies_note"] = remedies.note;
+  if (!remedies.complete) doc["remedies_complete"] = false;
   return doc;
 }
 

@@ -207,6 +207,9 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     configuration.push_back(std::move(entry));
   }
   doc["configuration"] = std::move(configuration);
+  doc["remedies"] = remediesJson(network, job.remedies);
+  if (!job.remedies.note.empty()) doc["remedies_note"] = job.remedies.note;
+  if (!job.remedies.complete) doc["remedies_complete"] = false;
   json line_loading = json::array();
   for (const LineLoading& row : v.line_loading) {
     const auto name = [&](const std::optional<std::size_t>& i) -> json {
@@ -310,6 +313,11 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
   const std::vector<std::string>& reasons = verdict.reasons;
   for (std::size_t i = 0; i < reasons.size() && i < 5; ++i) out << "    - " << reasons[i] << "\n";
   if (reasons.size() > 5) out << "    - ... and " << reasons.size() - 5 << " more in the report\n";
+  const std::vector<std::string> remedies = remedyLines(remediesJson(network, job.remedies));
+  if (!remedies.empty()) out << "  what to change (remedies of one number go together):\n";
+  for (std::size_t i = 0; i < remedies.size() && i < 8; ++i) out << "    " << remedies[i] << "\n";
+  if (remedies.size() > 8) out << "    ... and " << remedies.size() - 8 << " more in the report\n";
+  if (remedies.empty() && !job.remedies.note.empty()) out << "  remedies: " << job.remedies.note << "\n";
   return out.str();
 }
 

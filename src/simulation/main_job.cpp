@@ -165,6 +165,12 @@ MainJob runMainJob(const Network& network, const MainJobOptions& options) {
     job.interrupted = job.verification.interrupted;
   }
   if (job.interrupted) job.stopped_by = progress.interruptRequested() ? StopCause::Interrupted : StopCause::TimeLimit;
+  // What to change, with numbers: for a design that is not valid, or duties outside a rating.
+  if (!job.interrupted && (!job.design.valid || job.rating_excess > 0.0)) {
+    RemedyOptions remedy_options;
+    remedy_options.progress = progress;
+    job.remedies = designRemedies(network, design_options, job.design, job.rating.control, job.duties, remedy_options);
+  }
   judge(network, job);
   return job;
 }

@@ -37,9 +37,16 @@
 
 namespace cedplan {
 
+// Below this (p.u.) a duty outside the rating is LP rounding, not an excess.
+inline constexpr double kDutyBoundSlack = 1e-9;
+// The branch and bound's default tolerance (DutyBoundOptions::tolerance): a bound that leaves a
+// rating limit L by no more than kDutyBoundTolerance * (1 + |L|) is within what the bound resolves
+// (a rating set to a bound's fixed point, as the remedies do, sits there), not an excess.
+inline constexpr double kDutyBoundTolerance = 1e-6;
+
 struct DutyBoundOptions {
   // Branch and bound ends once bound - attained <= tolerance (p.u.).
-  double tolerance = 1e-6;
+  double tolerance = kDutyBoundTolerance;
   // LPs per extreme (one inverter, one direction); then the bound of the open nodes is reported.
   // Random 5-bus trees with one or two CED lines need at most ~660 (tests/analysis/test_duty_bounds.cpp).
   std::size_t max_nodes = 4000;
@@ -64,8 +71,6 @@ struct DutyExtreme {
   std::size_t lps = 0;    // LPs solved for this extreme
 };
 
-// Below this (p.u.) a duty outside the rating is LP rounding, not an excess.
-inline constexpr double kDutyBoundSlack = 1e-9;
 
 struct InverterDuty {
   BusIndex bus;
@@ -74,7 +79,8 @@ struct InverterDuty {
   DutyExtreme sink;                   // min P_G
 
   // The rating it needs: [min(pg_min, sink.bound), max(pg_max, supply.bound)] against its own.
-  // max(0, supply.bound - pg_max) and max(0, pg_min - sink.bound); 0 within kDutyBoundSlack.
+  // max(0, supply.bound - pg_max) and max(0, pg_min - sink.bound); 0 within the bound's
+  // tolerance (kDutyBoundTolerance relative to the limit, at least kDutyBoundSlack).
   [[nodiscard]] double supplyExcess(const Bus& bus) const;
   [[nodiscard]] double sinkExcess(const Bus& bus) const;
 };

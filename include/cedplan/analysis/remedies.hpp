@@ -27,6 +27,7 @@
 
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/duty_bounds.hpp"
+#include "cedplan/analysis/rated_design.hpp"
 #include "cedplan/model/enum_names.hpp"
 #include "cedplan/model/ids.hpp"
 #include "cedplan/model/network.hpp"
@@ -159,6 +160,10 @@ struct RemedySearch {
 [[nodiscard]] RemedySearch designRemedies(const Network& network, const DesignOptions& options, const Design& design,
                                           const ControlConfiguration& control, const DutyBounds& duties,
                                           const RemedyOptions& remedy_options = {});
+
+// designRemedies for a design chosen by its worst case (rated_design.hpp) when it is not valid or
+// its duties leave a rating; empty otherwise. Looks at options.search.progress.
+[[nodiscard]] RemedySearch remediesFor(const Network& network, const DesignOptions& options, const RatedDesign& rated);
 
 // The network with `remedies` applied (all of them, whatever their alternative): buses re-rated
 // or converted to inverters, lines uprated, ranges narrowed. change_placement changes no file

@@ -11,6 +11,7 @@
 #include "cedplan/analysis/cut_check.hpp"
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/rated_design.hpp"
+#include "cedplan/analysis/remedies.hpp"
 #include "cedplan/analysis/flow_bounds.hpp"
 #include "cedplan/analysis/key_line_search.hpp"
 #include "cedplan/model/network.hpp"
@@ -53,9 +54,14 @@ inline constexpr const char* kUnboundedCycleHint =
                                                   const RatingAssessment& rating,
                                                   const std::vector<DesignAlternative>& alternatives,
                                                   std::optional<std::size_t> chosen);
-// designReport of the chosen design with its `rating` block.
+// The `remedies` array (issue 11 item 7): per remedy its kind, the alternative it belongs to (the
+// remedies of one alternative go together), the fields of its kind and `why`.
+[[nodiscard]] nlohmann::ordered_json remediesJson(const Network& network, const RemedySearch& remedies);
+// One line per remedy for the summaries: "[1] rate_ced_inverter: why".
+[[nodiscard]] std::vector<std::string> remedyLines(const nlohmann::ordered_json& remedies);
+// designReport of the chosen design with its `rating` block and its `remedies`.
 [[nodiscard]] nlohmann::ordered_json ratedDesignReport(const Network& network, const DesignOptions& options,
-                                                       const RatedDesign& rated);
+                                                       const RatedDesign& rated, const RemedySearch& remedies);
 
 [[nodiscard]] std::string toJsonText(const nlohmann::ordered_json& document);
 

@@ -11,6 +11,7 @@
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/duty_bounds.hpp"
 #include "cedplan/analysis/rated_design.hpp"
+#include "cedplan/analysis/remedies.hpp"
 #include "cedplan/simulation/ced_rating.hpp"
 #include "cedplan/simulation/verification.hpp"
 
@@ -83,6 +84,9 @@ struct MainJob {
   // The alternatives designByWorstCase bounded (key set, placement, epsilon) and the one chosen.
   std::vector<DesignAlternative> alternatives;
   std::optional<std::size_t> chosen_alternative;
+  // What to change when the verdict is not valid (issue 11 item 7): computed when the design is
+  // not valid or some duty leaves its rating; empty otherwise.
+  RemedySearch remedies;
   Verification verification;
   Verdict verdict = Verdict::Invalid;
   std::vector<VerdictReason> reasons;  // why the verdict is not Valid, in the order found
