@@ -247,14 +247,26 @@ std::string configurationSection(const Json& report, const NetworkDiagramSpec& d
   return out;
 }
 
+// "; N runs extended past their duration", when any was (docs/verification.md).
+std::string extendedNote(const Json& report) {
+  const Json& n = member(report, "extended_runs");
+  if (!n.is_number_unsigned() || n.get<std::size_t>() == 0) return {};
+  const std::size_t runs = n.get<std::size_t>();
+  std::string note = "; ";
+  note += std::to_string(runs);
+  note += runs == 1 ? " run was" : " runs were";
+  note += " still settling at the end and extended";
+  return note;
+}
+
 std::string scenarioTable(const Json& report, const std::vector<html::PlottedScenario>& plotted) {
   const Json& scenarios = member(report, "scenarios");
   std::string out = "<section id=\"scenarios\">\n<h2>Verification: every scenario under CED and plain droop</h2>\n";
   if (!scenarios.is_array() || scenarios.empty()) return out + "<p>No scenario was verified.</p>\n</section>\n";
   out += "<p class=\"sub\">" + std::to_string(scenarios.size()) +
          " scenarios (the file's, per-line stress extremes and random samples of the range; generated ones last " +
-         num(number(report, "generated_duration")) + " s). Plotted in full above: " + std::to_string(plotted.size()) +
-         " (linked).</p>\n<table>\n<tr><th>#</th><th>scenario</th><th>origin</th><th>CED synchronized</th>"
+         num(number(report, "generated_duration")) + " s" + extendedNote(report) +
+         "). Plotted in full above: " + std::to_string(plotted.size()) + " (linked).</p>\n<table>\n<tr><th>#</th><th>scenario</th><th>origin</th><th>CED synchronized</th>"
          "<th>CED max |P|/pmax</th><th>CED within rating</th><th>droop synchronized</th><th>droop phase slip</th>"
          "<th>Thm 3.1 λ*</th><th>equilibrium excluded</th></tr>\n";
   for (std::size_t i = 0; i < scenarios.size(); ++i) {

@@ -135,9 +135,16 @@ std::string runFacts(const Json& run, bool ced) {
     std::string lines;
     for (const std::string& l : strings(member(slip, "lines"))) lines += (lines.empty() ? "" : ", ") + l;
     out += "<li>phase slip at t = " + formatNumber(number(slip, "time"), 2) + " s across " + escapeXml(lines) + "</li>";
-  } else {
+  } else if (flag(run, "synchronized")) {
     out += "<li>settles by t = " + formatNumber(number(run, "settling_time"), 2) + " s</li>";
+  } else {
+    out += "<li>not settled (" + escapeXml(text(run, "synchronization")) + "): frequency spread " +
+           num(number(run, "final_frequency_spread")) + " rad/s at t = " +
+           formatNumber(number(run, "end_time"), 2) + " s</li>";
   }
+  if (member(run, "extended_to").is_number())
+    out += "<li>still settling at its nominal end (t = " + formatNumber(number(run, "nominal_duration"), 2) +
+           " s): extended to t = " + formatNumber(number(run, "extended_to"), 2) + " s</li>";
   if (ced)
     for (const Json& c : member(run, "ced"))
       out += "<li>bus " + escapeXml(text(c, "bus")) + ": γ peak " + num(number(c, "gamma_peak")) + " of γMax " + num(number(c, "gamma_max")) +

@@ -196,11 +196,22 @@ std::vector<std::string> verdictReasons(const Network& network, const MainJob& j
       case VerdictReasonKind::CedNotSynchronized: out.push_back(scenario + " did not synchronize"); break;
       case VerdictReasonKind::CedInconclusive: {
         const ScenarioVerification& sv = v.scenarios[r.scenario];
+        const SimulationResult& ced = sv.ced;
         const double last_step = sv.scenario.steps.empty() ? 0.0 : sv.scenario.steps.back().at;
-        out.push_back(scenario + ": inconclusive: the network's slowest mode has a time constant of " +
-                      significant(sv.ced.slowest_time_constant.value_or(0.0)) + " s, and the run lasted " +
-                      significant(sv.ced.end_time - last_step) +
-                      " s after its last step (at least 5 time constants are needed); give a longer --duration");
+        if (ced.extension.outcome == ExtensionOutcome::CapReached) {
+          out.push_back(scenario + ": inconclusive: still converging (frequency spread " +
+                        significant(ced.final_frequency_spread) + " rad/s, band " + significant(ced.spread_band) +
+                        ") when its extension reached the cap of " + significant(ced.extension.cap) +
+                        " s; give a longer --duration");
+        } else {
+          out.push_back(scenario + ": inconclusive: the network's slowest mode has a time constant of " +
+                        significant(ced.slowest_time_constant.value_or(0.0)) + " s, and the run lasted " +
+                        significant(ced.end_time - last_step) + " s after its last step (at least 5 time constants are needed" +
+                        (ced.extension.outcome == ExtensionOutcome::BeyondCap
+                             ? ", more than its extension cap of " + significant(ced.extension.cap) + " s allows"
+                             : std::string()) +
+                        "); give a longer --duration");
+        }
         break;
       }
       case VerdictReasonKind::CedLineExceeded:

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cedplan/report/json_report.hpp"
+#include "cedplan/simulation/tolerances.hpp"
 
 namespace cedplan {
 
@@ -94,6 +95,10 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
     doc["lossy_note"] = "some lines have a conductance G > 0: the guarantees of Theorems 3.1, 5.1 and 6.1 are for "
                         "lossless networks and do not formally apply to this run";
   doc["end_time"] = jsonNumber(r.end_time, "end_time");
+  doc["nominal_duration"] = jsonNumber(r.extension.nominal_duration, "nominal_duration");
+  doc["extended_to"] = r.extension.extended_to ? jsonNumber(*r.extension.extended_to, "extended_to") : json(nullptr);
+  doc["extension_cap"] = jsonNumber(r.extension.cap, "extension_cap");
+  doc["extension_outcome"] = toString(r.extension.outcome);
   doc["synchronized"] = r.synchronized;
   doc["synchronization"] = toString(r.synchronization);
   doc["spread_band"] = jsonNumber(r.spread_band, "spread_band");
@@ -266,6 +271,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   for (const std::string& p : job.rating.problems) rating_problems.push_back(p);
   doc["rating_problems"] = std::move(rating_problems);
   doc["generated_duration"] = jsonNumber(v.generated_duration, "generated_duration");
+  doc["extended_runs"] = v.extended_runs;
   json problems = json::array();
   for (const std::string& p : v.problems) problems.push_back(p);
   doc["problems"] = std::move(problems);
@@ -352,6 +358,13 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
   else if (network.isRadial())
     out << "; Theorem 3.1 (exact only without losses: this network has lines with G > 0) disagreed in "
         << v.prediction_mismatches;
+  if (v.extended_runs > 0)
+    out << "\n  " << v.extended_runs
+        << (v.extended_runs == 1 ? " run was still settling at the end of its scenario"
+                                 : " runs were still settling at the end of their scenario")
+        << " and went on from there (at most to max("
+        << simulation_tolerance::kExtensionCapFactor << " x duration, duration + "
+        << simulation_tolerance::kExtensionCapAllowance << " s))";
   out << "\n  verdict: " << toString(job.verdict) << "\n";
   const std::vector<std::string> reasons = verdictReasons(network, job);
   for (std::size_t i = 0; i < reasons.size() && i < 5; ++i) out << "    - " << reasons[i] << "\n";

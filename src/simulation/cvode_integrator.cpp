@@ -172,6 +172,12 @@ void CvodeIntegrator::start(double t0, std::span<const double> y0, double t_stop
   m.check(CVodeSetStopTime(m.cvode, t_stop), "CVodeSetStopTime");
 }
 
+void CvodeIntegrator::extendStop(double t_stop) {
+  Impl& m = *impl_;
+  m.t_stop = t_stop;
+  m.check(CVodeSetStopTime(m.cvode, t_stop), "CVodeSetStopTime");
+}
+
 double CvodeIntegrator::step() {
   Impl& m = *impl_;
   double t = m.t_now;

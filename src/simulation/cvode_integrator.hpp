@@ -34,6 +34,9 @@ class CvodeIntegrator {
 
   // (Re)start at t0 from y0 (CVodeInit the first time, CVodeReInit after) and stop at t_stop.
   void start(double t0, std::span<const double> y0, double t_stop);
+  // Moves the stop time on to t_stop (> the time reached) without a restart: the integration
+  // continues from where it is, with its step size and order.
+  void extendStop(double t_stop);
   // One internal step (CV_ONE_STEP), never past t_stop; returns the time reached.
   double step();
   // y(t) from the interpolating polynomial of the last step, t in [t - h_last, t].

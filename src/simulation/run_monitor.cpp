@@ -19,6 +19,7 @@ RunMonitor::RunMonitor(const DroopDynamics& dynamics, const ControlConfiguration
       pg_min_(control.ced.size(), std::numeric_limits<double>::infinity()),
       pg_max_(control.ced.size(), -std::numeric_limits<double>::infinity()),
       duration_(duration),
+      horizon_(duration),
       max_samples_(max_samples),
       scratch_y_(dynamics.numStates()),
       scratch_rate_(dynamics.numStates()),
@@ -72,10 +73,47 @@ void RunMonitor::beginSegment(double t, std::span<const double> y) {
   observe(t, y, rate, true, nullptr);
 }
 
+namespace {
+
+// Keeps the even rows among the first `grid_rows` of every block of `s`, and every row after them.
+void thinSeries(TimeSeries& s, std::size_t grid_rows) {
+  const std::size_t rows = s.time.size();
+  const auto thin = [&](std::vector<double>& block) {
+    if (rows == 0) return;
+    const std::size_t width = block.size() / rows;
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < rows; ++i) {
+      if (i < grid_rows && i % 2 != 0) continue;
+      std::copy_n(block.begin() + static_cast<std::ptrdiff_t>(i * width), width,
+                  block.begin() + static_cast<std::ptrdiff_t>(kept * width));
+      ++kept;
+    }
+    block.resize(kept * width);
+  };
+  thin(s.delta_omega);
+  thin(s.flow);
+  thin(s.pg);
+  thin(s.gamma);
+  thin(s.time);
+}
+
+}  // namespace
+
+void RunMonitor::extendTo(double horizon) { horizon_ = std::max(horizon_, horizon); }
+
 void RunMonitor::step(double t, std::span<const double> y, const Interpolant& interpolant) {
-  // Samples inside (previous point, t], taken from the interpolant.
-  while (max_samples_ >= 2 && next_sample_ < max_samples_) {
-    const double ts = next_sample_ + 1 == max_samples_ ? duration_ : static_cast<double>(next_sample_) * sample_interval_;
+  // Samples inside (previous point, t], taken from the interpolant. Within the duration the last
+  // one is at the duration itself; past it (an extension) the budget is kept by thinning.
+  while (max_samples_ >= 2) {
+    if (next_sample_ >= max_samples_) {
+      if (!(horizon_ > duration_)) break;
+      thinSeries(series_, series_.time.size());
+      sample_interval_ *= 2.0;
+      next_sample_ = series_.time.size();
+    }
+    // The grid point at the duration is the duration exactly (k x interval may round off it).
+    const double grid = static_cast<double>(next_sample_) * sample_interval_;
+    const double ts = std::abs(grid - duration_) <= 1e-12 * duration_ ? duration_ : grid;
     if (ts > t * (1.0 + 1e-14)) break;
     interpolant(std::min(ts, t), scratch_y_);
     sample(ts, scratch_y_);
@@ -176,18 +214,27 @@ void RunMonitor::observe(double t, std::span<const double> y, std::span<const do
   last_rate_.assign(rate.begin(), rate.end());
 }
 
-void RunMonitor::sample(double t, std::span<const double> y) {
+void RunMonitor::sample(double t, std::span<const double> y) { appendSample(series_, t, y, scratch_rate_); }
+
+void RunMonitor::appendSample(TimeSeries& out, double t, std::span<const double> y, std::vector<double>& rate) const {
   const Network& net = dynamics_.network();
-  dynamics_.derivative(y, scratch_rate_);
-  series_.time.push_back(t);
+  dynamics_.derivative(y, rate);
+  out.time.push_back(t);
   for (std::size_t b = 0; b < net.numBuses(); ++b) {
     const std::size_t s = dynamics_.stateOf(BusIndex{b});
-    series_.delta_omega.push_back(s == DroopDynamics::kNoState ? 0.0 : scratch_rate_[s]);
+    out.delta_omega.push_back(s == DroopDynamics::kNoState ? 0.0 : rate[s]);
   }
-  for (std::size_t l = 0; l < net.numLines(); ++l) series_.flow.push_back(dynamics_.flow(LineIndex{l}, y).from_end);
-  for (const BusIndex bus : series_.inverters)
-    series_.pg.push_back(dynamics_.generation(bus, y, scratch_rate_[dynamics_.stateOf(bus)]));
-  for (std::size_t i = 0; i < control_.ced.size(); ++i) series_.gamma.push_back(dynamics_.gain(i, y));
+  for (std::size_t l = 0; l < net.numLines(); ++l) out.flow.push_back(dynamics_.flow(LineIndex{l}, y).from_end);
+  for (const BusIndex bus : out.inverters) out.pg.push_back(dynamics_.generation(bus, y, rate[dynamics_.stateOf(bus)]));
+  for (std::size_t i = 0; i < control_.ced.size(); ++i) out.gamma.push_back(dynamics_.gain(i, y));
+}
+
+double RunMonitor::spreadBand() const {
+  return tol::kSynchronizedSpread * std::max(1.0, std::abs(predictedCom()));
+}
+
+bool RunMonitor::slipDetected() const {
+  return std::any_of(lines_.begin(), lines_.end(), [](const LineWatch& w) { return w.slipped; });
 }
 
 void RunMonitor::finish(SimulationResult& result) const {
@@ -260,10 +307,14 @@ void RunMonitor::finish(SimulationResult& result) const {
   result.com.simulated = simulatedCom(last_rate_);
   result.com.max_deviation = com_max_deviation_;
   result.series = series_;
-  result.spread_band = tol::kSynchronizedSpread * std::max(1.0, std::abs(result.com.predicted));
-  result.synchronized = result.status == SimulationStatus::Ok && !result.slip.detected &&
-                        result.final_frequency_spread < result.spread_band;
-  result.synchronization = result.synchronized ? Synchronization::Synchronized : Synchronization::Lost;
+  // An extension's last point closes the series (off the thinned grid), within the budget.
+  if (horizon_ > duration_ && max_samples_ >= 2 && !series_.time.empty() && series_.time.back() < last_t_) {
+    std::vector<double> rate(dynamics_.numStates());
+    const std::size_t grid_rows = result.series.time.size();
+    appendSample(result.series, last_t_, y, rate);
+    if (result.series.time.size() > max_samples_) thinSeries(result.series, grid_rows);
+  }
+  result.spread_band = spreadBand();
 }
 
 }  // namespace cedplan::detail

@@ -23,8 +23,21 @@ class RunMonitor {
   void beginSegment(double t, std::span<const double> y);
   // An internal step ended at t with state y; `interpolant` covers [previous t, t].
   void step(double t, std::span<const double> y, const Interpolant& interpolant);
-  // Final values at the last observed state, verdicts, and everything accumulated.
+  // Final values at the last observed state, the spread band, and everything accumulated (the
+  // synchronization verdict is the simulator's, once any extension is over).
   void finish(SimulationResult& result) const;
+
+  // The run goes on past its duration to `horizon` (an extension, RunExtension): samples continue
+  // at their interval, thinned to every other one (the interval doubled) whenever they would
+  // exceed the budget, and finish() adds the last point.
+  void extendTo(double horizon);
+
+  // What the extension's decisions look at, at the last observed point.
+  [[nodiscard]] double lastTime() const { return last_t_; }
+  [[nodiscard]] double lastSpread() const { return spread(last_rate_); }
+  // kSynchronizedSpread x max(1 rad/s, |predicted COM frequency of the inputs in force|).
+  [[nodiscard]] double spreadBand() const;
+  [[nodiscard]] bool slipDetected() const;
 
  private:
   struct LineWatch {
@@ -46,6 +59,7 @@ class RunMonitor {
   [[nodiscard]] double predictedCom() const;
   [[nodiscard]] double simulatedCom(std::span<const double> rate) const;
   void sample(double t, std::span<const double> y);
+  void appendSample(TimeSeries& out, double t, std::span<const double> y, std::vector<double>& rate) const;
 
   const DroopDynamics& dynamics_;
   const ControlConfiguration& control_;
@@ -58,8 +72,9 @@ class RunMonitor {
   double previous_t_ = 0.0;
   double previous_spread_ = 0.0;
   double settling_time_ = 0.0;
-  // Samples.
+  // Samples: at k x sample_interval_ up to the horizon (the duration, or the end of an extension).
   double duration_;
+  double horizon_;
   std::size_t max_samples_;
   double sample_interval_ = 0.0;
   std::size_t next_sample_ = 0;

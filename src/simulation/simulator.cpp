@@ -11,6 +11,7 @@
 #include "cedplan/simulation/verification.hpp"
 #include "cvode_integrator.hpp"
 #include "run_monitor.hpp"
+#include "settling_extension.hpp"
 
 namespace cedplan {
 
@@ -68,22 +69,38 @@ std::string noEquilibriumMessage(const Network& network, const ControlConfigurat
   return msg.str();
 }
 
-// A run that looks synchronized has only settled if it lasted kSettleTimeConstants of the
-// slowest mode after its last step (tolerances.hpp); else the judgement is Inconclusive. The time
-// constant is the lower bound of fastestSlowestDecayRate: a run shorter than that many of it
-// cannot have settled, whatever its state.
-void judgeTimeScale(const Network& network, const Scenario& scenario, const SimulationOptions& options,
-                    SimulationResult& result) {
-  if (!result.synchronized) return;
-  const std::optional<double> rate =
-      options.slowest_time_constant ? std::optional<double>(1.0 / *options.slowest_time_constant)
-                                    : fastestSlowestDecayRate(network);
-  if (!rate || !(*rate > 0.0)) return;  // no slowest mode found: judged on the spread alone
-  result.slowest_time_constant = 1.0 / *rate;
+// The settling check's time scale: kSettleTimeConstants of the slowest mode after the last step
+// (tolerances.hpp). The time constant is the lower bound of fastestSlowestDecayRate: a run shorter
+// than that many of it cannot have settled, whatever its state.
+detail::SettlingCheck settlingCheck(const Network& network, const Scenario& scenario,
+                                    const SimulationOptions& options) {
   const double last_step = scenario.steps.empty() ? 0.0 : scenario.steps.back().at;
-  if ((result.end_time - last_step) * *rate >= tol::kSettleTimeConstants) return;
-  result.synchronized = false;
-  result.synchronization = Synchronization::Inconclusive;
+  std::optional<double> given;
+  if (options.slowest_time_constant) given = 1.0 / *options.slowest_time_constant;
+  return {network, last_step, given};
+}
+
+// The verdict at the end of the run (its extension included). Synchronized needs the spread below
+// the band after long enough a run; a small spread too early, or a spread still converging when
+// the extension could go no further, is Inconclusive; anything else (a slip, a failure, a spread
+// that has no steady state to settle at or stopped decreasing) is Lost.
+void judgeSynchronization(const detail::SettlingCheck& check, SimulationResult& result) {
+  const bool ran = result.status == SimulationStatus::Ok && !result.slip.detected;
+  const bool small = result.final_frequency_spread < result.spread_band;
+  const ExtensionOutcome outcome = result.extension.outcome;
+  if (!ran) {
+    result.synchronization = Synchronization::Lost;
+  } else if (small) {
+    result.synchronization = check.lastedLongEnough(result.end_time) ? Synchronization::Synchronized
+                                                                     : Synchronization::Inconclusive;
+  } else {
+    result.synchronization = outcome == ExtensionOutcome::CapReached || outcome == ExtensionOutcome::BeyondCap
+                                 ? Synchronization::Inconclusive
+                                 : Synchronization::Lost;
+  }
+  result.synchronized = result.synchronization == Synchronization::Synchronized;
+  if (result.synchronization != Synchronization::Lost)
+    if (const std::optional<double> rate = check.rate()) result.slowest_time_constant = 1.0 / *rate;
 }
 
 SimulationResult run(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
@@ -91,6 +108,8 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
                      SimulationResult result) {
   DroopDynamics dynamics(network, control);
   detail::RunMonitor monitor(dynamics, control, scenario.duration, options.seriesSamples());
+  const detail::SettlingCheck check = settlingCheck(network, scenario, options);
+  detail::SettlingExtension extension(network, control, scenario.duration, check);
   std::vector<double> y = std::move(initial_state);
   try {
     detail::CvodeIntegrator integrator(dynamics, options.rtol, options.atol, options.max_steps);
@@ -98,28 +117,40 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
     double t = 0.0;
     long steps = 0;
     std::optional<double> stopped_at;
+    // Internal steps up to t_end (a stop request ends the run; past the duration, so does a slip).
+    const auto advance = [&](double t_end, bool until_slip) {
+      while (t < t_end) {
+        if (++steps > options.max_steps) {
+          std::ostringstream msg;
+          msg << "stopped at t = " << t << ": more than sim.max_steps = " << options.max_steps << " internal steps";
+          throw detail::CvodeFailure(msg.str(), false);
+        }
+        if (options.progress.stopRequested()) {
+          stopped_at = t;
+          return;
+        }
+        t = integrator.step();
+        monitor.step(t, integrator.state(), interpolant);
+        if (until_slip && monitor.slipDetected()) return;
+      }
+    };
     try {
       for (const double t_end : segmentBoundaries(scenario)) {
         dynamics.setInputs(inputsAt(scenario, network.numBuses(), t));
         integrator.start(t, y, t_end);
         monitor.beginSegment(t, y);
-        while (t < t_end) {
-          if (++steps > options.max_steps) {
-            std::ostringstream msg;
-            msg << "stopped at t = " << t << ": more than sim.max_steps = " << options.max_steps
-                << " internal steps";
-            throw detail::CvodeFailure(msg.str(), false);
-          }
-          if (options.progress.stopRequested()) {
-            stopped_at = t;
-            break;
-          }
-          t = integrator.step();
-          monitor.step(t, integrator.state(), interpolant);
-        }
+        advance(t_end, false);
         if (stopped_at) break;
         const std::span<const double> s = integrator.state();
         y.assign(s.begin(), s.end());
+      }
+      // Still settling at the duration: on from the final state with the final inputs, no restart.
+      while (!stopped_at && options.extend) {
+        const std::optional<double> next = extension.next(dynamics, monitor);
+        if (!next) break;
+        monitor.extendTo(*next);
+        integrator.extendStop(*next);
+        advance(*next, true);
       }
     } catch (const detail::CvodeFailure&) {
       result.stats = integrator.stats();
@@ -137,7 +168,10 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
     result.message = failure.what();
   }
   monitor.finish(result);
-  judgeTimeScale(network, scenario, options, result);
+  result.extension = extension.record();
+  if (!options.extend) result.extension.outcome = ExtensionOutcome::Off;
+  if (result.extension.chunks > 0) result.extension.extended_to = result.end_time;
+  judgeSynchronization(check, result);
   return result;
 }
 

@@ -172,6 +172,7 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
     v.under_rated = underRated(network, control, v.ced);
     v.scenario = std::move(scenario);
     if (!v.cedHolds()) ++out.ced_failures;
+    out.extended_runs += (v.ced.extension.extended_to ? 1 : 0) + (v.droop.extension.extended_to ? 1 : 0);
     if (!v.under_rated.empty()) ++out.rating_failures;
     const bool droop_ran = v.droop.status == SimulationStatus::Ok ||
                            v.droop.status == SimulationStatus::NoInitialEquilibrium;

@@ -191,3 +191,54 @@ TEST_CASE("run: line_loading per line under CED and plain droop, droop_overloads
   std::filesystem::remove(report);
   std::filesystem::remove(csv);
 }
+
+TEST_CASE("run --duration too short: the runs still settling are extended, and --no-extend judges them as they stand",
+          "[cli][run][extension]") {
+  // Six-bus radial, generated runs of 3 s: 2 s after the step, half the slowest time constant
+  // (docs/verification.md, Durations and the extension).
+  const std::string six = sourcePath("examples/six_bus_radial.yaml");
+  const std::string report = tempPath("extended.json");
+  const CliResult r = runCli({"run", six, "--duration", "3", "--samples", "4", "-o", report});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.err, Catch::Contains("still settling at the end of their scenario and went on from there"));
+  CHECK_THAT(r.err, Catch::Contains("verdict: needs_larger_ced_rating"));
+  const json doc = readJson(report);
+  CHECK(schemaViolations(doc, "run.schema.json").empty());
+  CHECK(doc["verdict"]["ced_failures"] == 0);
+  CHECK(doc["verdict"]["theorem_3_1_mismatches"] == 0);
+  std::size_t extended = 0;
+  for (const json& s : doc["scenarios"])
+    for (const char* control : {"ced", "droop"}) {
+      const json& run = s[control];
+      if (!run["extended_to"].is_number()) continue;
+      ++extended;
+      CHECK(run["end_time"] == run["extended_to"]);
+      CHECK(run["extended_to"].get<double>() > run["nominal_duration"].get<double>());
+      CHECK(run["extended_to"].get<double>() <= run["extension_cap"].get<double>());
+      CHECK(run["extension_cap"].get<double>() == Approx(603.0).epsilon(1e-15));  // max(4 x 3, 3 + 600)
+    }
+  CHECK(extended > 0);
+  CHECK(doc["extended_runs"] == extended);
+
+  const CliResult fixed = runCli({"run", six, "--duration", "3", "--samples", "4", "--no-extend", "-o", report});
+  CHECK(fixed.exit_code == 1);  // judged at 3 s, CED runs "did not synchronize"
+  const json fixed_doc = readJson(report);
+  CHECK(fixed_doc["extended_runs"] == 0);
+  CHECK(fixed_doc["verdict"]["ced_failures"].get<int>() > 0);
+  for (const json& s : fixed_doc["scenarios"]) CHECK(s["ced"]["extension_outcome"] == "off");
+  std::filesystem::remove(report);
+}
+
+TEST_CASE("simulate: a run that settled within its scenario reports its nominal duration and no extension",
+          "[cli][simulate][extension]") {
+  const CliResult r = runCli({"simulate", kGrid, "--droop-only", "--scenario", "table-6.6"});
+  REQUIRE(r.exit_code == 0);
+  const json doc = parse(r);
+  CHECK(schemaViolations(doc, "simulate.schema.json").empty());
+  CHECK(doc["nominal_duration"] == 35.0);
+  CHECK(doc["extended_to"].is_null());
+  CHECK(doc["extension_cap"] == 635.0);
+  CHECK(doc["extension_outcome"] == "not_needed");  // it slipped within its 35 s
+  CHECK(doc["end_time"] == 35.0);
+}

@@ -173,3 +173,19 @@ TEST_CASE("html: with many scenarios the file's and the worst few are plotted, a
   CHECK(html.find(">fails under CED<") != std::string::npos);
   CHECK(count(section(html, "scenarios"), "<tr><td class=\"num\">") == 12);  // every scenario listed
 }
+
+TEST_CASE("html: runs extended past their duration are counted and each says where it ended", "[report][html]") {
+  // Generated runs of 3 s on the six-bus radial network are still settling there (2 s after their step).
+  const Network network = loadNetwork(cedplan::testing::sourcePath("examples/six_bus_radial.yaml"));
+  MainJobOptions options;
+  options.verification.samples = 2;
+  options.verification.duration = 3.0;
+  options.verification.simulation.series = true;
+  options.verification.simulation.series_samples = 100;
+  const MainJob job = runMainJob(network, options);
+  REQUIRE(job.verification.extended_runs > 0);
+  const json report = runReport(network, options.design, job, true);
+  const std::string html = htmlReport(report);
+  CHECK(count(html, std::to_string(job.verification.extended_runs) + " runs were still settling at the end and extended") == 1);
+  CHECK(count(html, "still settling at its nominal end (t = 3 s): extended to t = ") > 0);
+}

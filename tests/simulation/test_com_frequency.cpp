@@ -42,7 +42,11 @@ TEST_CASE("Delta omega_COM is constant under plain droop (Lemma 3.1)", "[com]") 
   // so droop keeps an equilibrium (Theorem 3.1 is exact on a tree).
   Scenario s = net.scenarios()[0];
   s.steps[0].change = {{}, {{*net.findBus("3"), 0.75}, {*net.findBus("4"), 2.25}, {*net.findBus("5"), 0.9}}};
-  const SimulationResult r = simulate(net, {}, s, accurateOptions(161));
+  // Near its loadability this run is still settling at 40 s and would be extended (thinning the
+  // 0.25 s sample grid, test_settling_extension.cpp): here the nominal grid is what is read.
+  SimulationOptions options = accurateOptions(161);
+  options.extend = false;
+  const SimulationResult r = simulate(net, {}, s, options);
   REQUIRE(r.status == SimulationStatus::Ok);
   const double predicted = (4.0 - (0.75 + 2.25 + 0.9 + 0.5)) / (6.0 * kD);
   CHECK(r.com.predicted == Approx(predicted).epsilon(1e-12));

@@ -91,24 +91,53 @@ struct TimeSeries {
 // What the run says about synchronization (SPEC §9), judged on the network's own scales.
 enum class Synchronization {
   Synchronized,  // no phase slip, final spread below the band, and the run lasted long enough
-  Lost,          // a phase slip, or a final spread above the band (or the run failed)
-  Inconclusive,  // no slip and a small spread, but the run after the last step was shorter than
-                 // kSettleTimeConstants of the network's slowest mode: it has not settled yet
+  Lost,          // a phase slip, or a final spread above the band that is not converging to a
+                 // steady state (or the run failed)
+  Inconclusive,  // not settled by the end of its extension (RunExtension): a small spread after
+                 // fewer than kSettleTimeConstants of the network's slowest mode since the last
+                 // step, or a spread still converging when the extension reached its cap
 };
 template <>
 struct EnumNames<Synchronization> {
   static constexpr std::array<EnumName<Synchronization>, 3> entries{{{Synchronization::Synchronized, "synchronized"}, {Synchronization::Lost, "lost"}, {Synchronization::Inconclusive, "inconclusive"}}};
 };
 
+// Why a run went on past its nominal duration, or did not (docs/verification.md, "Durations and
+// the extension"). A run still settling at its end continues from its final state, in chunks, up
+// to a cap, so that no verdict fails for lack of simulated time.
+enum class ExtensionOutcome {
+  NotNeeded,      // judged at its nominal end: settled, slipped, or the run failed
+  Off,            // SimulationOptions::extend is false
+  Settled,        // extended, then judged synchronized
+  Slipped,        // extended, then a phase slip: lost
+  NotConverging,  // extended, and its frequency spread stopped decreasing: lost
+  NoSteadyState,  // unsettled, and the final inputs have no principal steady state: lost, not extended
+  CapReached,     // still converging when the extension reached the cap: inconclusive
+  BeyondCap,      // the settling check needs a longer run than the cap allows: inconclusive, not extended
+};
+template <>
+struct EnumNames<ExtensionOutcome> {
+  static constexpr std::array<EnumName<ExtensionOutcome>, 8> entries{{{ExtensionOutcome::NotNeeded, "not_needed"}, {ExtensionOutcome::Off, "off"}, {ExtensionOutcome::Settled, "settled"}, {ExtensionOutcome::Slipped, "slipped"}, {ExtensionOutcome::NotConverging, "not_converging"}, {ExtensionOutcome::NoSteadyState, "no_steady_state"}, {ExtensionOutcome::CapReached, "cap_reached"}, {ExtensionOutcome::BeyondCap, "beyond_cap"}}};
+};
+
+struct RunExtension {
+  double nominal_duration = 0.0;      // s: the scenario's duration (the extension only appends)
+  double cap = 0.0;                   // s: the latest end an extension may reach
+  std::optional<double> extended_to;  // s: the end reached, when the run went past its duration
+  int chunks = 0;                     // stretches integrated past the duration
+  ExtensionOutcome outcome = ExtensionOutcome::NotNeeded;
+};
+
 struct SimulationResult {
   SimulationStatus status = SimulationStatus::Ok;
   std::string message;
-  double end_time = 0.0;  // time reached (the duration unless a failure stopped the run)
+  double end_time = 0.0;  // time reached: the duration, or the end of its extension, or where a failure stopped it
+  RunExtension extension;
 
   bool synchronized = false;          // synchronization == Synchronized
   Synchronization synchronization = Synchronization::Lost;
   double spread_band = 0.0;           // rad/s: kSynchronizedSpread x max(1 rad/s, |predicted COM frequency|)
-  std::optional<double> slowest_time_constant;  // s, Theorem 3.2 at the final inputs (plain droop)
+  std::optional<double> slowest_time_constant;  // s, of the settling check (1 / fastestSlowestDecayRate); unset when lost
   double final_frequency_spread = 0.0;  // max dw - min dw, infinite bus (dw = 0) included
   double settling_time = 0.0;         // last time the spread was above kSettleBand (0 if never)
   PhaseSlip slip;

@@ -1,6 +1,7 @@
 #pragma once
 // The verification simulator of SPEC §9: CVODE BDF with the analytic Jacobian of
-// DroopDynamics, restarted at every scenario step.
+// DroopDynamics, restarted at every scenario step; a run still settling at its end is extended
+// (SimulationOptions::extend, RunExtension).
 #include <cstddef>
 #include <optional>
 #include <span>
@@ -26,6 +27,9 @@ struct SimulationOptions {
   bool series = false;               // keep a downsampled time series
   std::size_t series_samples = 500;  // samples per series when `series`
   long max_steps = 2'000'000;        // internal steps over the whole run
+  // A run still settling at its end goes on from its final state, up to a cap (RunExtension,
+  // docs/verification.md); false: judged at the scenario's duration as it stands.
+  bool extend = true;
   // The network's slowest time constant for the settling check (s; verification computes it once
   // per network); unset: simulate computes it (fastestSlowestDecayRate, verification.hpp).
   std::optional<double> slowest_time_constant;
@@ -43,6 +47,7 @@ struct SimulationOptions {
           self.series_samples);
     visit(OptionInfo{"max_steps", "CVODE internal steps over the whole run", OptionRule::atLeast(1), false},
           self.max_steps);
+    visit(OptionInfo{"extend", "Extend a run still settling at its end, up to a cap (on by default)"}, self.extend);
   }
 };
 

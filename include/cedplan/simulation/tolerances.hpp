@@ -33,6 +33,19 @@ inline constexpr double kSynchronizedSpread = 1e-4;
 // where the integration error of a frequency alone is ~rtol x 1e3).
 inline constexpr double kSettleTimeConstants = 5.0;
 
+// A run still settling at its nominal end is extended from its final state (docs/verification.md,
+// "Durations and the extension") up to this cap: max(kExtensionCapFactor x duration,
+// duration + kExtensionCapAllowance) s in all. Four times the nominal length covers a run judged
+// too early by a factor of four; the allowance gives short file scenarios ten minutes, the
+// generated scenarios' longest nominal settling window.
+inline constexpr double kExtensionCapFactor = 4.0;
+inline constexpr double kExtensionCapAllowance = 600.0;  // s
+
+// Each chunk of an extension aims at a spread this fraction of the band (predicted from the slowest
+// rate at the final inputs' steady state): the rate is of the linearization, so the margin absorbs
+// a slower nonlinear approach without a chunk that ends just above the band.
+inline constexpr double kExtensionTargetFraction = 0.1;
+
 // Band for the settling time (rad/s, ~1.6e-4 Hz): the settling time is the last time the
 // frequency spread was above it.
 inline constexpr double kSettleBand = 1e-3;

@@ -109,6 +109,7 @@ struct Verification {
   std::size_t droop_failures = 0;         // scenarios where plain droop could not be simulated
                                           // (integrator failure, non-finite state): not a loss
   std::size_t prediction_mismatches = 0;  // radial: droop outcome differs from Theorem 3.1
+  std::size_t extended_runs = 0;          // runs (CED and droop) that went past their duration (RunExtension)
   std::size_t planned = 0;                // scenarios to verify; scenarios.size() unless interrupted
   bool interrupted = false;               // stopped by options.progress: `scenarios` is a prefix
 };
