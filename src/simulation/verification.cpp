@@ -191,6 +191,7 @@ Verification verifyScenarios(const Network& network, const ControlConfiguration*
       if (!v.under_rated.empty()) ++out.rating_failures;
     }
     v.scenario = std::move(scenario);
+    out.extended_runs += (v.ced.extension.extended_to ? 1 : 0) + (v.droop.extension.extended_to ? 1 : 0);
     const bool droop_ran = v.droop.status == SimulationStatus::Ok ||
                            v.droop.status == SimulationStatus::NoInitialEquilibrium;
     if (!droop_ran) ++out.droop_failures;
