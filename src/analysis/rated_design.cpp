@@ -100,6 +100,7 @@ class Chooser {
 
   // Every valid alternative of the key sets under `policy`, each at its SPEC §9 epsilon.
   void enumerate(PlacementPolicy policy, const Design& base) {
+    std::size_t visited = 0;
     for (const KeyLineSet& key : keySets(policy, base)) {
       if (stopped()) return;
       const FlowBounds bounds = evaluator_.bounds(key);
@@ -111,7 +112,8 @@ class Chooser {
         counts.push_back(per_line.back().size());
       }
       for (const std::vector<std::size_t>& combo : placementCombinations(counts, rated_.max_placements)) {
-        if (stopped()) return;
+        if (stopped() || visited >= rated_.max_designs) return;
+        ++visited;
         KeySelection selection;
         selection.outcome = options_.key ? KeySelectionOutcome::Given : KeySelectionOutcome::Chosen;
         selection.deployment.key = key;
@@ -172,6 +174,8 @@ class Chooser {
     for (CedDesign& d : c.design.ced) d.epsilon = epsilon;
     c.control = controlFromDesign(c.design);
     DutyBoundOptions duty = rated_.duty;
+    duty.max_nodes = std::min(duty.max_nodes, rated_.comparison_nodes);
+    duty.max_nodes_meshed = std::min(duty.max_nodes_meshed, rated_.comparison_nodes_meshed);
     duty.stop = options_.search.progress;
     c.duties = boundInverterDuties(network_, c.control, duty);
     if (c.duties.status == DutyBoundsStatus::Stopped) return std::nullopt;  // not compared: nothing was proven
@@ -180,6 +184,7 @@ class Chooser {
     for (const CedDesign& d : c.design.ced) alternative.ced.push_back(d.assignment);
     out_.alternatives.push_back(std::move(alternative));
     c.alternative = out_.alternatives.size() - 1;
+    options_.search.progress.advance(ProgressStage::Rating, out_.alternatives.size(), 0);  // total not known
     return c;
   }
 
@@ -273,6 +278,14 @@ RatedDesign designByWorstCase(const Network& network, const DesignOptions& given
     out.duties.status = DutyBoundsStatus::Stopped;
     out.duties.message = "stopped before the worst-case duty bound";
     return out;
+  }
+  // The chosen configuration bounded again in full (the comparison's bounds were capped).
+  DutyBoundOptions full = rated.duty;
+  full.stop = options.search.progress;
+  DutyBounds duties = boundInverterDuties(network, best->control, full);
+  if (duties.status == DutyBoundsStatus::Ok) {
+    best->duties = std::move(duties);
+    best->rating = assessRating(network, best->duties);
   }
   out.design = std::move(best->design);
   out.design.key_source = base.key_source;

@@ -363,20 +363,7 @@ RemedySearch designRemedies(const Network& network, const DesignOptions& options
   };
   if (design.valid) {
     if (totalExcess(network, duties, remedy_options.duty) <= 0.0) return out;
-    std::vector<Remedy> rated = ratingRemedies(network, control, duties, remedy_options);
-    if (rated.empty()) {
-      // No rating fixed point: where the duty grows with the set-point box as fast as the rating
-      // does (an inverter that must supply its own set-point and more), narrow a range instead.
-      for (const InverterDuty& d : duties.inverters) {
-        const Bus& bus = network.bus(d.bus);
-        for (const bool sink : {false, true}) {
-          if ((sink ? d.sinkExcess(bus) : d.supplyExcess(bus)) <= 0.0) continue;
-          if (std::optional<Remedy> narrow = narrowRangeRemedy(network, control, d.bus, sink, remedy_options))
-            rated.push_back(std::move(*narrow));
-        }
-      }
-    }
-    add(std::move(rated));
+    add(ratingRemedies(network, control, duties, remedy_options));
     for (Remedy& r : placementRemedies(network, options, design, remedy_options)) add({std::move(r)});
     if (out.remedies.empty()) out.note = "no rating, range or placement change found that keeps every duty within rating";
     return out;

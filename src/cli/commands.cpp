@@ -150,7 +150,11 @@ int runDesign(const GlobalOptions& global, const DesignCommand& command) {
   RatedDesignOptions rated_options;
   rated_options.fixed_epsilon = command.fixed_epsilon;
   const RatedDesign rated = designByWorstCase(network, options, rated_options);
-  const RemedySearch remedies = remediesFor(network, options, rated);
+  // The remedies share the whole command's --time-limit (designByWorstCase took its own deadline).
+  DesignOptions remedy_options = options;
+  if (options.search.time_limit)
+    remedy_options.search.progress = options.search.progress.withTimeLimit(*options.search.time_limit);
+  const RemedySearch remedies = remediesFor(network, remedy_options, rated);
   progress.finish();
   const nlohmann::ordered_json report = ratedDesignReport(network, options, rated, remedies);
   emit(report, command.io.output);

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "cedplan/analysis/design.hpp"
+#include "cedplan/report/json_report.hpp"
 #include "cedplan/report/network_diagram.hpp"
 #include "cedplan/report/outcome_text.hpp"
 #include "cedplan/simulation/main_job.hpp"
@@ -126,6 +127,15 @@ std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
   row("rating (worst case over the range)", ratingRow(verdict));
   row("Theorem 3.1 vs plain droop", std::to_string(verdict.theorem_3_1_mismatches) + " disagreements");
   out += "</table>\n";
+  // What to change: the same lines as the summary's (json_report.hpp remedyLines).
+  const std::vector<std::string> remedies = remedyLines(member(report, "remedies"));
+  if (!remedies.empty()) {
+    out += "<h4>What to change (remedies of one number go together)</h4>\n<ul class=\"remedies\">\n";
+    for (const std::string& r : remedies) out += "<li>" + esc(r) + "</li>\n";
+    out += "</ul>\n";
+  } else if (!text(report, "remedies_note").empty()) {
+    out += "<p class=\"note\">Remedies: " + esc(text(report, "remedies_note")) + "</p>\n";
+  }
   const std::vector<std::string>& reasons = verdict.reasons;
   if (!reasons.empty()) {
     out += "<h4>Why</h4>\n<ul>\n";

@@ -72,7 +72,14 @@ TEST_CASE("batch writes one line per input; bad files are error lines, not a sto
   REQUIRE(rows.size() == inputs().size());
   for (std::size_t i = 0; i < rows.size(); ++i) CHECK(rows[i]["file"] == inputs()[i]);  // input order
   for (const json& row : rows) CHECK(row["input_hash"].get<std::string>().size() == 24);
-  CHECK(rows[0]["status"] == "ok");
+  // A valid design is ok only within every rating (issue 11): six-bus radial and grid_tied3 need a
+  // larger CED rating by their worst-case duty bound, star6 needs no CED at all.
+  CHECK(rows[0]["status"] == "needs_larger_ced_rating");
+  CHECK(rows[0]["exit_code"] == 0);
+  CHECK(rows[0]["rating_excess"].get<double>() == Approx(4.031).margin(1e-3));
+  CHECK(rows[2]["status"] == "needs_larger_ced_rating");
+  CHECK(rows[4]["status"] == "ok");
+  CHECK(rows[4]["rating_excess"].get<double>() == 0.0);
   CHECK(rows[1]["status"] == "invalid_input");
   CHECK(rows[1]["exit_code"] == 2);
   CHECK_THAT(rows[1]["errors"][0].get<std::string>(), Catch::Contains("nan_value.yaml:"));
@@ -170,7 +177,7 @@ TEST_CASE("batch resume designs an input again when its file changed since its r
   const std::string other = dir.write("other.yaml", readFileBytes(inputs()[2]));
   const std::string out = dir / "out.jsonl";
   REQUIRE(runCli({"batch", net, other, "-o", out}).exit_code == 0);
-  REQUIRE(readLines(out)[0]["status"] == "ok");
+  REQUIRE(readLines(out)[0]["status"] == "needs_larger_ced_rating");
   writeFileBytes(net, "not: [a network\n");
   const CliResult r = runCli({"batch", net, other, "-o", out});
   INFO(r.err);

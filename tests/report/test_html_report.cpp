@@ -53,9 +53,9 @@ TEST_CASE("html: the verdict box names the verdict and the figures that matter",
   REQUIRE(html.rfind("<!DOCTYPE html>", 0) == 0);
   const std::string verdict = section(html, "verdict");
   REQUIRE_FALSE(verdict.empty());
-  // Only the file's scenario is simulated (and the four duty corners): epsilon = 0.2 keeps both CED
-  // inverters within [-1, 1] in the file's scenario, but the worst case over the range (a bound,
-  // issue 11) needs [-1.19, 3.097]: a sample never decides the rating.
+  // Only the file's scenario is simulated (and the four duty corners): both CED inverters stay
+  // within [-1, 1] in the file's scenario, but the worst case over the range (a bound, issue 11)
+  // needs [-1.0100, 3.0055] at the epsilon chosen by it (0.01): a sample never decides the rating.
   CHECK(html.find("data-verdict=\"needs_larger_ced_rating\"") != std::string::npos);
   CHECK(verdict.find("Verdict: needs_larger_ced_rating") != std::string::npos);
   CHECK(verdict.find("{3-4}") != std::string::npos);  // key lines
@@ -63,8 +63,11 @@ TEST_CASE("html: the verdict box names the verdict and the figures that matter",
   CHECK(verdict.find("σ = 4") != std::string::npos);
   CHECK(verdict.find("τMax 3.141") != std::string::npos);  // SPEC §8: 3.140606
   CHECK(verdict.find("5 of 5</span>") != std::string::npos);  // scenarios held: the file's and 4 duty corners
-  CHECK(verdict.find("bus 3 needs P_G in [-1.19, 3.097] p.u.") != std::string::npos);
-  CHECK(verdict.find("3 of 5") != std::string::npos);  // plain droop lost synchronization
+  CHECK(verdict.find("CED inverter at bus 3 needs [-1.0100, 3.0055] (rated [-1.0000, 1.0000])") != std::string::npos);
+  CHECK(verdict.find("lost synchronization in 3") != std::string::npos);  // plain droop, of the 5
+  CHECK(verdict.find("data-rating-status=\"needs_larger_ced_rating\"") != std::string::npos);
+  CHECK(verdict.find("What to change") != std::string::npos);  // the remedies
+  CHECK(verdict.find("rate_ced_inverter") != std::string::npos);
   // The verdict comes first, before the diagram and the tables.
   CHECK(html.find("id=\"verdict\"") < html.find("id=\"network\""));
 }

@@ -80,7 +80,8 @@ TEST_CASE("the main job stopped during verification is interrupted, not judged",
   REQUIRE_FALSE(job.reasons.empty());
   CHECK(job.reasons.front().kind == VerdictReasonKind::Interrupted);
   CHECK(verdictReasons(net, job).front() == "interrupted after 2 of 20 scenarios: the verdict is not known");  // 16 + 4 duty corners
-  // Rating reported its duty evaluations before the verification began.
+  // The design's comparison of alternatives reported its duty bounds (stage Rating) before the
+  // verification began.
   bool rating_seen = false;
   for (const auto& r : recorder.reports) rating_seen = rating_seen || r.stage == ProgressStage::Rating;
   CHECK(rating_seen);

@@ -53,6 +53,13 @@ struct RatedDesignOptions {
   // Placements compared per key set: every combination of the lines' options up to this many;
   // beyond, the preferred placement and every change of one line's option from it.
   std::size_t max_placements = 16;
+  // Designs (key set and placement) each enumeration visits at most: the work is bounded and the
+  // same for a policy alone as inside `auto`, so `auto` still sees every design a pure policy does.
+  std::size_t max_designs = 6;
+  // The comparison bounds each alternative with at most this many LPs per extreme (a valid but
+  // looser bound); the chosen one is bounded again with `duty` in full.
+  std::size_t comparison_nodes = 200;
+  std::size_t comparison_nodes_meshed = 20;
   DutyBoundOptions duty;  // its `stop` is the design's progress (deadline and stop requests)
 };
 

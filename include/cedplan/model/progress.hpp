@@ -14,7 +14,7 @@ namespace cedplan {
 
 enum class ProgressStage {
   Search,        // key line sets tested (Procedure 5.2 and the scalable searches)
-  Rating,        // CED duty evaluations over every operating point, one per epsilon tried (SPEC §9)
+  Rating,        // worst-case duty bounds of the design alternatives (key set, placement, epsilon)
   Verification,  // scenarios simulated under CED and plain droop (SPEC §9)
   Batch,         // network files designed
 };
