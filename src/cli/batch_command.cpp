@@ -80,8 +80,9 @@ BatchRow designRow(const std::string& path, const GlobalOptions& global, const D
   BatchStatus status = BatchStatus::InternalError;
   json result;
   json errors = json::array();
+  std::vector<Diagnostic> warnings;
   try {
-    const Network network = loadNetwork(path, global.limits);
+    const Network network = loadInputNetwork(global, path, warnings);
     const DesignOptions options = checkedDesignOptions(network, design_options, std::nullopt);
     const Design design = designConfiguration(network, options);
     status = design.valid ? BatchStatus::Ok : BatchStatus::NoValidConfiguration;
@@ -98,6 +99,11 @@ BatchRow designRow(const std::string& path, const GlobalOptions& global, const D
   }
   row["status"] = toString(status);
   row["exit_code"] = exitCodeOf(status);
+  if (!warnings.empty()) {
+    json texts = json::array();
+    for (const Diagnostic& d : warnings) texts.push_back(d.format());
+    row["warnings"] = std::move(texts);
+  }
   if (result.is_null()) {
     row["errors"] = std::move(errors);
   } else {
@@ -199,7 +205,7 @@ int runBatch(const GlobalOptions& global, const BatchCommand& options) {
   // Started before OUT is touched: a system that cannot start -j threads changes nothing.
   WorkerPool pool(std::min<std::size_t>(options.jobs, std::max<std::size_t>(all.size(), 1)));
   const std::set<std::string> done =
-      prepareOutput(options, batchHeaderLine(options.design, global.limits), all, global.limits);
+      prepareOutput(options, batchHeaderLine(options.design, global.limits, global.allow_outside_range), all, global.limits);
   std::vector<std::string> todo;
   for (const std::string& f : all)
     if (done.count(f) == 0) todo.push_back(f);

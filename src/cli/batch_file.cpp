@@ -69,12 +69,13 @@ std::string fileContentHash(const std::string& path, const InputLimits& limits) 
   return contentHash(bytes);
 }
 
-std::string batchHeaderLine(const DesignOptions& design, const InputLimits& limits) {
+std::string batchHeaderLine(const DesignOptions& design, const InputLimits& limits, bool allow_outside_range) {
   json options = json::object();
   DesignOptions::forEachOption(design, OptionsToJson{&options});
   options["max_input_size"] = limits.max_bytes;
   options["max_buses"] = limits.max_buses;
   options["max_lines"] = limits.max_lines;
+  if (allow_outside_range) options["allow_outside_range"] = true;
   json header;
   header["cedplan_batch"] = kBatchFormatVersion;
   header["options_digest"] = contentHash(options.dump());

@@ -29,7 +29,10 @@ inline constexpr int kBatchFormatVersion = 1;
 
 // The header line (with its newline) for these options: every design option except the number
 // of threads (results do not depend on it), and the input limits.
-[[nodiscard]] std::string batchHeaderLine(const DesignOptions& design, const InputLimits& limits);
+// `allow_outside_range` enters the options only when set, so that the digest of a run without
+// --allow-outside-range is the one written before the flag existed.
+[[nodiscard]] std::string batchHeaderLine(const DesignOptions& design, const InputLimits& limits,
+                                          bool allow_outside_range);
 
 // What an existing OUT holds. Throws UsageError when OUT exists, is not empty and does not
 // start with a batch header line (nothing is changed then).

@@ -9,6 +9,7 @@
 #include "cedplan/analysis/key_line_search.hpp"
 #include "cedplan/io/configuration_loader.hpp"
 #include "cedplan/io/network_loader.hpp"
+#include "cedplan/model/scenario_range.hpp"
 #include "cedplan/report/json_report.hpp"
 #include "cedplan/report/outcome_text.hpp"
 #include "cedplan/report/simulation_report.hpp"
@@ -46,7 +47,30 @@ void refuseOutputOverNetwork(const NetworkOutput& io) {
   if (io.output) refuseSameFile("-o", *io.output, "the network file", io.network);
 }
 
+OutsideRange outsideRangePolicy(const GlobalOptions& global) {
+  return global.allow_outside_range ? OutsideRange::Allow : OutsideRange::Refuse;
+}
+
 }  // namespace
+
+Network loadInputNetwork(const GlobalOptions& global, const std::string& path, std::vector<Diagnostic>& warnings) {
+  LoadResult result = readNetworkFile(path, global.limits, outsideRangePolicy(global));
+  warnings = std::move(result.warnings);
+  if (!result.ok()) throw InputError(std::get<std::vector<Diagnostic>>(std::move(result.value)));
+  return std::get<Network>(std::move(result.value));
+}
+
+Network loadInputNetwork(const GlobalOptions& global, const std::string& path) {
+  std::vector<Diagnostic> warnings;
+  try {
+    Network network = loadInputNetwork(global, path, warnings);
+    for (const Diagnostic& d : warnings) std::cerr << d.format() << "\n";
+    return network;
+  } catch (const InputError&) {
+    for (const Diagnostic& d : warnings) std::cerr << d.format() << "\n";
+    throw;
+  }
+}
 
 DesignOptions checkedDesignOptions(const Network& network, DesignOptions options, const std::optional<std::string>& key) {
   throwOnProblems(optionProblems(options));
@@ -61,11 +85,16 @@ DesignOptions checkedDesignOptions(const Network& network, DesignOptions options
 int runValidate(const GlobalOptions& global, const ValidateCommand& command) {
   int code = kDone;
   for (const std::string& path : command.networks) {
-    const LoadResult result = readNetworkFile(path, global.limits);
+    const LoadResult result = readNetworkFile(path, global.limits, outsideRangePolicy(global));
+    for (const Diagnostic& d : result.warnings) std::cerr << d.format() << "\n";
     if (result.ok()) {
       const Network& net = std::get<Network>(result.value);
+      std::size_t outside = 0;
+      for (const Scenario& s : net.scenarios()) outside += inputsOutsideRange(net, s).empty() ? 0 : 1;
       writeStdout(path + ": ok (" + std::to_string(net.numBuses()) + " buses, " + std::to_string(net.numLines()) +
-                  " lines, " + std::to_string(net.scenarios().size()) + " scenarios)\n");
+                  " lines, " + std::to_string(net.scenarios().size()) + " scenarios" +
+                  (outside > 0 ? ", " + std::to_string(outside) + " outside the range (--allow-outside-range)" : "") +
+                  ")\n");
     } else {
       for (const Diagnostic& d : std::get<std::vector<Diagnostic>>(result.value)) std::cerr << d.format() << "\n";
       code = kBadInput;
@@ -76,7 +105,7 @@ int runValidate(const GlobalOptions& global, const ValidateCommand& command) {
 
 int runBounds(const GlobalOptions& global, const BoundsCommand& command) {
   refuseOutputOverNetwork(command.io);
-  const Network network = loadNetwork(command.io.network, global.limits);
+  const Network network = loadInputNetwork(global, command.io.network);
   const KeyLineSet key = parseKeySet(network, command.key);
   nlohmann::ordered_json doc =
       boundsReport(network, key, command.bounds.method, boundLineFlows(network, key, command.bounds));
@@ -88,7 +117,7 @@ int runBounds(const GlobalOptions& global, const BoundsCommand& command) {
 
 int runSearch(const GlobalOptions& global, const SearchCommand& command) {
   refuseOutputOverNetwork(command.io);
-  const Network network = loadNetwork(command.io.network, global.limits);
+  const Network network = loadInputNetwork(global, command.io.network);
   throwOnProblems(optionProblems(command.search));
   refuseHopelessSearch(network, command.search, "");
   const InterruptScope interrupts;
@@ -103,7 +132,7 @@ int runSearch(const GlobalOptions& global, const SearchCommand& command) {
 
 int runCuts(const GlobalOptions& global, const CutsCommand& command) {
   refuseOutputOverNetwork(command.io);
-  const Network network = loadNetwork(command.io.network, global.limits);
+  const Network network = loadInputNetwork(global, command.io.network);
   const bool explicit_inputs = command.pref || command.pload;
   if (command.scenario && explicit_inputs)
     throw UsageError("cuts: give either --scenario NAME [--at T] or --pref/--pload, not both");
@@ -141,7 +170,7 @@ int runCuts(const GlobalOptions& global, const CutsCommand& command) {
 
 int runDesign(const GlobalOptions& global, const DesignCommand& command) {
   refuseOutputOverNetwork(command.io);
-  const Network network = loadNetwork(command.io.network, global.limits);
+  const Network network = loadInputNetwork(global, command.io.network);
   DesignOptions options = checkedDesignOptions(network, command.design, command.key);
   ProgressLine progress(progressWanted(global.quiet));  // Ctrl-C kills design as usual
   options.search.progress = Progress(progress);
@@ -158,7 +187,7 @@ int runDesign(const GlobalOptions& global, const DesignCommand& command) {
 int runSimulate(const GlobalOptions& global, const SimulateCommand& command) {
   refuseOutputOverNetwork(command.io);
   if (command.io.output && command.config) refuseSameFile("-o", *command.io.output, "--config", *command.config);
-  const Network network = loadNetwork(command.io.network, global.limits);
+  const Network network = loadInputNetwork(global, command.io.network);
   if (command.config.has_value() == command.droop_only)
     throw UsageError("simulate: give exactly one of --config CFG.json and --droop-only");
   const Scenario* scenario = network.findScenario(command.scenario);
@@ -183,7 +212,7 @@ int runRun(const GlobalOptions& global, const RunCommand& command) {
     if (command.io.output) refuseSameFile("-o", *command.io.output, "--csv", *command.csv);
     if (command.html) refuseSameFile("--html", *command.html, "--csv", *command.csv);
   }
-  const Network network = loadNetwork(command.io.network, global.limits);
+  const Network network = loadInputNetwork(global, command.io.network);
   MainJobOptions options = command.job;
   options.design = checkedDesignOptions(network, options.design, command.key);
   throwOnProblems(optionProblems(options));

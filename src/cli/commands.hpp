@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cedplan/analysis/design.hpp"
+#include "cedplan/io/diagnostic.hpp"
 #include "cedplan/io/importers.hpp"
 #include "cedplan/io/input_limits.hpp"
 #include "cedplan/model/network.hpp"
@@ -22,6 +23,9 @@ namespace cedplan::cli {
 struct GlobalOptions {
   InputLimits limits;  // --max-input-size, --max-buses, --max-lines
   bool quiet = false;  // --quiet: no progress line on stderr
+  // --allow-outside-range: scenario inputs outside the declared range are warnings, not errors
+  // (the scenarios run, marked outside_range; docs/file-format.md)
+  bool allow_outside_range = false;
 };
 
 struct NetworkOutput {
@@ -114,6 +118,13 @@ struct GenerateCommand {
   std::string output_dir;
   std::string prefix = "generated";
 };
+
+// The network file of a command, read under the global input options: every error thrown as
+// InputError (exit 2); the warnings (--allow-outside-range) put in `warnings`, or, in the second
+// form, printed on stderr.
+[[nodiscard]] Network loadInputNetwork(const GlobalOptions& global, const std::string& path,
+                                       std::vector<Diagnostic>& warnings);
+[[nodiscard]] Network loadInputNetwork(const GlobalOptions& global, const std::string& path);
 
 // The design options of a command with its --key parsed and every option checked (UsageError).
 [[nodiscard]] DesignOptions checkedDesignOptions(const Network& network, DesignOptions options,

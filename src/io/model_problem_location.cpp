@@ -29,8 +29,9 @@ bool hasErrorAt(const DocumentPath& element, const std::vector<DocumentPath>& er
 }
 
 // A semantic check on an element is only meaningful if the element was read without error
-// (for a line: its end buses too, whose voltages enter its capacity); network-wide checks
-// (connectivity) need every bus and line.
+// (for a line: its end buses too, whose voltages enter its capacity; for a scenario input: the
+// bus whose range it is checked against, ModelProblem::bus); network-wide checks (connectivity)
+// need every bus and line.
 bool isSuppressed(const ModelProblem& problem, const DocumentPath& element, const DocumentPath& full,
                   const Network& network, const BuiltNetwork& built, const std::vector<DocumentPath>& error_paths) {
   if (element.empty()) {
@@ -40,6 +41,9 @@ bool isSuppressed(const ModelProblem& problem, const DocumentPath& element, cons
     return false;
   }
   if (hasErrorAt(element, error_paths)) return true;
+  if (problem.bus && problem.bus->value() < built.bus_source.size() &&
+      hasErrorAt({"buses", std::to_string(built.bus_source[problem.bus->value()])}, error_paths))
+    return true;
   if (problem.element.kind == ElementRef::Kind::Line && problem.element.index < network.numLines()) {
     const Line& line = network.lines()[problem.element.index];
     for (const BusIndex end : {line.from, line.to}) {

@@ -6,6 +6,7 @@
 #include <exception>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -26,15 +27,34 @@ namespace {
 using io::detail::DocumentPath;
 using io::detail::LocatedProblem;
 
+// What the stages found: the network (when no error), every error, and the problems accepted
+// as warnings.
+struct StagesOutcome {
+  std::optional<Network> network;
+  std::vector<LocatedProblem> errors;
+  std::vector<LocatedProblem> warnings;
+};
+
+// The hint a scenario range problem carries, by how it is treated.
+std::string rangeHint(OutsideRange outside_range) {
+  return outside_range == OutsideRange::Allow
+             ? "; run anyway (--allow-outside-range): the scenario is marked outside_range in the reports"
+             : "; --allow-outside-range runs the scenario anyway, marked outside_range";
+}
+
 // The stages of parseNetwork, each adding its problems; semantic checks run on the elements
 // the earlier stages left intact.
-std::variant<Network, std::vector<LocatedProblem>> runStages(std::string_view text, const InputLimits& limits) {
-  std::vector<LocatedProblem> problems;
-  if (auto problem = io::detail::checkText(text, limits.max_bytes)) return std::vector{std::move(*problem)};
+StagesOutcome runStages(std::string_view text, const InputLimits& limits, OutsideRange outside_range) {
+  StagesOutcome outcome;
+  std::vector<LocatedProblem>& problems = outcome.errors;
+  if (auto problem = io::detail::checkText(text, limits.max_bytes)) {
+    problems.push_back(std::move(*problem));
+    return outcome;
+  }
 
   io::detail::YamlTree tree = io::detail::parseYamlTree(text, limits);
   problems = std::move(tree.problems);
-  if (!tree.root) return problems;
+  if (!tree.root) return outcome;
 
   const io::detail::JsonDocument document = io::detail::toJsonDocument(std::move(tree.root));
   std::vector<DocumentPath> error_paths = document.non_finite_paths;
@@ -53,14 +73,24 @@ std::variant<Network, std::vector<LocatedProblem>> runStages(std::string_view te
       if (auto located = io::detail::locateModelProblem(problem, built, document.index, error_paths))
         problems.push_back(std::move(*located));
     }
+    std::vector<LocatedProblem>& range_problems = outside_range == OutsideRange::Allow ? outcome.warnings : problems;
+    for (ModelProblem& problem : checkScenarioRanges(*built.network)) {
+      problem.expected += rangeHint(outside_range);
+      if (auto located = io::detail::locateModelProblem(problem, built, document.index, error_paths))
+        range_problems.push_back(std::move(*located));
+    }
   }
-  if (problems.empty() && built.network) return std::move(*built.network);
+  if (problems.empty() && built.network) {
+    outcome.network = std::move(*built.network);
+    return outcome;
+  }
   if (problems.empty())
     problems.push_back({{1, 1}, "the file does not describe a network", "", "the format of SPEC §10"});
-  return problems;
+  return outcome;
 }
 
-std::vector<Diagnostic> toDiagnostics(std::vector<LocatedProblem> problems, const std::string& file) {
+std::vector<Diagnostic> toDiagnostics(std::vector<LocatedProblem> problems, const std::string& file,
+                                      Diagnostic::Severity severity = Diagnostic::Severity::Error) {
   std::stable_sort(problems.begin(), problems.end(), [](const LocatedProblem& a, const LocatedProblem& b) {
     return std::pair(a.position.line, a.position.column) < std::pair(b.position.line, b.position.column);
   });
@@ -70,28 +100,35 @@ std::vector<Diagnostic> toDiagnostics(std::vector<LocatedProblem> problems, cons
   for (std::size_t i = 0; i < shown; ++i) {
     LocatedProblem& p = problems[i];
     diagnostics.push_back({file, p.position.line, p.position.column, std::move(p.what), std::move(p.key),
-                           std::move(p.expected)});
+                           std::move(p.expected), severity});
   }
   if (shown < problems.size()) {
     const LocatedProblem& next = problems[shown];
+    const bool warnings = severity == Diagnostic::Severity::Warning;
     diagnostics.push_back({file, next.position.line, next.position.column,
-                           std::to_string(problems.size() - shown) + " more problems not shown", "",
-                           "a file with fewer errors (the first " + std::to_string(shown) + " are listed)"});
+                           std::to_string(problems.size() - shown) + (warnings ? " more warnings" : " more problems") +
+                               " not shown",
+                           "", "a file with fewer " + std::string(warnings ? "warnings" : "errors") + " (the first " +
+                                   std::to_string(shown) + " are listed)",
+                           severity});
   }
   return diagnostics;
 }
 
 LoadResult failure(const std::string& file, std::string what, std::string expected) {
-  return {std::vector<Diagnostic>{{file, 0, 0, std::move(what), "", std::move(expected)}}};
+  return {std::vector<Diagnostic>{{file, 0, 0, std::move(what), "", std::move(expected)}}, {}};
 }
 
 }  // namespace
 
-LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_name, const InputLimits& limits) {
+LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_name, const InputLimits& limits,
+                        OutsideRange outside_range) {
   try {
-    auto outcome = runStages(yaml_text, limits);
-    if (auto* network = std::get_if<Network>(&outcome)) return {std::move(*network)};
-    return {toDiagnostics(std::move(std::get<std::vector<LocatedProblem>>(outcome)), display_name)};
+    StagesOutcome outcome = runStages(yaml_text, limits, outside_range);
+    std::vector<Diagnostic> warnings =
+        toDiagnostics(std::move(outcome.warnings), display_name, Diagnostic::Severity::Warning);
+    if (outcome.network) return {std::move(*outcome.network), std::move(warnings)};
+    return {toDiagnostics(std::move(outcome.errors), display_name), std::move(warnings)};
   } catch (const std::bad_alloc&) {
     return failure(display_name, "out of memory while reading the file", "a smaller input");
   } catch (const std::exception& e) {
@@ -102,7 +139,7 @@ LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_n
   }
 }
 
-LoadResult readNetworkFile(const std::filesystem::path& path, const InputLimits& limits) {
+LoadResult readNetworkFile(const std::filesystem::path& path, const InputLimits& limits, OutsideRange outside_range) {
   const std::string file = path.string();
   try {
     std::error_code ec;
@@ -131,7 +168,7 @@ LoadResult readNetworkFile(const std::filesystem::path& path, const InputLimits&
       return failure(file, "file too large (more than " + std::to_string(limits.max_bytes) + " bytes)",
                      std::move(problem.expected));
     }
-    return parseNetwork(text, file, limits);
+    return parseNetwork(text, file, limits, outside_range);
   } catch (const std::exception& e) {
     return failure(file, std::string("cannot read the file: ") + e.what(), "a readable file");
   }

@@ -9,6 +9,8 @@
 #include <string>
 #include <utility>
 
+#include "cedplan/model/scenario_range.hpp"
+
 namespace cedplan {
 
 namespace {
@@ -23,8 +25,9 @@ std::string quoted(const std::string& id) { return "'" + id + "'"; }
 
 class ProblemList {
  public:
-  void add(ElementRef element, std::string key, std::string what, std::string expected) {
-    problems_.push_back({element, std::move(key), std::move(what), std::move(expected)});
+  void add(ElementRef element, std::string key, std::string what, std::string expected,
+           std::optional<BusIndex> bus = std::nullopt) {
+    problems_.push_back({element, std::move(key), std::move(what), std::move(expected), bus});
   }
   [[nodiscard]] std::vector<ModelProblem> take() { return std::move(problems_); }
 
@@ -236,7 +239,32 @@ void checkScenarios(const Network& network, ProblemList& problems) {
   }
 }
 
+std::string rangeText(InputRange range) { return "[" + number(range.min) + ", " + number(range.max) + "]"; }
+
+void checkScenarioRange(const Network& network, std::size_t s, ProblemList& problems) {
+  const Scenario& scenario = network.scenarios()[s];
+  for (const OutsideRangeInput& x : inputsOutsideRange(network, scenario)) {
+    const std::string& bus_id = network.bus(x.bus).id;
+    const char* input = toString(x.input);
+    const std::string key =
+        (x.step ? "steps[" + std::to_string(*x.step) + "]." : std::string("initial.")) + input + "." + bus_id;
+    const std::string when = x.step ? " at step " + std::to_string(*x.step + 1) + " (t = " + number(x.at) + " s)"
+                                    : std::string(x.named ? "" : " (not named, so 0)");
+    const std::string rule = x.input == ScenarioInput::Pref ? "pg_min <= pref <= pg_max" : "0 <= pload <= pl_max";
+    problems.add(scenarioRef(s), key,
+                 "scenario " + quoted(scenario.name) + ": " + (x.step ? "" : "initial ") + input + " of bus " +
+                     quoted(bus_id) + " = " + number(x.value) + when + " lies outside its range " + rangeText(x.range),
+                 rule + " at the bus (the expected operating range, SPEC §3)", x.bus);
+  }
+}
+
 }  // namespace
+
+std::vector<ModelProblem> checkScenarioRanges(const Network& network) {
+  ProblemList problems;
+  for (std::size_t s = 0; s < network.scenarios().size(); ++s) checkScenarioRange(network, s, problems);
+  return problems.take();
+}
 
 std::vector<ModelProblem> checkNetwork(const Network& network) {
   ProblemList problems;

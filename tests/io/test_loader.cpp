@@ -81,7 +81,7 @@ TEST_CASE("scenario steps and injections keep the file's order", "[io][loader]")
   const Network network = parseOk(kTwoBuses + R"(scenarios:
   - name: s
     duration: 10
-    initial: {pload: {b: 0.5, a: 0.25}}
+    initial: {pload: {b: 0, a: 0.25}}
     steps:
       - {at: 2, pref: {a: 1}}
       - {at: 2, pload: {a: 0}}
@@ -240,4 +240,108 @@ lines: []
 )");
   CHECK(anyContains(diagnostics, "key 'pg_min' is not allowed at a bus of kind 'infinite'"));
   CHECK(anyContains(diagnostics, "is not a finite number"));
+}
+
+namespace {
+
+// kTwoBuses (a: P_Ref in [-1, 1], P0_L in [0, 1]; b infinite, pl_max 0) with one scenario.
+std::string withScenario(const std::string& initial, const std::string& step) {
+  return kTwoBuses + "scenarios:\n  - name: peak\n    duration: 10\n    initial: " + initial +
+         "\n    steps:\n      - " + step + "\n";
+}
+
+}  // namespace
+
+TEST_CASE("a scenario input outside its range is refused, located at the value", "[io][loader][range]") {
+  // Line 11 is `    initial: {pref: {a: 1.8}}`: the value 1.8 starts at column 25.
+  const std::vector<Diagnostic> initial = parseFail(withScenario("{pref: {a: 1.8}}", "{at: 1, pload: {a: 0.5}}"));
+  REQUIRE(initial.size() == 1);
+  CHECK(initial[0].format() ==
+        "test.yaml:11:25: error: scenario 'peak': initial pref of bus 'a' = 1.8 lies outside its range [-1, 1] "
+        "(key 'scenarios[0].initial.pref.a'): pg_min <= pref <= pg_max at the bus (the expected operating range, "
+        "SPEC §3); --allow-outside-range runs the scenario anyway, marked outside_range");
+  // Line 13 is `      - {at: 1, pload: {a: -0.5}}`: the value starts at column 28.
+  const std::vector<Diagnostic> step = parseFail(withScenario("{pref: {a: 0.5}}", "{at: 1, pload: {a: -0.5}}"));
+  REQUIRE(step.size() == 1);
+  CHECK(step[0].line == 13);
+  CHECK(step[0].column == 28);
+  CHECK(step[0].key == "scenarios[0].steps[0].pload.a");
+  CHECK(step[0].what == "scenario 'peak': pload of bus 'a' = -0.5 at step 1 (t = 1 s) lies outside its range [0, 1]");
+  // Both, and a load at the infinite bus (pl_max 0): every one reported, in file order.
+  const std::vector<Diagnostic> three =
+      parseFail(withScenario("{pref: {a: -1.25}, pload: {b: 0.5}}", "{at: 1, pref: {a: 1.5}}"));
+  for (const Diagnostic& d : three) UNSCOPED_INFO(d.format());
+  REQUIRE(three.size() == 3);
+  CHECK(three[0].key == "scenarios[0].initial.pref.a");
+  CHECK(three[1].key == "scenarios[0].initial.pload.b");
+  CHECK(three[1].what.find("[0, 0]") != std::string::npos);
+  CHECK(three[2].key == "scenarios[0].steps[0].pref.a");
+}
+
+TEST_CASE("values at the bounds of the range are accepted", "[io][loader][range]") {
+  const Network network = parseOk(withScenario("{pref: {a: -1.0, b: 12.5}, pload: {a: 1.0, b: 0.0}}",
+                                               "{at: 10, pref: {a: 1}, pload: {a: 0}}"));
+  CHECK(network.scenarios().size() == 1);
+}
+
+TEST_CASE("OutsideRange::Allow: the network loads, each value outside is a located warning", "[io][loader][range]") {
+  const std::string text = withScenario("{pref: {a: 1.8}}", "{at: 1, pload: {a: 1.5}}");
+  const cedplan::LoadResult result = cedplan::parseNetwork(text, "test.yaml", {}, cedplan::OutsideRange::Allow);
+  REQUIRE(result.ok());
+  REQUIRE(result.warnings.size() == 2);
+  CHECK(result.warnings[0].severity == Diagnostic::Severity::Warning);
+  CHECK(result.warnings[0].format() ==
+        "test.yaml:11:25: warning: scenario 'peak': initial pref of bus 'a' = 1.8 lies outside its range [-1, 1] "
+        "(key 'scenarios[0].initial.pref.a'): pg_min <= pref <= pg_max at the bus (the expected operating range, "
+        "SPEC §3); run anyway (--allow-outside-range): the scenario is marked outside_range in the reports");
+  CHECK(result.warnings[1].line == 13);
+  CHECK(result.warnings[1].key == "scenarios[0].steps[0].pload.a");
+  const Network& network = std::get<Network>(result.value);
+  REQUIRE(network.scenarios().size() == 1);
+  CHECK(network.scenarios()[0].initial.pref[0].second == 1.8);  // loaded as written
+  // Other errors still fail the file; the warnings come with them.
+  const cedplan::LoadResult broken = cedplan::parseNetwork(
+      withScenario("{pref: {a: 1.8}}", "{at: 11, pload: {a: 0.5}}"), "test.yaml", {}, cedplan::OutsideRange::Allow);
+  REQUIRE_FALSE(broken.ok());
+  CHECK(anyContains(std::get<std::vector<Diagnostic>>(broken.value), "lies outside [0, 10] s"));
+  CHECK(broken.warnings.size() == 1);
+}
+
+TEST_CASE("an initial value not named is 0: outside a constant source's range, located at 'initial'", "[io][loader][range]") {
+  const std::vector<Diagnostic> diagnostics = parseFail(R"(cedplan: 1
+buses:
+  - {id: a, kind: inverter, R: 0.5, pg_min: -1, pg_max: 1, pl_max: 1}
+  - {id: pv, kind: network, D_load: 0.01, pg_min: 0.4, pg_max: 0.4, pl_max: 0}
+lines:
+  - {from: a, to: pv, B: 2, pmax: 1}
+scenarios:
+  - name: s
+    duration: 10
+    initial: {pload: {a: 0.4}}
+)");
+  REQUIRE(diagnostics.size() == 1);
+  CHECK(diagnostics[0].line == 10);
+  CHECK(diagnostics[0].column == 5);  // the key 'initial': the value would go under it
+  CHECK(diagnostics[0].key == "scenarios[0].initial.pref.pv");
+  CHECK(diagnostics[0].what == "scenario 's': initial pref of bus 'pv' = 0 (not named, so 0) lies outside its range [0.4, 0.4]");
+}
+
+TEST_CASE("no range problem against a bus whose own range has an error (its value is not known)", "[io][loader][range]") {
+  for (const char* pg_max : {".inf", "abc"}) {
+    INFO(pg_max);
+    const std::vector<Diagnostic> diagnostics = parseFail(std::string(R"(cedplan: 1
+buses:
+  - {id: a, kind: inverter, R: 0.5, pg_min: 0, pg_max: )") + pg_max + R"(, pl_max: 1}
+  - {id: b, kind: infinite}
+lines:
+  - {from: a, to: b, B: 2, pmax: 1}
+scenarios:
+  - name: s
+    duration: 10
+    initial: {pref: {a: 0.5}}
+)");
+    for (const Diagnostic& d : diagnostics) UNSCOPED_INFO(d.format());
+    REQUIRE(diagnostics.size() == 1);
+    CHECK(diagnostics[0].key == "buses[0].pg_max");
+  }
 }

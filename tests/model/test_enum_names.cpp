@@ -8,6 +8,7 @@
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/flow_relaxation.hpp"
 #include "cedplan/io/importers.hpp"
+#include "cedplan/model/scenario_range.hpp"
 #include "cedplan/report/network_diagram.hpp"
 #include "cedplan/simulation/equilibrium.hpp"
 #include "cedplan/simulation/main_job.hpp"
@@ -39,6 +40,7 @@ void checkTable(E last, std::initializer_list<const char*> names) {
 
 TEST_CASE("every named enum has exactly one name per value, parsed back to it", "[enum-names]") {
   checkTable(BusKind::Infinite, {"inverter", "network", "infinite"});
+  checkTable(ScenarioInput::Pload, {"pref", "pload"});
   checkTable(ProgressStage::Batch, {"search", "rating", "verify", "batch"});
   checkTable(BoundMethod::Lp, {"faithful", "tightened", "lp"});
   checkTable(SearchMode::Minimal, {"all", "irreducible", "minimal"});

@@ -21,8 +21,8 @@ using namespace cedplan;
 
 namespace {
 
-Network parsed(const std::string& text) {
-  LoadResult result = parseNetwork(text, "guards.yaml");
+Network parsed(const std::string& text, OutsideRange outside_range = OutsideRange::Refuse) {
+  LoadResult result = parseNetwork(text, "guards.yaml", {}, outside_range);
   if (!result.ok())
     for (const Diagnostic& d : std::get<std::vector<Diagnostic>>(result.value)) UNSCOPED_INFO(d.format());
   REQUIRE(result.ok());
@@ -64,7 +64,8 @@ lines:
 
 TEST_CASE("guards: a right-hand side that overflows is status non_finite, not synchronized", "[guards]") {
   // After t = 1 the passive bus 3 must absorb 1e308 p.u.: d(delta_3)/dt = -1e308 / D'_3 = -1e310.
-  const Network net = parsed(triangle("2.0", "1.5", "1.0e308"));
+  // The load lies far outside its range [0, 0.5]: loaded as --allow-outside-range would.
+  const Network net = parsed(triangle("2.0", "1.5", "1.0e308"), OutsideRange::Allow);
   const SimulationResult r = simulate(net, {}, net.scenarios()[0], SimulationOptions{});
   CHECK(r.status == SimulationStatus::NonFinite);
   CHECK(std::string(toString(r.status)) == "non_finite");

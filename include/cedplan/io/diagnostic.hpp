@@ -7,13 +7,16 @@ namespace cedplan {
 
 // One input problem, located in its file. Formats as
 //   file:line:column: error: <what> (key '<key>'): <expected>
+// or, for a problem the loader was told to accept (--allow-outside-range), `warning:`.
 struct Diagnostic {
+  enum class Severity { Error, Warning };
   std::string file;
   int line = 0;    // 1-based; 0 when unknown
   int column = 0;  // 1-based; 0 when unknown
   std::string what;
   std::string key;       // offending key (dotted path allowed), may be empty
   std::string expected;  // the rule that was broken
+  Severity severity = Severity::Error;
 
   [[nodiscard]] std::string format() const;
 };
