@@ -85,10 +85,11 @@ CutCheck checkCuts(const Network& network, const Injections& inputs) {
 // Theorem 3.1 at each piece of the scenario's piecewise-constant inputs
 ScenarioCutCheck checkScenarioCuts(const Network& network, const Scenario& scenario) {
   ScenarioCutCheck result;
-  std::vector<double> starts{0.0};
-  for (const ScenarioStep& step : scenario.steps) starts.push_back(step.at);
-  for (const double at : starts) {
-    result.pieces.push_back({at, checkCuts(network, inputsAt(scenario, network.numBuses(), at))});
+  // The initial inputs (the steady state the scenario starts from, before a step at t = 0 too),
+  // then the inputs after each step.
+  result.pieces.push_back({0.0, checkCuts(network, initialInputs(scenario, network.numBuses()))});
+  for (const ScenarioStep& step : scenario.steps) {
+    result.pieces.push_back({step.at, checkCuts(network, inputsAt(scenario, network.numBuses(), step.at))});
     if (result.pieces.back().check.loadability < result.pieces[result.worst].check.loadability)
       result.worst = result.pieces.size() - 1;
   }

@@ -9,9 +9,14 @@ void apply(const InputChange& change, Injections& inputs) {
 }
 }  // namespace
 
-Injections inputsAt(const Scenario& scenario, std::size_t num_buses, double t) {
+Injections initialInputs(const Scenario& scenario, std::size_t num_buses) {
   Injections inputs{std::vector<double>(num_buses, 0.0), std::vector<double>(num_buses, 0.0)};
   apply(scenario.initial, inputs);
+  return inputs;
+}
+
+Injections inputsAt(const Scenario& scenario, std::size_t num_buses, double t) {
+  Injections inputs = initialInputs(scenario, num_buses);
   for (const ScenarioStep& step : scenario.steps) {
     if (step.at > t) break;
     apply(step.change, inputs);

@@ -14,12 +14,13 @@ std::string fixed(double x) {
   return s.str();
 }
 
-// Every point the configuration must serve: the generated ones and each piece of each scenario.
+// Every point the configuration must serve: the generated ones and each piece of each scenario
+// (its initial inputs, then the inputs after each step).
 std::vector<RangePoint> ratingPoints(const Network& network, const VerificationPoints& generated) {
   std::vector<RangePoint> points = generated.stress;
   points.insert(points.end(), generated.samples.begin(), generated.samples.end());
   for (const Scenario& s : network.scenarios()) {
-    points.push_back({s.name + " at 0", inputsAt(s, network.numBuses(), 0.0)});
+    points.push_back({s.name + " initial", initialInputs(s, network.numBuses())});
     for (const ScenarioStep& step : s.steps)
       points.push_back({s.name + " at " + fixed(step.at), inputsAt(s, network.numBuses(), step.at)});
   }

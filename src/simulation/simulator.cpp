@@ -165,7 +165,8 @@ SimulationResult simulate(const Network& network, const ControlConfiguration& co
                           const SimulationOptions& options) {
   if (const std::string problems = inputProblems(network, control, scenario, options); !problems.empty())
     return invalid(problems);
-  const Injections initial = inputsAt(scenario, network.numBuses(), 0.0);
+  // The steady state before any step: a step at t = 0 applies from it, at 0+.
+  const Injections initial = initialInputs(scenario, network.numBuses());
   SimulationResult result;
   result.initial_equilibrium = findEquilibrium(network, control, initial);
   if (!result.initial_equilibrium->converged()) {

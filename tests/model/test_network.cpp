@@ -67,3 +67,14 @@ TEST_CASE("inputsAt applies steps up to and including t", "[model]") {
   CHECK(inputsAt(s, net.numBuses(), 35.0).pload[bus3] == 6.0);
   CHECK(inputsAt(s, net.numBuses(), 35.0).pref[bus1] == 1.0);
 }
+
+TEST_CASE("initialInputs is the inputs before any step, also before one at t = 0", "[model]") {
+  const Network grid = cedplan::testing::gridTied3();
+  Scenario s = grid.scenarios().front();  // initial pref {1: 0, 2: 0}; steps at 5, 15, 25 s
+  s.steps.insert(s.steps.begin(), ScenarioStep{0.0, {{{busId(grid, "1"), 0.5}}, {}}});
+  const auto bus1 = busId(grid, "1").value();
+  CHECK(initialInputs(s, grid.numBuses()).pref[bus1] == 0.0);
+  CHECK(inputsAt(s, grid.numBuses(), 0.0).pref[bus1] == 0.5);  // in force from t = 0 on
+  CHECK(inputsAt(s, grid.numBuses(), 4.99).pref[bus1] == 0.5);
+  CHECK(inputsAt(s, grid.numBuses(), 5.0).pref[bus1] == 1.0);
+}

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "cedplan/simulation/droop_dynamics.hpp"
@@ -98,4 +99,49 @@ TEST_CASE("Sparse (KLU) path: a 90-bus mesh reaches its Newton equilibrium", "[s
   REQUIRE(r.status == SimulationStatus::Ok);
   CHECK(r.stats.sparse);
   checkSteadyState(net, {}, scenario);
+}
+
+TEST_CASE("a step at t = 0 is a step from the steady state of the initial inputs, not folded into it", "[simulation]") {
+  // Inverter a (R = 0.5, so D_a = 1/R = 2; D' = 0) tied to an infinite bus g by B = 2. With
+  // Delta omega = 0 at the grid, the steady state of P_Ref,a has 2 sin(delta_a) = P_Ref,a and
+  // P_G,a = P_Ref,a (eq. 4 with Delta omega_a = 0). Initial P_Ref,a = 0.2 (delta = asin 0.1),
+  // stepped at t = 0 to 0.6 (delta = asin 0.3): the flow rises from 0.2 to 0.6 with the time
+  // constant D_a / (B cos delta) ~ 1.05 s, so 30 s settle it.
+  Bus a;
+  a.id = "a";
+  a.kind = BusKind::Inverter;
+  a.droop_gain = 0.5;
+  a.pg_min = -1.0;
+  a.pg_max = 1.0;
+  a.pl_max = 1.0;
+  Bus g;
+  g.id = "g";
+  g.kind = BusKind::Infinite;
+  g.pg_min = -std::numeric_limits<double>::infinity();
+  g.pg_max = std::numeric_limits<double>::infinity();
+  const Network net("tie", {a, g}, {{"a-g", BusIndex{0}, BusIndex{1}, 2.0, 1.0, 0.0}}, {});
+  Scenario s;
+  s.name = "step-at-0";
+  s.duration = 30.0;
+  s.initial.pref = {{BusIndex{0}, 0.2}};
+  s.steps.push_back({0.0, {{{BusIndex{0}, 0.6}}, {}}});
+
+  const SimulationResult r = simulate(net, {}, s, accurateOptions(301));
+  REQUIRE(r.status == SimulationStatus::Ok);
+  CHECK(r.synchronized);
+  REQUIRE(r.initial_equilibrium.has_value());
+  CHECK(r.initial_equilibrium->angles[0] == Approx(std::asin(0.1)).margin(1e-9));
+  REQUIRE(r.series.flow.size() == 301);
+  CHECK(r.series.time.front() == 0.0);
+  CHECK(r.series.flow.front() == Approx(0.2).margin(1e-9));  // the state at t = 0: before the step acts
+  // dP/dt = B cos(delta) delta' = cos(delta) (0.6 - P), cos(delta) = sqrt(1 - (P/2)^2) in
+  // [0.954, 0.995] on the way: at t = 1 s, P lies in [0.6 - 0.4 e^-0.954, 0.6 - 0.4 e^-0.995].
+  CHECK(r.series.time[10] == Approx(1.0).margin(1e-12));
+  CHECK(r.series.flow[10] > 0.6 - 0.4 * std::exp(-0.954));
+  CHECK(r.series.flow[10] < 0.6 - 0.4 * std::exp(-0.995));
+  CHECK(r.lines[0].final_flow == Approx(0.6).margin(1e-6));
+  CHECK(r.buses[0].final_angle == Approx(std::asin(0.3)).margin(1e-6));
+  CHECK(r.buses[0].final_pg == Approx(0.6).margin(1e-6));
+  CHECK(r.lines[0].max_abs_flow == Approx(0.6).margin(1e-6));  // first order: no overshoot
+  CHECK(r.settling_time > 0.0);                                  // the frequency moved after t = 0
 }

@@ -43,7 +43,8 @@ struct PieceCutCheck {
   CutCheck check;
 };
 
-// Theorem 3.1 over every piece of `scenario` (t = 0, then each step), and the least loadable.
+// Theorem 3.1 over every piece of `scenario` (its initial inputs at t = 0, then the inputs after
+// each step, one at t = 0 included), and the least loadable.
 struct ScenarioCutCheck {
   std::vector<PieceCutCheck> pieces;
   std::size_t worst = 0;  // index of the piece with the least loadability (the first among equals)

@@ -18,7 +18,9 @@ struct ScenarioStep {
   InputChange change;
 };
 
-// Piecewise-constant inputs over [0, duration].
+// Piecewise-constant inputs over [0, duration]. The system starts in the steady state of the
+// initial inputs; a step at t = 0 is a step from that steady state (applied at 0+), like any
+// other step, never folded into the initial inputs.
 struct Scenario {
   std::string name;
   double duration = 0.0;  // s
@@ -32,7 +34,12 @@ struct Injections {
   std::vector<double> pload;  // P0_L,k per bus
 };
 
-// Inputs in force at time t (steps with at <= t applied in order).
+// The initial inputs alone (values not named are 0): the steady state a scenario starts from,
+// before any step, also one at t = 0.
+[[nodiscard]] Injections initialInputs(const Scenario& scenario, std::size_t num_buses);
+
+// Inputs in force at time t (steps with at <= t applied in order): at t = 0 a step at 0 is in
+// force, the inputs of the first piece [0, next step).
 [[nodiscard]] Injections inputsAt(const Scenario& scenario, std::size_t num_buses, double t);
 
 }  // namespace cedplan

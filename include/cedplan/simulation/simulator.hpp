@@ -46,7 +46,8 @@ struct SimulationOptions {
   }
 };
 
-// Simulates `scenario` from the steady state of its initial inputs. Preconditions:
+// Simulates `scenario` from the steady state of its initial inputs (initialInputs: a step at
+// t = 0 is a step from it). Preconditions:
 // checkNetwork(network) is empty and the scenario's bus indices are in range. Never throws for
 // such input; every failure is a status with a message.
 [[nodiscard]] SimulationResult simulate(const Network& network, const ControlConfiguration& control,
