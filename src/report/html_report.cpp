@@ -104,7 +104,8 @@ std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
   const Json& design = member(report, "design");
   std::string status = text(v, "status", "invalid");
   if (flag(report, "interrupted")) status = "interrupted";
-  const double n = number(v, "scenarios");
+  const double outside = member(v, "outside_range").is_number() ? number(v, "outside_range") : 0.0;
+  const double n = number(v, "scenarios") - outside;  // the scenarios judged: inside the range
   const double failures = number(v, "ced_failures");
   std::string out = "<section id=\"verdict\" class=\"verdict " + esc(status) + "\" data-verdict=\"" + esc(status) +
                     "\">\n<div class=\"status\">Verdict: " + esc(status) + "</div>\n<p class=\"why\">" +
@@ -121,6 +122,9 @@ std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
   row("CED inverters", cedSummary(report, diagram));
   row("scenarios held under CED",
       (failures == 0 ? "<span class=\"ok\">" : "<span class=\"bad\">") + num(n - failures) + " of " + num(n) + "</span>");
+  if (outside > 0)
+    row("scenarios outside the declared range", "<span class=\"warn\">" + num(outside) + "</span>: " +
+                                                    esc(text(v, "outside_range_note")));
   if (member(v, "droop_overloads").is_number())
     row("plain droop overloaded a line", num(number(v, "droop_overloads")) + " of " + num(n));
   row("plain droop lost synchronization", num(number(v, "droop_losses")) + " of " + num(n));

@@ -174,6 +174,26 @@ std::string designSearchNote(const DesignOptions& options, const Design& design)
   return design.search ? searchNote(options.search, *design.search) : "";
 }
 
+std::string outsideRangeNote(const Verification& verification) {
+  const std::size_t n = verification.outside_range;
+  if (n == 0) return {};
+  std::size_t held = 0;
+  std::string names;
+  std::size_t named = 0;
+  for (const ScenarioVerification& sv : verification.scenarios) {
+    if (!sv.outsideRange()) continue;
+    held += sv.cedHolds() ? 1 : 0;
+    if (named++ < kListedLines) names += (names.empty() ? "'" : ", '") + sv.scenario.name + "'";
+  }
+  if (named > kListedLines) names += ", ...";
+  const bool one = n == 1;
+  return std::to_string(n) + (one ? " scenario" : " scenarios") + " of the file (" + names + ") " +
+         (one ? "sets" : "set") + " inputs outside the declared range (--allow-outside-range): run and reported " +
+         "(outside_range; the configuration held in " + std::to_string(held) + " of " + std::to_string(n) +
+         "), but not judged: the design guarantees nothing outside the range, so " + (one ? "it counts" : "they count") +
+         " neither in the verdict nor against a CED rating";
+}
+
 std::vector<std::string> verdictReasons(const Network& network, const MainJob& job) {
   std::vector<std::string> out;
   const Verification& v = job.verification;

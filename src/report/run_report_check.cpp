@@ -30,14 +30,23 @@ std::optional<std::string> runReportInconsistency(const Json& report) {
   const Json& verdict = member(report, "verdict");
   const Json& scenarios = member(report, "scenarios");
   if (!verdict.is_object()) return "its \"verdict\" is not an object";
+  // Scenarios outside the declared range (--allow-outside-range) are reported but not judged.
   std::vector<std::string> failed;
-  for (const Json& s : scenarios)
+  std::size_t judged = 0;
+  for (const Json& s : scenarios) {
+    if (isTrue(member(s, "outside_range"))) continue;
+    ++judged;
     if (!cedHolds(member(s, "ced"))) failed.push_back(member(s, "name").is_string() ? member(s, "name").get<std::string>() : "?");
-  const std::string held = std::to_string(scenarios.size() - failed.size()) + " of " +
-                           std::to_string(scenarios.size()) + " scenarios held under CED";
+  }
+  const std::string held = std::to_string(judged - failed.size()) + " of " + std::to_string(judged) +
+                           " scenarios inside the range held under CED";
   const Json& count = member(verdict, "scenarios");
   if (!count.is_number_unsigned() || count.get<std::size_t>() != scenarios.size())
     return "the verdict counts " + count.dump() + " scenarios, the report holds " + std::to_string(scenarios.size());
+  const Json& outside = member(verdict, "outside_range");
+  if (!outside.is_null() && (!outside.is_number_unsigned() || outside.get<std::size_t>() != scenarios.size() - judged))
+    return "the verdict counts " + outside.dump() + " scenarios outside the range, the report marks " +
+           std::to_string(scenarios.size() - judged);
   const Json& failures = member(verdict, "ced_failures");
   if (!failures.is_number_unsigned() || failures.get<std::size_t>() != failed.size())
     return "the verdict counts " + failures.dump() + " CED failures, but " + held;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cedplan/model/scenario_range.hpp"
 #include "cedplan/report/json_report.hpp"
 
 namespace cedplan {
@@ -79,6 +80,27 @@ json topologyJson(const Network& network) {
 
 constexpr double kFlowViolationTolerance = 1e-3;  // SPEC §9 / issue: violations beyond 0.1 %
 
+// The inputs of a scenario outside the declared range (scenario_range.hpp), one object each.
+json outsideRangeJson(const Network& network, const std::vector<OutsideRangeInput>& inputs) {
+  json out = json::array();
+  for (const OutsideRangeInput& x : inputs)
+    out.push_back({{"step", x.step ? json(*x.step) : json(nullptr)},
+                   {"at", x.at},
+                   {"input", toString(x.input)},
+                   {"bus", network.bus(x.bus).id},
+                   {"value", x.value},
+                   {"range", {jsonNumber(x.range.min, "range.min"), jsonNumber(x.range.max, "range.max")}},
+                   {"named", x.named}});
+  return out;
+}
+
+// `"outside_range": true` and the inputs, when there are any (--allow-outside-range).
+void markOutsideRange(json& doc, const Network& network, const std::vector<OutsideRangeInput>& inputs) {
+  if (inputs.empty()) return;
+  doc["outside_range"] = true;
+  doc["inputs_outside_range"] = outsideRangeJson(network, inputs);
+}
+
 }  // namespace
 
 json simulationReport(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
@@ -87,6 +109,8 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
   doc["command"] = "simulate";
   doc["network"] = network.name();
   doc["scenario"] = scenario.name;
+  const std::vector<OutsideRangeInput> outside_range = inputsOutsideRange(network, scenario);
+  markOutsideRange(doc, network, outside_range);
   doc["control"] = control_label;
   doc["status"] = toString(r.status);
   if (!r.message.empty()) doc["message"] = r.message;
@@ -163,10 +187,13 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
                 {"pg_max_seen", jsonNumber(c.pg_max_seen, "pg_max_seen")},
                 {"within_rating", supply_short <= 1e-6 && sink_short <= 1e-6},
                 {"transient_within_rating", c.within_rating}};
-    if (supply_short > 1e-6 || sink_short > 1e-6)
-      row["note"] = "under-sized: its steady output " + std::to_string(final_pg) + " p.u. leaves [" +
-                    std::to_string(bus.pg_min) + ", " + std::to_string(bus.pg_max) + "] by " +
-                    std::to_string(std::max(supply_short, sink_short)) + " p.u. (Lemma 6.2 assumes it stays inside)";
+    const std::string leaves = "its steady output " + std::to_string(final_pg) + " p.u. leaves [" +
+                               std::to_string(bus.pg_min) + ", " + std::to_string(bus.pg_max) + "] by " +
+                               std::to_string(std::max(supply_short, sink_short)) + " p.u.";
+    if ((supply_short > 1e-6 || sink_short > 1e-6) && !outside_range.empty())
+      row["note"] = leaves + ", driven by inputs outside the declared range (outside_range): no rating is promised there";
+    else if (supply_short > 1e-6 || sink_short > 1e-6)
+      row["note"] = "under-sized: " + leaves + " (Lemma 6.2 assumes it stays inside)";
     ced.push_back(std::move(row));
   }
   doc["ced"] = std::move(ced);
@@ -188,7 +215,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   double worst_ratio = 0.0;
   std::string worst_line, worst_scenario;
   for (const ScenarioVerification& sv : v.scenarios)
-    for (std::size_t l = 0; l < sv.ced.lines.size(); ++l) {
+    for (std::size_t l = 0; l < sv.ced.lines.size() && !sv.outsideRange(); ++l) {
       const double ratio = sv.ced.lines[l].max_abs_flow / network.line(LineIndex{l}).pmax;
       if (ratio > worst_ratio) {
         worst_ratio = ratio;
@@ -217,8 +244,10 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
       {"droop_overloads", v.droop_overloads},
       {"rating_excess", jsonNumber(job.rating_excess, "rating_excess")},
       {"theorem_3_1_mismatches", v.prediction_mismatches},
+      {"outside_range", v.outside_range},
       {"worst_line_loading", {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
   if (job.interrupted) doc["verdict"]["scenarios_planned"] = v.planned;
+  if (const std::string note = outsideRangeNote(v); !note.empty()) doc["verdict"]["outside_range_note"] = note;
   doc["design"] = designReport(network, design_options, job.design);
   json configuration = json::array();
   for (std::size_t i = 0; i < control.ced.size(); ++i) {
@@ -284,7 +313,9 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     const bool consistent = !sv.prediction.equilibrium_excluded || !sv.droop.synchronized;
     p["droop_outcome_consistent"] = sv.prediction.exact ? (sv.prediction.equilibrium_excluded != sv.droop.synchronized)
                                                         : consistent;
-    json entry = {{"name", sv.scenario.name}, {"origin", toString(sv.origin)}, {"theorem_3_1", std::move(p)}};
+    json entry = {{"name", sv.scenario.name}, {"origin", toString(sv.origin)}};
+    markOutsideRange(entry, network, sv.outside_range);
+    entry["theorem_3_1"] = std::move(p);
     json ced = simulationReport(network, control, sv.scenario, sv.ced, "ced", series);
     json droop = simulationReport(network, ControlConfiguration{}, sv.scenario, sv.droop, "droop", series);
     entry["ced"] = std::move(ced);
@@ -333,7 +364,7 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
   std::string worst_line;
   for (const ScenarioVerification& sv : v.scenarios) {
     (sv.origin == ScenarioOrigin::File ? file : sv.origin == ScenarioOrigin::Stress ? stress : samples) += 1;
-    for (std::size_t l = 0; l < sv.ced.lines.size(); ++l) {
+    for (std::size_t l = 0; l < sv.ced.lines.size() && !sv.outsideRange(); ++l) {
       const double ratio = sv.ced.lines[l].max_abs_flow / network.line(LineIndex{l}).pmax;
       if (ratio > worst) {
         worst = ratio;
@@ -341,8 +372,10 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
       }
     }
   }
+  const std::size_t judged = v.scenarios.size() - v.outside_range;
   out << "  verified " << v.scenarios.size() << " scenarios (" << file << " from the file, " << stress << " stress, "
-      << samples << " samples): the configuration held " << v.scenarios.size() - v.ced_failures
+      << samples << " samples): the configuration held " << judged - v.ced_failures
+      << (v.outside_range > 0 ? " of the " + std::to_string(judged) + " inside the range" : std::string())
       << ", max |P|/pmax = " << worst << (worst_line.empty() ? "" : " on " + worst_line) << "\n";
   out << "  plain droop overloaded a line in " << v.droop_overloads << " of them and lost synchronization in "
       << v.droop_losses;
@@ -352,7 +385,9 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
   else if (network.isRadial())
     out << "; Theorem 3.1 (exact only without losses: this network has lines with G > 0) disagreed in "
         << v.prediction_mismatches;
-  out << "\n  verdict: " << toString(job.verdict) << "\n";
+  out << "\n";
+  if (v.outside_range > 0) out << "  " << outsideRangeNote(v) << "\n";
+  out << "  verdict: " << toString(job.verdict) << "\n";
   const std::vector<std::string> reasons = verdictReasons(network, job);
   for (std::size_t i = 0; i < reasons.size() && i < 5; ++i) out << "    - " << reasons[i] << "\n";
   if (reasons.size() > 5) out << "    - ... and " << reasons.size() - 5 << " more in the report\n";

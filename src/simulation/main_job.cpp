@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "cedplan/model/scenario_range.hpp"
+
 namespace cedplan {
 
 namespace {
@@ -15,11 +17,12 @@ std::string fixed(double x) {
 }
 
 // Every point the configuration must serve: the generated ones and each piece of each scenario
-// (its initial inputs, then the inputs after each step).
+// inside the range (one outside it is not the design's to serve: --allow-outside-range).
 std::vector<RangePoint> ratingPoints(const Network& network, const VerificationPoints& generated) {
   std::vector<RangePoint> points = generated.stress;
   points.insert(points.end(), generated.samples.begin(), generated.samples.end());
   for (const Scenario& s : network.scenarios()) {
+    if (!inputsOutsideRange(network, s).empty()) continue;
     points.push_back({s.name + " initial", initialInputs(s, network.numBuses())});
     for (const ScenarioStep& step : s.steps)
       points.push_back({s.name + " at " + fixed(step.at), inputsAt(s, network.numBuses(), step.at)});
@@ -74,6 +77,7 @@ void judge(const Network& network, MainJob& job) {
   bool failed = !job.design.valid;
   for (std::size_t i = 0; i < v.scenarios.size(); ++i) {
     const ScenarioVerification& sv = v.scenarios[i];
+    if (sv.outsideRange()) continue;  // outside what the design guarantees: reported, not judged
     if (sv.ced.status != SimulationStatus::Ok) {
       reason(VerdictReasonKind::CedRunFailed).scenario = i;
       failed = true;

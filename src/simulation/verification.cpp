@@ -56,6 +56,7 @@ std::vector<LineLoading> lineLoading(const Network& network, const std::vector<S
     }
   };
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    if (scenarios[i].outsideRange()) continue;
     take(scenarios[i].ced, i, &LineLoading::ced_max_loading, &LineLoading::ced_scenario);
     take(scenarios[i].droop, i, &LineLoading::droop_max_loading, &LineLoading::droop_scenario);
   }
@@ -170,7 +171,14 @@ Verification verifyConfiguration(const Network& network, const ControlConfigurat
     v.prediction = predictDroop(network, scenario);
     v.ced_violations = violations(network, v.ced, options.flow_tolerance);
     v.under_rated = underRated(network, control, v.ced);
+    if (planned.origin == ScenarioOrigin::File) v.outside_range = inputsOutsideRange(network, scenario);
     v.scenario = std::move(scenario);
+    if (v.outsideRange()) {
+      ++out.outside_range;
+      out.scenarios.push_back(std::move(v));
+      options.progress.advance(ProgressStage::Verification, out.scenarios.size(), out.planned);
+      continue;
+    }
     if (!v.cedHolds()) ++out.ced_failures;
     if (!v.under_rated.empty()) ++out.rating_failures;
     const bool droop_ran = v.droop.status == SimulationStatus::Ok ||

@@ -31,6 +31,11 @@ inline constexpr std::size_t kListedLines = 20;
 // The design's search note (the proof without a search, when there was one).
 [[nodiscard]] std::string designSearchNote(const DesignOptions& options, const Design& design);
 
+// The scenarios the verification ran outside the declared range (--allow-outside-range), which
+// are left out of the verdict: how many, how they fared under CED, and why they do not count
+// (empty when there are none).
+[[nodiscard]] std::string outsideRangeNote(const Verification& verification);
+
 // One sentence per reason of the job's verdict, in order.
 [[nodiscard]] std::vector<std::string> verdictReasons(const Network& network, const MainJob& job);
 

@@ -12,6 +12,7 @@
 #include "cedplan/analysis/range_points.hpp"
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/progress.hpp"
+#include "cedplan/model/scenario_range.hpp"
 #include "cedplan/model/bounded_gain.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
 #include "cedplan/simulation/simulator.hpp"
@@ -80,7 +81,12 @@ struct ScenarioVerification {
   DroopPrediction prediction;
   std::vector<LineIndex> ced_violations;  // lines whose max |P| exceeded pmax (beyond tolerance)
   std::vector<std::size_t> under_rated;   // CED entries whose final P_G left [pg_min, pg_max]
+  // A file scenario's inputs outside the expected operating range (loaded with
+  // --allow-outside-range): simulated and reported, but outside what the design guarantees, so
+  // left out of the counts and the line loading of Verification and of the verdict.
+  std::vector<OutsideRangeInput> outside_range;
   [[nodiscard]] bool cedHolds() const;    // ok, synchronized, no violation
+  [[nodiscard]] bool outsideRange() const { return !outside_range.empty(); }
 };
 
 // One line's worst loading over the verified scenarios, under each control: max over time and
@@ -94,9 +100,10 @@ struct LineLoading {
   std::optional<std::size_t> droop_scenario;
 };
 
+// The counts are over the scenarios inside the range; `outside_range` counts the others.
 struct Verification {
   std::vector<ScenarioVerification> scenarios;
-  std::vector<LineLoading> line_loading;  // one row per line, in line order
+  std::vector<LineLoading> line_loading;  // one row per line, in line order (scenarios inside the range)
   std::vector<std::string> problems;      // e.g. stress LPs that failed
   double generated_duration = 0.0;        // longest generated scenario, s
   std::size_t ced_failures = 0;           // scenarios where cedHolds() is false
@@ -109,6 +116,7 @@ struct Verification {
   std::size_t droop_failures = 0;         // scenarios where plain droop could not be simulated
                                           // (integrator failure, non-finite state): not a loss
   std::size_t prediction_mismatches = 0;  // radial: droop outcome differs from Theorem 3.1
+  std::size_t outside_range = 0;          // file scenarios with inputs outside the range (not judged)
   std::size_t planned = 0;                // scenarios to verify; scenarios.size() unless interrupted
   bool interrupted = false;               // stopped by options.progress: `scenarios` is a prefix
 };
