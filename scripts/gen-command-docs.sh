@@ -85,11 +85,15 @@ cat <<'EOT'
 ## validate — check network files
 
 Reports every problem of every file as `file:line:column: error: <what> (key '<key>'): <expected>`
-(`docs/file-format.md`).
+(`docs/file-format.md`). Scenario inputs must lie inside the declared range; the global
+`--allow-outside-range` turns those errors into warnings and runs such scenarios, marked
+`outside_range` and left out of `run`'s verdict.
 EOT
 help validate
 example "All four examples are valid:" 10 "cedplan validate examples/six_bus_radial.yaml examples/grid_tied3.yaml examples/star6.yaml examples/six_bus_meshed.yaml"
 example "A typo and a bad number, both reported:" 10 "cedplan validate tests/data/bad/unknown_key_line.yaml tests/data/bad/pmax_not_below_capacity.yaml"
+example "A scenario set-point outside its bus's range [pg_min, pg_max], refused (as by every command that loads the file):" 4 "cedplan validate tests/data/bad/pref_above_pg_max.yaml"
+example "The same with --allow-outside-range: a warning, and the scenario runs, marked outside_range:" 4 "cedplan validate --allow-outside-range tests/data/bad/pref_above_pg_max.yaml"
 
 cat <<'EOT'
 
