@@ -205,7 +205,8 @@ int runBatch(const GlobalOptions& global, const BatchCommand& options) {
   // Started before OUT is touched: a system that cannot start -j threads changes nothing.
   WorkerPool pool(std::min<std::size_t>(options.jobs, std::max<std::size_t>(all.size(), 1)));
   const std::set<std::string> done =
-      prepareOutput(options, batchHeaderLine(options.design, global.limits, global.allow_outside_range), all, global.limits);
+      prepareOutput(options, batchHeaderLine(options.design, global.limits, global.allow_outside_range), all,
+                    global.limits);
   std::vector<std::string> todo;
   for (const std::string& f : all)
     if (done.count(f) == 0) todo.push_back(f);

@@ -69,7 +69,8 @@ std::string fileContentHash(const std::string& path, const InputLimits& limits) 
   return contentHash(bytes);
 }
 
-std::string batchHeaderLine(const DesignOptions& design, const InputLimits& limits, bool allow_outside_range) {
+std::string batchHeaderLine(const DesignOptions& design, const InputLimits& limits,
+                            bool allow_outside_range) {
   json options = json::object();
   DesignOptions::forEachOption(design, OptionsToJson{&options});
   options["max_input_size"] = limits.max_bytes;

@@ -53,7 +53,8 @@ OutsideRange outsideRangePolicy(const GlobalOptions& global) {
 
 }  // namespace
 
-Network loadInputNetwork(const GlobalOptions& global, const std::string& path, std::vector<Diagnostic>& warnings) {
+Network loadInputNetwork(const GlobalOptions& global, const std::string& path,
+                         std::vector<Diagnostic>& warnings) {
   LoadResult result = readNetworkFile(path, global.limits, outsideRangePolicy(global));
   warnings = std::move(result.warnings);
   if (!result.ok()) throw InputError(std::get<std::vector<Diagnostic>>(std::move(result.value)));
@@ -91,10 +92,11 @@ int runValidate(const GlobalOptions& global, const ValidateCommand& command) {
       const Network& net = std::get<Network>(result.value);
       std::size_t outside = 0;
       for (const Scenario& s : net.scenarios()) outside += inputsOutsideRange(net, s).empty() ? 0 : 1;
-      writeStdout(path + ": ok (" + std::to_string(net.numBuses()) + " buses, " + std::to_string(net.numLines()) +
-                  " lines, " + std::to_string(net.scenarios().size()) + " scenarios" +
-                  (outside > 0 ? ", " + std::to_string(outside) + " outside the range (--allow-outside-range)" : "") +
-                  ")\n");
+      writeStdout(
+          path + ": ok (" + std::to_string(net.numBuses()) + " buses, " + std::to_string(net.numLines()) +
+          " lines, " + std::to_string(net.scenarios().size()) + " scenarios" +
+          (outside > 0 ? ", " + std::to_string(outside) + " outside the range (--allow-outside-range)" : "") +
+          ")\n");
     } else {
       for (const Diagnostic& d : std::get<std::vector<Diagnostic>>(result.value)) std::cerr << d.format() << "\n";
       code = kBadInput;

@@ -39,8 +39,9 @@ int dispatch(int argc, char** argv) {
   app.add_option("--max-input-size", max_input_size, "Largest network file read, bytes or 64K/64MiB/1G (default 64MiB)");
   app.add_option("--max-buses", global.limits.max_buses, "Most buses in a network file")->capture_default_str();
   app.add_option("--max-lines", global.limits.max_lines, "Most lines in a network file")->capture_default_str();
-  app.add_flag("--allow-outside-range", global.allow_outside_range,
-               "Run scenarios whose inputs leave the declared range (warnings, not errors; marked outside_range)");
+  app.add_flag(
+      "--allow-outside-range", global.allow_outside_range,
+      "Run scenarios whose inputs leave the declared range (warnings, not errors; marked outside_range)");
 
   ValidateCommand validate;
   auto* validate_cmd = app.add_subcommand("validate", "Check network files; report every error");

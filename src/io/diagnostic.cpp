@@ -31,7 +31,8 @@ std::string joinMessages(const std::vector<Diagnostic>& diagnostics) {
 
 std::string Diagnostic::format() const {
   return escapeUnprintable(file) + ':' + std::to_string(line) + ':' + std::to_string(column) +
-         (severity == Severity::Warning ? ": warning: " : ": error: ") + escapeUnprintable(what) + " (key '" + quotedSafe(key) + "'): " + escapeUnprintable(expected);
+         (severity == Severity::Warning ? ": warning: " : ": error: ") + escapeUnprintable(what) + " (key '" +
+         quotedSafe(key) + "'): " + escapeUnprintable(expected);
 }
 
 InputError::InputError(std::vector<Diagnostic> diagnostics)

@@ -73,7 +73,8 @@ StagesOutcome runStages(std::string_view text, const InputLimits& limits, Outsid
       if (auto located = io::detail::locateModelProblem(problem, built, document.index, error_paths))
         problems.push_back(std::move(*located));
     }
-    std::vector<LocatedProblem>& range_problems = outside_range == OutsideRange::Allow ? outcome.warnings : problems;
+    std::vector<LocatedProblem>& range_problems =
+        outside_range == OutsideRange::Allow ? outcome.warnings : problems;
     for (ModelProblem& problem : checkScenarioRanges(*built.network)) {
       problem.expected += rangeHint(outside_range);
       if (auto located = io::detail::locateModelProblem(problem, built, document.index, error_paths))
@@ -106,10 +107,11 @@ std::vector<Diagnostic> toDiagnostics(std::vector<LocatedProblem> problems, cons
     const LocatedProblem& next = problems[shown];
     const bool warnings = severity == Diagnostic::Severity::Warning;
     diagnostics.push_back({file, next.position.line, next.position.column,
-                           std::to_string(problems.size() - shown) + (warnings ? " more warnings" : " more problems") +
-                               " not shown",
-                           "", "a file with fewer " + std::string(warnings ? "warnings" : "errors") + " (the first " +
-                                   std::to_string(shown) + " are listed)",
+                           std::to_string(problems.size() - shown) +
+                               (warnings ? " more warnings" : " more problems") + " not shown",
+                           "",
+                           "a file with fewer " + std::string(warnings ? "warnings" : "errors") +
+                               " (the first " + std::to_string(shown) + " are listed)",
                            severity});
   }
   return diagnostics;
@@ -121,8 +123,8 @@ LoadResult failure(const std::string& file, std::string what, std::string expect
 
 }  // namespace
 
-LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_name, const InputLimits& limits,
-                        OutsideRange outside_range) {
+LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_name,
+                        const InputLimits& limits, OutsideRange outside_range) {
   try {
     StagesOutcome outcome = runStages(yaml_text, limits, outside_range);
     std::vector<Diagnostic> warnings =
@@ -139,7 +141,8 @@ LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_n
   }
 }
 
-LoadResult readNetworkFile(const std::filesystem::path& path, const InputLimits& limits, OutsideRange outside_range) {
+LoadResult readNetworkFile(const std::filesystem::path& path, const InputLimits& limits,
+                           OutsideRange outside_range) {
   const std::string file = path.string();
   try {
     std::error_code ec;

@@ -51,7 +51,8 @@ std::vector<OutsideRangeInput> inputsOutsideRange(const Network& network, const 
   // source pg_min = pg_max > 0, an inverter with pg_min > 0).
   for (const ScenarioInput input : {ScenarioInput::Pref, ScenarioInput::Pload}) {
     std::vector<bool> named(network.numBuses(), false);
-    for (const auto& [bus, value] : input == ScenarioInput::Pref ? scenario.initial.pref : scenario.initial.pload)
+    for (const auto& [bus, value] :
+         input == ScenarioInput::Pref ? scenario.initial.pref : scenario.initial.pload)
       if (bus.value() < named.size()) named[bus.value()] = true;
     for (std::size_t b = 0; b < network.numBuses(); ++b) {
       const Bus& bus = network.bus(BusIndex{b});

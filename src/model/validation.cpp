@@ -248,12 +248,15 @@ void checkScenarioRange(const Network& network, std::size_t s, ProblemList& prob
     const char* input = toString(x.input);
     const std::string key =
         (x.step ? "steps[" + std::to_string(*x.step) + "]." : std::string("initial.")) + input + "." + bus_id;
-    const std::string when = x.step ? " at step " + std::to_string(*x.step + 1) + " (t = " + number(x.at) + " s)"
-                                    : std::string(x.named ? "" : " (not named, so 0)");
-    const std::string rule = x.input == ScenarioInput::Pref ? "pg_min <= pref <= pg_max" : "0 <= pload <= pl_max";
+    const std::string when = x.step
+                                 ? " at step " + std::to_string(*x.step + 1) + " (t = " + number(x.at) + " s)"
+                                 : std::string(x.named ? "" : " (not named, so 0)");
+    const std::string rule =
+        x.input == ScenarioInput::Pref ? "pg_min <= pref <= pg_max" : "0 <= pload <= pl_max";
     problems.add(scenarioRef(s), key,
-                 "scenario " + quoted(scenario.name) + ": " + (x.step ? "" : "initial ") + input + " of bus " +
-                     quoted(bus_id) + " = " + number(x.value) + when + " lies outside its range " + rangeText(x.range),
+                 "scenario " + quoted(scenario.name) + ": " + (x.step ? "" : "initial ") + input +
+                     " of bus " + quoted(bus_id) + " = " + number(x.value) + when +
+                     " lies outside its range " + rangeText(x.range),
                  rule + " at the bus (the expected operating range, SPEC §3)", x.bus);
   }
 }

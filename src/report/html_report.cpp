@@ -123,8 +123,8 @@ std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
   row("scenarios held under CED",
       (failures == 0 ? "<span class=\"ok\">" : "<span class=\"bad\">") + num(n - failures) + " of " + num(n) + "</span>");
   if (outside > 0)
-    row("scenarios outside the declared range", "<span class=\"warn\">" + num(outside) + "</span>: " +
-                                                    esc(text(v, "outside_range_note")));
+    row("scenarios outside the declared range",
+        "<span class=\"warn\">" + num(outside) + "</span>: " + esc(text(v, "outside_range_note")));
   if (member(v, "droop_overloads").is_number())
     row("plain droop overloaded a line", num(number(v, "droop_overloads")) + " of " + num(n));
   row("plain droop lost synchronization", num(number(v, "droop_losses")) + " of " + num(n));

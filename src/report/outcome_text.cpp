@@ -188,10 +188,11 @@ std::string outsideRangeNote(const Verification& verification) {
   if (named > kListedLines) names += ", ...";
   const bool one = n == 1;
   return std::to_string(n) + (one ? " scenario" : " scenarios") + " of the file (" + names + ") " +
-         (one ? "sets" : "set") + " inputs outside the declared range (--allow-outside-range): run and reported " +
+         (one ? "sets" : "set") +
+         " inputs outside the declared range (--allow-outside-range): run and reported " +
          "(outside_range; the configuration held in " + std::to_string(held) + " of " + std::to_string(n) +
-         "), but not judged: the design guarantees nothing outside the range, so " + (one ? "it counts" : "they count") +
-         " neither in the verdict nor against a CED rating";
+         "), but not judged: the design guarantees nothing outside the range, so " +
+         (one ? "it counts" : "they count") + " neither in the verdict nor against a CED rating";
 }
 
 std::vector<std::string> verdictReasons(const Network& network, const MainJob& job) {

@@ -44,7 +44,8 @@ std::optional<std::string> runReportInconsistency(const Json& report) {
   if (!count.is_number_unsigned() || count.get<std::size_t>() != scenarios.size())
     return "the verdict counts " + count.dump() + " scenarios, the report holds " + std::to_string(scenarios.size());
   const Json& outside = member(verdict, "outside_range");
-  if (!outside.is_null() && (!outside.is_number_unsigned() || outside.get<std::size_t>() != scenarios.size() - judged))
+  if (!outside.is_null() &&
+      (!outside.is_number_unsigned() || outside.get<std::size_t>() != scenarios.size() - judged))
     return "the verdict counts " + outside.dump() + " scenarios outside the range, the report marks " +
            std::to_string(scenarios.size() - judged);
   const Json& failures = member(verdict, "ced_failures");

@@ -191,7 +191,9 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
                                std::to_string(bus.pg_min) + ", " + std::to_string(bus.pg_max) + "] by " +
                                std::to_string(std::max(supply_short, sink_short)) + " p.u.";
     if ((supply_short > 1e-6 || sink_short > 1e-6) && !outside_range.empty())
-      row["note"] = leaves + ", driven by inputs outside the declared range (outside_range): no rating is promised there";
+      row["note"] =
+          leaves +
+          ", driven by inputs outside the declared range (outside_range): no rating is promised there";
     else if (supply_short > 1e-6 || sink_short > 1e-6)
       row["note"] = "under-sized: " + leaves + " (Lemma 6.2 assumes it stays inside)";
     ced.push_back(std::move(row));
@@ -245,9 +247,11 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
       {"rating_excess", jsonNumber(job.rating_excess, "rating_excess")},
       {"theorem_3_1_mismatches", v.prediction_mismatches},
       {"outside_range", v.outside_range},
-      {"worst_line_loading", {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
+      {"worst_line_loading",
+       {{"line", worst_line}, {"scenario", worst_scenario}, {"max_abs_flow_over_pmax", worst_ratio}}}};
   if (job.interrupted) doc["verdict"]["scenarios_planned"] = v.planned;
-  if (const std::string note = outsideRangeNote(v); !note.empty()) doc["verdict"]["outside_range_note"] = note;
+  if (const std::string note = outsideRangeNote(v); !note.empty())
+    doc["verdict"]["outside_range_note"] = note;
   doc["design"] = designReport(network, design_options, job.design);
   json configuration = json::array();
   for (std::size_t i = 0; i < control.ced.size(); ++i) {
@@ -373,8 +377,8 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
     }
   }
   const std::size_t judged = v.scenarios.size() - v.outside_range;
-  out << "  verified " << v.scenarios.size() << " scenarios (" << file << " from the file, " << stress << " stress, "
-      << samples << " samples): the configuration held " << judged - v.ced_failures
+  out << "  verified " << v.scenarios.size() << " scenarios (" << file << " from the file, " << stress
+      << " stress, " << samples << " samples): the configuration held " << judged - v.ced_failures
       << (v.outside_range > 0 ? " of the " + std::to_string(judged) + " inside the range" : std::string())
       << ", max |P|/pmax = " << worst << (worst_line.empty() ? "" : " on " + worst_line) << "\n";
   out << "  plain droop overloaded a line in " << v.droop_overloads << " of them and lost synchronization in "

@@ -1,8 +1,8 @@
 // Scenario inputs outside the declared range (SPEC §3): refused by every command that loads the
 // file (exit 2, located), or run with --allow-outside-range, marked, and left out of the verdict;
 // and a step at t = 0 applied from the initial steady state.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -82,12 +82,14 @@ TEST_CASE("validate refuses a set-point or load outside its range, initial or in
       {"{pload: {3: -0.5}}", "{at: 1.0, pload: {3: 1.0}}", 13, 26,
        "error: scenario 'step': initial pload of bus '3' = -0.5 lies outside its range [0, 1]"},
       {"{pref: {1: 0.5}}", "{at: 1.0, pref: {1: 1.25}}", 15, 29,
-       "error: scenario 'step': pref of bus '1' = 1.25 at step 1 (t = 1 s) lies outside its range [0, 1] (key "
+       "error: scenario 'step': pref of bus '1' = 1.25 at step 1 (t = 1 s) lies outside its range [0, 1] "
+       "(key "
        "'scenarios[0].steps[0].pref.1')"},
       {"{pref: {1: 0.5}}", "{at: 1.0, pref: {2: -1.01}}", 15, 29,
        "error: scenario 'step': pref of bus '2' = -1.01 at step 1 (t = 1 s) lies outside its range [-1, 1]"},
       {"{pref: {1: 0.5}}", "{at: 1.0, pload: {2: 2.5}}", 15, 30,
-       "error: scenario 'step': pload of bus '2' = 2.5 at step 1 (t = 1 s) lies outside its range [0, 2] (key "
+       "error: scenario 'step': pload of bus '2' = 2.5 at step 1 (t = 1 s) lies outside its range [0, 2] "
+       "(key "
        "'scenarios[0].steps[0].pload.2')"},
       {"{pref: {1: 0.5}}", "{at: 1.0, pload: {1: -0.25}}", 15, 30,
        "error: scenario 'step': pload of bus '1' = -0.25 at step 1 (t = 1 s) lies outside its range [0, 1]"},
@@ -105,11 +107,14 @@ TEST_CASE("validate refuses a set-point or load outside its range, initial or in
   }
 }
 
-TEST_CASE("every command that loads the network refuses it the same way (exit 2, same message)", "[cli][range]") {
+TEST_CASE("every command that loads the network refuses it the same way (exit 2, same message)",
+          "[cli][range]") {
   const ScratchDir dir("range-commands");
   const std::string path = dir.write("net.yaml", network("{pref: {1: 1.8}}", "{at: 1.0, pload: {3: 1.0}}"));
-  const std::string message = path + ":13:25: error: scenario 'step': initial pref of bus '1' = 1.8 lies outside its "
-                                     "range [0, 1] (key 'scenarios[0].initial.pref.1')";
+  const std::string message =
+      path +
+      ":13:25: error: scenario 'step': initial pref of bus '1' = 1.8 lies outside its "
+      "range [0, 1] (key 'scenarios[0].initial.pref.1')";
   const std::vector<std::vector<std::string>> commands = {
       {"validate", path},
       {"bounds", path},
@@ -149,14 +154,16 @@ TEST_CASE("every command that loads the network refuses it the same way (exit 2,
   const json designed = parsed(text.substr(text.find('\n') + 1));
   CHECK(designed["status"] == "ok");
   REQUIRE(designed["warnings"].size() == 1);
-  CHECK(designed["warnings"][0].get<std::string>().find(":13:25: warning: scenario 'step'") != std::string::npos);
+  CHECK(designed["warnings"][0].get<std::string>().find(":13:25: warning: scenario 'step'") !=
+        std::string::npos);
   CHECK(parsed(rows.substr(0, rows.find('\n')))["options"].contains("allow_outside_range") == false);
 }
 
 TEST_CASE("values exactly at the bounds of the range validate", "[cli][range]") {
   const ScratchDir dir("range-bounds");
-  const std::string path = dir.write("net.yaml", network("{pref: {1: 0.0, 2: -1.0, 3: 0.0}, pload: {1: 1.0, 3: 0}}",
-                                                         "{at: 1.0, pref: {1: 1.0, 2: 1.0}, pload: {2: 2.0}}"));
+  const std::string path =
+      dir.write("net.yaml", network("{pref: {1: 0.0, 2: -1.0, 3: 0.0}, pload: {1: 1.0, 3: 0}}",
+                                    "{at: 1.0, pref: {1: 1.0, 2: 1.0}, pload: {2: 2.0}}"));
   const CliResult r = runCli({"validate", path});
   INFO(r.err);
   CHECK(r.exit_code == 0);
@@ -168,16 +175,20 @@ TEST_CASE("with --allow-outside-range, a located warning instead of the error, b
           "[cli][range]") {
   const ScratchDir dir("range-allow");
   const std::string path = dir.write("net.yaml", network("{pref: {1: 1.8}}", "{at: 1.0, pload: {3: 1.0}}"));
-  for (const std::vector<std::string>& args : {std::vector<std::string>{"--allow-outside-range", "validate", path},
-                                               std::vector<std::string>{"validate", path, "--allow-outside-range"}}) {
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"--allow-outside-range", "validate", path},
+        std::vector<std::string>{"validate", path, "--allow-outside-range"}}) {
     const CliResult r = runCli(args);
     INFO(r.err);
     CHECK(r.exit_code == 0);
-    CHECK(r.out == path + ": ok (3 buses, 2 lines, 1 scenarios, 1 outside the range (--allow-outside-range))\n");
-    CHECK(r.err == path + ":13:25: warning: scenario 'step': initial pref of bus '1' = 1.8 lies outside its range "
-                          "[0, 1] (key 'scenarios[0].initial.pref.1'): pg_min <= pref <= pg_max at the bus (the "
-                          "expected operating range, SPEC §3); run anyway (--allow-outside-range): the scenario is "
-                          "marked outside_range in the reports\n");
+    CHECK(r.out ==
+          path + ": ok (3 buses, 2 lines, 1 scenarios, 1 outside the range (--allow-outside-range))\n");
+    CHECK(r.err ==
+          path +
+              ":13:25: warning: scenario 'step': initial pref of bus '1' = 1.8 lies outside its range "
+              "[0, 1] (key 'scenarios[0].initial.pref.1'): pg_min <= pref <= pg_max at the bus (the "
+              "expected operating range, SPEC §3); run anyway (--allow-outside-range): the scenario is "
+              "marked outside_range in the reports\n");
   }
 }
 
@@ -185,10 +196,12 @@ TEST_CASE("with --allow-outside-range, simulate runs the scenario and marks it",
   const ScratchDir dir("range-simulate");
   const std::string path = dir.write("net.yaml", network("{pref: {1: 0.5}, pload: {2: 0.5}}",
                                                          "{at: 1.0, pref: {1: 1.25}, pload: {2: 1.25}}"));
-  const CliResult r = runCli({"simulate", path, "--droop-only", "--scenario", "step", "--allow-outside-range"});
+  const CliResult r =
+      runCli({"simulate", path, "--droop-only", "--scenario", "step", "--allow-outside-range"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  CHECK(r.err.find("warning: scenario 'step': pref of bus '1' = 1.25 at step 1 (t = 1 s)") != std::string::npos);
+  CHECK(r.err.find("warning: scenario 'step': pref of bus '1' = 1.25 at step 1 (t = 1 s)") !=
+        std::string::npos);
   const json doc = parsed(r.out);
   CHECK(schemaViolations(doc, "simulate.schema.json").empty());
   CHECK(doc["outside_range"] == true);
@@ -210,13 +223,15 @@ TEST_CASE("with --allow-outside-range, simulate runs the scenario and marks it",
   CHECK(doc["buses"][0]["p_f"].get<double>() == Approx(1.25).margin(1e-12));
   CHECK(doc["buses"][0]["final_pg"].get<double>() == Approx(1.25).margin(1e-3));
   // A scenario inside the range is not marked.
-  const std::string inside = dir.write("inside.yaml", network("{pref: {1: 0.5}, pload: {2: 0.5}}", "{at: 1.0}"));
+  const std::string inside =
+      dir.write("inside.yaml", network("{pref: {1: 0.5}, pload: {2: 0.5}}", "{at: 1.0}"));
   const json plain = parsed(runCli({"simulate", inside, "--droop-only", "--scenario", "step"}).out);
   CHECK_FALSE(plain.contains("outside_range"));
   CHECK_FALSE(plain.contains("inputs_outside_range"));
 }
 
-TEST_CASE("with --allow-outside-range, run reports the scenario, marked, and leaves it out of the verdict", "[cli][range]") {
+TEST_CASE("with --allow-outside-range, run reports the scenario, marked, and leaves it out of the verdict",
+          "[cli][range]") {
   const ScratchDir dir("range-run");
   const std::string path = dir.write("star.yaml", starBeyond());
   const std::string report = dir / "report.json";
@@ -276,11 +291,13 @@ scenarios:
     steps:
       - {at: 0, pref: {a: 0.6}}
 )");
-  const CliResult r = runCli({"simulate", path, "--droop-only", "--scenario", "s", "--series", "--series-samples", "31"});
+  const CliResult r =
+      runCli({"simulate", path, "--droop-only", "--scenario", "s", "--series", "--series-samples", "31"});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const json doc = parsed(r.out);
-  CHECK(doc["series"]["p_line"][0][0].get<double>() == Approx(0.2).margin(1e-8));  // t = 0: the initial steady state
+  CHECK(doc["series"]["p_line"][0][0].get<double>() ==
+        Approx(0.2).margin(1e-8));  // t = 0: the initial steady state
   CHECK(doc["lines"][0]["final_flow"].get<double>() == Approx(0.6).margin(1e-6));
   CHECK(doc["buses"][0]["final_pg"].get<double>() == Approx(0.6).margin(1e-6));
   // cuts: the initial inputs and the inputs after the step are two pieces at t = 0.

@@ -254,19 +254,24 @@ std::string withScenario(const std::string& initial, const std::string& step) {
 
 TEST_CASE("a scenario input outside its range is refused, located at the value", "[io][loader][range]") {
   // Line 11 is `    initial: {pref: {a: 1.8}}`: the value 1.8 starts at column 25.
-  const std::vector<Diagnostic> initial = parseFail(withScenario("{pref: {a: 1.8}}", "{at: 1, pload: {a: 0.5}}"));
+  const std::vector<Diagnostic> initial =
+      parseFail(withScenario("{pref: {a: 1.8}}", "{at: 1, pload: {a: 0.5}}"));
   REQUIRE(initial.size() == 1);
-  CHECK(initial[0].format() ==
-        "test.yaml:11:25: error: scenario 'peak': initial pref of bus 'a' = 1.8 lies outside its range [-1, 1] "
-        "(key 'scenarios[0].initial.pref.a'): pg_min <= pref <= pg_max at the bus (the expected operating range, "
-        "SPEC §3); --allow-outside-range runs the scenario anyway, marked outside_range");
+  CHECK(
+      initial[0].format() ==
+      "test.yaml:11:25: error: scenario 'peak': initial pref of bus 'a' = 1.8 lies outside its range [-1, 1] "
+      "(key 'scenarios[0].initial.pref.a'): pg_min <= pref <= pg_max at the bus (the expected operating "
+      "range, "
+      "SPEC §3); --allow-outside-range runs the scenario anyway, marked outside_range");
   // Line 13 is `      - {at: 1, pload: {a: -0.5}}`: the value starts at column 28.
-  const std::vector<Diagnostic> step = parseFail(withScenario("{pref: {a: 0.5}}", "{at: 1, pload: {a: -0.5}}"));
+  const std::vector<Diagnostic> step =
+      parseFail(withScenario("{pref: {a: 0.5}}", "{at: 1, pload: {a: -0.5}}"));
   REQUIRE(step.size() == 1);
   CHECK(step[0].line == 13);
   CHECK(step[0].column == 28);
   CHECK(step[0].key == "scenarios[0].steps[0].pload.a");
-  CHECK(step[0].what == "scenario 'peak': pload of bus 'a' = -0.5 at step 1 (t = 1 s) lies outside its range [0, 1]");
+  CHECK(step[0].what ==
+        "scenario 'peak': pload of bus 'a' = -0.5 at step 1 (t = 1 s) lies outside its range [0, 1]");
   // Both, and a load at the infinite bus (pl_max 0): every one reported, in file order.
   const std::vector<Diagnostic> three =
       parseFail(withScenario("{pref: {a: -1.25}, pload: {b: 0.5}}", "{at: 1, pref: {a: 1.5}}"));
@@ -284,15 +289,19 @@ TEST_CASE("values at the bounds of the range are accepted", "[io][loader][range]
   CHECK(network.scenarios().size() == 1);
 }
 
-TEST_CASE("OutsideRange::Allow: the network loads, each value outside is a located warning", "[io][loader][range]") {
+TEST_CASE("OutsideRange::Allow: the network loads, each value outside is a located warning",
+          "[io][loader][range]") {
   const std::string text = withScenario("{pref: {a: 1.8}}", "{at: 1, pload: {a: 1.5}}");
-  const cedplan::LoadResult result = cedplan::parseNetwork(text, "test.yaml", {}, cedplan::OutsideRange::Allow);
+  const cedplan::LoadResult result =
+      cedplan::parseNetwork(text, "test.yaml", {}, cedplan::OutsideRange::Allow);
   REQUIRE(result.ok());
   REQUIRE(result.warnings.size() == 2);
   CHECK(result.warnings[0].severity == Diagnostic::Severity::Warning);
   CHECK(result.warnings[0].format() ==
-        "test.yaml:11:25: warning: scenario 'peak': initial pref of bus 'a' = 1.8 lies outside its range [-1, 1] "
-        "(key 'scenarios[0].initial.pref.a'): pg_min <= pref <= pg_max at the bus (the expected operating range, "
+        "test.yaml:11:25: warning: scenario 'peak': initial pref of bus 'a' = 1.8 lies outside its range "
+        "[-1, 1] "
+        "(key 'scenarios[0].initial.pref.a'): pg_min <= pref <= pg_max at the bus (the expected operating "
+        "range, "
         "SPEC §3); run anyway (--allow-outside-range): the scenario is marked outside_range in the reports");
   CHECK(result.warnings[1].line == 13);
   CHECK(result.warnings[1].key == "scenarios[0].steps[0].pload.a");
@@ -300,14 +309,16 @@ TEST_CASE("OutsideRange::Allow: the network loads, each value outside is a locat
   REQUIRE(network.scenarios().size() == 1);
   CHECK(network.scenarios()[0].initial.pref[0].second == 1.8);  // loaded as written
   // Other errors still fail the file; the warnings come with them.
-  const cedplan::LoadResult broken = cedplan::parseNetwork(
-      withScenario("{pref: {a: 1.8}}", "{at: 11, pload: {a: 0.5}}"), "test.yaml", {}, cedplan::OutsideRange::Allow);
+  const cedplan::LoadResult broken =
+      cedplan::parseNetwork(withScenario("{pref: {a: 1.8}}", "{at: 11, pload: {a: 0.5}}"), "test.yaml", {},
+                            cedplan::OutsideRange::Allow);
   REQUIRE_FALSE(broken.ok());
   CHECK(anyContains(std::get<std::vector<Diagnostic>>(broken.value), "lies outside [0, 10] s"));
   CHECK(broken.warnings.size() == 1);
 }
 
-TEST_CASE("an initial value not named is 0: outside a constant source's range, located at 'initial'", "[io][loader][range]") {
+TEST_CASE("an initial value not named is 0: outside a constant source's range, located at 'initial'",
+          "[io][loader][range]") {
   const std::vector<Diagnostic> diagnostics = parseFail(R"(cedplan: 1
 buses:
   - {id: a, kind: inverter, R: 0.5, pg_min: -1, pg_max: 1, pl_max: 1}
@@ -323,15 +334,18 @@ scenarios:
   CHECK(diagnostics[0].line == 10);
   CHECK(diagnostics[0].column == 5);  // the key 'initial': the value would go under it
   CHECK(diagnostics[0].key == "scenarios[0].initial.pref.pv");
-  CHECK(diagnostics[0].what == "scenario 's': initial pref of bus 'pv' = 0 (not named, so 0) lies outside its range [0.4, 0.4]");
+  CHECK(diagnostics[0].what ==
+        "scenario 's': initial pref of bus 'pv' = 0 (not named, so 0) lies outside its range [0.4, 0.4]");
 }
 
-TEST_CASE("no range problem against a bus whose own range has an error (its value is not known)", "[io][loader][range]") {
+TEST_CASE("no range problem against a bus whose own range has an error (its value is not known)",
+          "[io][loader][range]") {
   for (const char* pg_max : {".inf", "abc"}) {
     INFO(pg_max);
     const std::vector<Diagnostic> diagnostics = parseFail(std::string(R"(cedplan: 1
 buses:
-  - {id: a, kind: inverter, R: 0.5, pg_min: 0, pg_max: )") + pg_max + R"(, pl_max: 1}
+  - {id: a, kind: inverter, R: 0.5, pg_min: 0, pg_max: )") +
+                                                          pg_max + R"(, pl_max: 1}
   - {id: b, kind: infinite}
 lines:
   - {from: a, to: b, B: 2, pmax: 1}

@@ -117,7 +117,8 @@ TEST_CASE("odd ids, voltages, conductances and comments round-trip", "[writer]")
   };
   // The constant source at the quoted bus named at its 0.1 p.u. (unnamed, P_Ref = 0 lies outside
   // its range [0.1, 0.1]).
-  cedplan::Scenario scenario{"step \"one\"", 5.0, {{{BusIndex{0}, 0.5}, {BusIndex{1}, 0.1}}, {{BusIndex{3}, 1.25}}}, {}};
+  cedplan::Scenario scenario{
+      "step \"one\"", 5.0, {{{BusIndex{0}, 0.5}, {BusIndex{1}, 0.1}}, {{BusIndex{3}, 1.25}}}, {}};
   scenario.steps.push_back({1.0, {{}, {{BusIndex{1}, 0.25}}}});
   scenario.steps.push_back({2.0, {}});
   const Network network("name with \"quotes\" and Δω", buses, lines, {scenario});

@@ -184,7 +184,8 @@ TEST_CASE("checkNetwork reports every problem, not only the first", "[model][val
 
 // SPEC §3: the six-bus radial example's ranges are P_Ref in [0, 1] at buses 1, 2, 5, 6 and
 // [-1, 1] at 3, 4; P0_L in [0, 1] at 1, 2, 5, 6 and [0, 4] at 3, 4 (examples/six_bus_radial.yaml).
-TEST_CASE("checkScenarioRanges: a set-point or load outside its bus's range, initial or in a step", "[model][validation]") {
+TEST_CASE("checkScenarioRanges: a set-point or load outside its bus's range, initial or in a step",
+          "[model][validation]") {
   const Network radial = cedplan::testing::sixBusRadial();
   CHECK(cedplan::checkScenarioRanges(radial).empty());
   CHECK(cedplan::checkNetwork(radial).empty());
@@ -197,14 +198,17 @@ TEST_CASE("checkScenarioRanges: a set-point or load outside its bus's range, ini
     return problems.front();
   };
   // initial.pref = {1: 1.0, 2: 1.0, 3: 0.0, 4: 0.0, 5: 1.0, 6: 1.0} in file order.
-  requireProblem(only(edited(radial, [](Parts& p) { p.scenarios[0].initial.pref[0].second = 1.8; })),
-                 ElementRef::Kind::Scenario, 0, "initial.pref.1",
-                 "scenario 'load-shift-to-bus-4': initial pref of bus '1' = 1.8 lies outside its range [0, 1]");
+  requireProblem(
+      only(edited(radial, [](Parts& p) { p.scenarios[0].initial.pref[0].second = 1.8; })),
+      ElementRef::Kind::Scenario, 0, "initial.pref.1",
+      "scenario 'load-shift-to-bus-4': initial pref of bus '1' = 1.8 lies outside its range [0, 1]");
   requireProblem(only(edited(radial, [](Parts& p) { p.scenarios[0].initial.pref[2].second = -1.5; })),
-                 ElementRef::Kind::Scenario, 0, "initial.pref.3", "pref of bus '3' = -1.5 lies outside its range [-1, 1]");
+                 ElementRef::Kind::Scenario, 0, "initial.pref.3",
+                 "pref of bus '3' = -1.5 lies outside its range [-1, 1]");
   // initial.pload = {1: 0.0, 2: 0.0, 3: 1.25, 4: 1.75, 5: 0.5, 6: 0.5}
   requireProblem(only(edited(radial, [](Parts& p) { p.scenarios[0].initial.pload[3].second = 4.5; })),
-                 ElementRef::Kind::Scenario, 0, "initial.pload.4", "pload of bus '4' = 4.5 lies outside its range [0, 4]");
+                 ElementRef::Kind::Scenario, 0, "initial.pload.4",
+                 "pload of bus '4' = 4.5 lies outside its range [0, 4]");
   requireProblem(only(edited(radial, [](Parts& p) { p.scenarios[0].initial.pload[4].second = -0.25; })),
                  ElementRef::Kind::Scenario, 0, "initial.pload.5", "0 <= pload <= pl_max");
   // the step at t = 1 s: pload {3: 0.25, 4: 2.75}
@@ -213,20 +217,21 @@ TEST_CASE("checkScenarioRanges: a set-point or load outside its bus's range, ini
   requireProblem(step, ElementRef::Kind::Scenario, 0, "steps[0].pload.4",
                  "pload of bus '4' = 4.25 at step 1 (t = 1 s) lies outside its range [0, 4]");
   CHECK(step.expected == "0 <= pload <= pl_max at the bus (the expected operating range, SPEC §3)");
-  requireProblem(only(edited(radial, [](Parts& p) {
-                   p.scenarios[0].steps[0].change.pref.emplace_back(BusIndex{4}, 1.2);
-                 })),
-                 ElementRef::Kind::Scenario, 0, "steps[0].pref.5", "pref of bus '5' = 1.2 at step 1 (t = 1 s)");
-  requireProblem(only(edited(radial, [](Parts& p) {
-                   p.scenarios[0].steps[0].change.pref.emplace_back(BusIndex{5}, -0.1);
-                 })),
-                 ElementRef::Kind::Scenario, 0, "steps[0].pref.6", "pg_min <= pref <= pg_max");
+  requireProblem(
+      only(edited(radial,
+                  [](Parts& p) { p.scenarios[0].steps[0].change.pref.emplace_back(BusIndex{4}, 1.2); })),
+      ElementRef::Kind::Scenario, 0, "steps[0].pref.5", "pref of bus '5' = 1.2 at step 1 (t = 1 s)");
+  requireProblem(
+      only(edited(radial,
+                  [](Parts& p) { p.scenarios[0].steps[0].change.pref.emplace_back(BusIndex{5}, -0.1); })),
+      ElementRef::Kind::Scenario, 0, "steps[0].pref.6", "pg_min <= pref <= pg_max");
 }
 
 TEST_CASE("checkScenarioRanges: values at the bounds pass, within a relative 1e-9", "[model][validation]") {
   const Network radial = cedplan::testing::sixBusRadial();
   const Network at_bounds = edited(radial, [](Parts& p) {
-    p.scenarios[0].initial.pref = {{BusIndex{0}, 0.0}, {BusIndex{1}, 1.0}, {BusIndex{2}, -1.0}, {BusIndex{3}, 1.0}};
+    p.scenarios[0].initial.pref = {
+        {BusIndex{0}, 0.0}, {BusIndex{1}, 1.0}, {BusIndex{2}, -1.0}, {BusIndex{3}, 1.0}};
     p.scenarios[0].initial.pload = {{BusIndex{0}, 0.0}, {BusIndex{2}, 4.0}, {BusIndex{4}, 1.0}};
     // 4 (1 + 0.5e-9): inside the slack 1e-9 * 4; 1 + 0.5e-9 and -0.5e-9: inside the slack 1e-9 * 1
     p.scenarios[0].steps[0].change.pload = {{BusIndex{3}, 4.0 * (1.0 + 0.5e-9)}, {BusIndex{5}, -0.5e-9}};
@@ -240,7 +245,8 @@ TEST_CASE("checkScenarioRanges: values at the bounds pass, within a relative 1e-
   CHECK(cedplan::checkScenarioRanges(beyond).size() == 1);
 }
 
-TEST_CASE("checkScenarioRanges: an initial value not named is 0, outside a range that excludes 0", "[model][validation]") {
+TEST_CASE("checkScenarioRanges: an initial value not named is 0, outside a range that excludes 0",
+          "[model][validation]") {
   // Bus 3 of grid_tied3 becomes a constant source of 0.4 p.u. (pg_min = pg_max = 0.4): the
   // scenario does not name its pref, so P_Ref = 0 there.
   const Network grid = cedplan::testing::gridTied3();
@@ -252,7 +258,8 @@ TEST_CASE("checkScenarioRanges: an initial value not named is 0, outside a range
   REQUIRE(problems.size() == 1);
   requireProblem(problems.front(), ElementRef::Kind::Scenario, 0, "initial.pref.3",
                  "initial pref of bus '3' = 0 (not named, so 0) lies outside its range [0.4, 0.4]");
-  const std::vector<cedplan::OutsideRangeInput> inputs = cedplan::inputsOutsideRange(source, source.scenarios()[0]);
+  const std::vector<cedplan::OutsideRangeInput> inputs =
+      cedplan::inputsOutsideRange(source, source.scenarios()[0]);
   REQUIRE(inputs.size() == 1);
   CHECK_FALSE(inputs[0].named);
   CHECK_FALSE(inputs[0].step.has_value());
@@ -262,24 +269,26 @@ TEST_CASE("checkScenarioRanges: an initial value not named is 0, outside a range
         })).empty());
 }
 
-TEST_CASE("checkScenarioRanges: the infinite bus takes any set-point, its load stays in [0, pl_max]", "[model][validation]") {
+TEST_CASE("checkScenarioRanges: the infinite bus takes any set-point, its load stays in [0, pl_max]",
+          "[model][validation]") {
   const Network grid = cedplan::testing::gridTied3();  // bus 4 infinite, pl_max 0
   CHECK(cedplan::checkScenarioRanges(edited(grid, [](Parts& p) {
           p.scenarios[0].initial.pref.emplace_back(BusIndex{3}, 250.0);
         })).empty());
-  const std::vector<ModelProblem> load = cedplan::checkScenarioRanges(edited(grid, [](Parts& p) {
-    p.scenarios[0].initial.pload.emplace_back(BusIndex{3}, 0.5);
-  }));
+  const std::vector<ModelProblem> load = cedplan::checkScenarioRanges(
+      edited(grid, [](Parts& p) { p.scenarios[0].initial.pload.emplace_back(BusIndex{3}, 0.5); }));
   REQUIRE(load.size() == 1);
   CHECK(load.front().key == "initial.pload.4");
 }
 
-TEST_CASE("inputsOutsideRange lists each value with its step, time, range and bus, in scenario order", "[model][validation]") {
+TEST_CASE("inputsOutsideRange lists each value with its step, time, range and bus, in scenario order",
+          "[model][validation]") {
   const Network radial = edited(cedplan::testing::sixBusRadial(), [](Parts& p) {
     p.scenarios[0].steps[0].change.pload[0].second = 5.0;  // bus 3 at t = 1 s
     p.scenarios[0].initial.pref[1].second = 1.8;           // bus 2 initially
   });
-  const std::vector<cedplan::OutsideRangeInput> inputs = cedplan::inputsOutsideRange(radial, radial.scenarios()[0]);
+  const std::vector<cedplan::OutsideRangeInput> inputs =
+      cedplan::inputsOutsideRange(radial, radial.scenarios()[0]);
   REQUIRE(inputs.size() == 2);
   CHECK_FALSE(inputs[0].step.has_value());
   CHECK(inputs[0].input == cedplan::ScenarioInput::Pref);

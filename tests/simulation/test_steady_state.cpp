@@ -1,5 +1,5 @@
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -101,7 +101,8 @@ TEST_CASE("Sparse (KLU) path: a 90-bus mesh reaches its Newton equilibrium", "[s
   checkSteadyState(net, {}, scenario);
 }
 
-TEST_CASE("a step at t = 0 is a step from the steady state of the initial inputs, not folded into it", "[simulation]") {
+TEST_CASE("a step at t = 0 is a step from the steady state of the initial inputs, not folded into it",
+          "[simulation]") {
   // Inverter a (R = 0.5, so D_a = 1/R = 2; D' = 0) tied to an infinite bus g by B = 2. With
   // Delta omega = 0 at the grid, the steady state of P_Ref,a has 2 sin(delta_a) = P_Ref,a and
   // P_G,a = P_Ref,a (eq. 4 with Delta omega_a = 0). Initial P_Ref,a = 0.2 (delta = asin 0.1),
@@ -143,5 +144,5 @@ TEST_CASE("a step at t = 0 is a step from the steady state of the initial inputs
   CHECK(r.buses[0].final_angle == Approx(std::asin(0.3)).margin(1e-6));
   CHECK(r.buses[0].final_pg == Approx(0.6).margin(1e-6));
   CHECK(r.lines[0].max_abs_flow == Approx(0.6).margin(1e-6));  // first order: no overshoot
-  CHECK(r.settling_time > 0.0);                                  // the frequency moved after t = 0
+  CHECK(r.settling_time > 0.0);                                // the frequency moved after t = 0
 }

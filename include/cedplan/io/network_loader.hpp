@@ -28,7 +28,8 @@ enum class OutsideRange { Refuse, Allow };
 // file in diagnostics. A file beyond `limits` is one diagnostic naming the limit; at most 100
 // diagnostics (and 100 warnings) are returned (a last one counts the rest).
 [[nodiscard]] LoadResult parseNetwork(std::string_view yaml_text, const std::string& display_name,
-                                      const InputLimits& limits = {}, OutsideRange outside_range = OutsideRange::Refuse);
+                                      const InputLimits& limits = {},
+                                      OutsideRange outside_range = OutsideRange::Refuse);
 
 // Read and parse a file; an unreadable file is a diagnostic too. A regular file over the limit
 // is refused from its size; from a pipe or device at most limits.max_bytes + 64 KiB are read.

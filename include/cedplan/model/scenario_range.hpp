@@ -48,6 +48,7 @@ struct OutsideRangeInput {
 // named values in order. Skips what checkNetwork reports otherwise: buses that do not exist,
 // values that are not finite, buses whose range is malformed (non-finite, pg_min > pg_max,
 // pl_max < 0).
-[[nodiscard]] std::vector<OutsideRangeInput> inputsOutsideRange(const Network& network, const Scenario& scenario);
+[[nodiscard]] std::vector<OutsideRangeInput> inputsOutsideRange(const Network& network,
+                                                                const Scenario& scenario);
 
 }  // namespace cedplan
