@@ -111,18 +111,21 @@ std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
                    : flag(design, "valid") ? esc(setText(key))
                                            : esc(setText(key)) + " (the smallest satisficing set; not deployable)");
   row("CED inverters", cedSummary(report, diagram));
-  const bool held_all = verdict.ced_held == verdict.scenarios;
+  const bool held_all = verdict.ced_held + verdict.outside_range == verdict.scenarios;
   row(verdict.control == VerifiedControl::DroopOnly ? "verified"
       : verdict.ced_inverters == 0                  ? "scenarios held (plain droop everywhere)"
                                                     : "scenarios held under CED",
       verdict.control == VerifiedControl::DroopOnly
           ? esc(heldSentence(verdict))
           : (held_all ? "<span class=\"ok\">" : "<span class=\"bad\">") + std::to_string(verdict.ced_held) + " of " +
-                std::to_string(verdict.scenarios) + "</span>" +
+                std::to_string(verdict.scenarios - verdict.outside_range) + "</span>" +
                 (verdict.worst_ced_loading ? ", max |P|/pmax = " + num(verdict.worst_ced_loading->ratio) + " on " +
                                                  esc(verdict.worst_ced_loading->line) + " in scenario " +
                                                  esc(verdict.worst_ced_loading->scenario)
                                            : std::string()));
+  if (verdict.outside_range > 0)
+    row("scenarios outside the declared range", "<span class=\"warn\">" + std::to_string(verdict.outside_range) +
+                                                    "</span>: " + esc(verdict.outside_range_note));
   row("plain droop", esc(droopSentence(verdict)));
   row("rating (worst case over the range)", ratingRow(verdict));
   row("Theorem 3.1 vs plain droop", std::to_string(verdict.theorem_3_1_mismatches) + " disagreements");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "cedplan/model/scenario_range.hpp"
 #include "cedplan/report/json_report.hpp"
 #include "cedplan/report/verdict_summary.hpp"
 #include "cedplan/simulation/tolerances.hpp"
@@ -66,6 +67,27 @@ json topologyJson(const Network& network) {
 
 constexpr double kFlowViolationTolerance = 1e-3;  // SPEC §9 / issue: violations beyond 0.1 %
 
+// The inputs of a scenario outside the declared range (scenario_range.hpp), one object each.
+json outsideRangeJson(const Network& network, const std::vector<OutsideRangeInput>& inputs) {
+  json out = json::array();
+  for (const OutsideRangeInput& x : inputs)
+    out.push_back({{"step", x.step ? json(*x.step) : json(nullptr)},
+                   {"at", x.at},
+                   {"input", toString(x.input)},
+                   {"bus", network.bus(x.bus).id},
+                   {"value", x.value},
+                   {"range", {jsonNumber(x.range.min, "range.min"), jsonNumber(x.range.max, "range.max")}},
+                   {"named", x.named}});
+  return out;
+}
+
+// `"outside_range": true` and the inputs, when there are any (--allow-outside-range).
+void markOutsideRange(json& doc, const Network& network, const std::vector<OutsideRangeInput>& inputs) {
+  if (inputs.empty()) return;
+  doc["outside_range"] = true;
+  doc["inputs_outside_range"] = outsideRangeJson(network, inputs);
+}
+
 }  // namespace
 
 json simulationReport(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
@@ -74,6 +96,8 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
   doc["command"] = "simulate";
   doc["network"] = network.name();
   doc["scenario"] = scenario.name;
+  const std::vector<OutsideRangeInput> outside_range = inputsOutsideRange(network, scenario);
+  markOutsideRange(doc, network, outside_range);
   doc["control"] = control_label;
   doc["status"] = toString(r.status);
   if (!r.message.empty()) doc["message"] = r.message;
@@ -154,10 +178,15 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
                 {"pg_max_seen", jsonNumber(c.pg_max_seen, "pg_max_seen")},
                 {"within_rating", supply_short <= 1e-6 && sink_short <= 1e-6},
                 {"transient_within_rating", c.within_rating}};
-    if (supply_short > 1e-6 || sink_short > 1e-6)
-      row["note"] = "under-sized: its steady output " + std::to_string(final_pg) + " p.u. leaves [" +
-                    std::to_string(bus.pg_min) + ", " + std::to_string(bus.pg_max) + "] by " +
-                    std::to_string(std::max(supply_short, sink_short)) + " p.u. (Lemma 6.2 assumes it stays inside)";
+    const std::string leaves = "its steady output " + std::to_string(final_pg) + " p.u. leaves [" +
+                               std::to_string(bus.pg_min) + ", " + std::to_string(bus.pg_max) + "] by " +
+                               std::to_string(std::max(supply_short, sink_short)) + " p.u.";
+    if ((supply_short > 1e-6 || sink_short > 1e-6) && !outside_range.empty())
+      row["note"] =
+          leaves +
+          ", driven by inputs outside the declared range (outside_range): no rating is promised there";
+    else if (supply_short > 1e-6 || sink_short > 1e-6)
+      row["note"] = "under-sized: " + leaves + " (Lemma 6.2 assumes it stays inside)";
     ced.push_back(std::move(row));
   }
   doc["ced"] = std::move(ced);
@@ -256,7 +285,9 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     const bool consistent = !sv.prediction.equilibrium_excluded || !sv.droop.synchronized;
     p["droop_outcome_consistent"] = sv.prediction.exact ? (sv.prediction.equilibrium_excluded != sv.droop.synchronized)
                                                         : consistent;
-    json entry = {{"name", sv.scenario.name}, {"origin", toString(sv.origin)}, {"theorem_3_1", std::move(p)}};
+    json entry = {{"name", sv.scenario.name}, {"origin", toString(sv.origin)}};
+    markOutsideRange(entry, network, sv.outside_range);
+    entry["theorem_3_1"] = std::move(p);
     // A droop-only audit (no valid design) has no CED run: null, not an empty run.
     json ced = sv.ced_ran ? simulationReport(network, control, sv.scenario, sv.ced, "ced", series) : json(nullptr);
     json droop = simulationReport(network, ControlConfiguration{}, sv.scenario, sv.droop, "droop", series);
@@ -322,7 +353,9 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
         << " and went on from there (at most to max("
         << simulation_tolerance::kExtensionCapFactor << " x duration, duration + "
         << simulation_tolerance::kExtensionCapAllowance << " s))";
-  out << "\n  verdict: " << toString(job.verdict) << "\n";
+  out << "\n";
+  if (v.outside_range > 0) out << "  " << outsideRangeNote(v) << "\n";
+  out << "  verdict: " << toString(job.verdict) << "\n";
   const std::vector<std::string>& reasons = verdict.reasons;
   for (std::size_t i = 0; i < reasons.size() && i < 5; ++i) out << "    - " << reasons[i] << "\n";
   if (reasons.size() > 5) out << "    - ... and " << reasons.size() - 5 << " more in the report\n";

@@ -71,7 +71,9 @@ VerdictSummary summarizeVerdict(const Network& network, const MainJob& job) {
   s.scenarios = v.scenarios.size();
   if (job.interrupted) s.scenarios_planned = v.planned;
   s.ced_failures = s.control == VerifiedControl::Ced ? v.ced_failures : 0;
-  s.ced_held = s.control == VerifiedControl::Ced ? s.scenarios - s.ced_failures : 0;
+  s.outside_range = v.outside_range;
+  s.outside_range_note = outsideRangeNote(v);
+  s.ced_held = s.control == VerifiedControl::Ced ? s.scenarios - std::min(s.scenarios, s.outside_range + s.ced_failures) : 0;
   s.rating_failures = v.rating_failures;
   s.droop_overloads = v.droop_overloads;
   s.droop_losses = v.droop_losses;
@@ -119,6 +121,8 @@ json verdictJson(const VerdictSummary& s) {
               {"worst_line_loading", loadingJson(s.worst_ced_loading)},
               {"worst_droop_line_loading", loadingJson(s.worst_droop_loading)}};
   if (s.scenarios_planned) out["scenarios_planned"] = *s.scenarios_planned;
+  out["outside_range"] = s.outside_range;
+  if (!s.outside_range_note.empty()) out["outside_range_note"] = s.outside_range_note;
   return out;
 }
 
@@ -133,11 +137,14 @@ VerdictSummary verdictFromJson(const json& j) {
   if (j.contains("scenarios_planned")) s.scenarios_planned = count(j, "scenarios_planned");
   s.ced_failures = count(j, "ced_failures");
   s.ced_held = j.contains("scenarios_held") ? count(j, "scenarios_held") : s.scenarios - std::min(s.scenarios, s.ced_failures);
+  // (older reports have no outside_range: every scenario was judged)
   s.rating_failures = count(j, "rating_failures");
   s.droop_losses = count(j, "droop_losses");
   s.droop_inconclusive = count(j, "droop_inconclusive");
   s.droop_overloads = count(j, "droop_overloads");
   s.theorem_3_1_mismatches = count(j, "theorem_3_1_mismatches");
+  s.outside_range = count(j, "outside_range");
+  s.outside_range_note = j.value("outside_range_note", std::string());
   s.rating_status = parseEnum<RatingStatus>(j.value("rating_status", std::string())).value_or(RatingStatus::NotBounded);
   s.rating_excess = real(j, "rating_excess");
   if (j.contains("rating_needed") && j["rating_needed"].is_array())
@@ -162,7 +169,8 @@ std::string heldSentence(const VerdictSummary& s) {
   std::string out = s.ced_inverters == 0
                         ? "the configuration (plain droop everywhere: no key line is needed) held "
                         : "the CED configuration (" + std::to_string(s.ced_inverters) + " CED inverters) held ";
-  out += std::to_string(s.ced_held) + " of " + of;
+  out += std::to_string(s.ced_held) + " of " +
+         (s.outside_range > 0 ? "the " + std::to_string(s.scenarios - s.outside_range) + " scenarios inside the range" : of);
   if (s.worst_ced_loading)
     out += ", max |P|/pmax = " + fixed4(s.worst_ced_loading->ratio) + " on " + s.worst_ced_loading->line + " in '" +
            s.worst_ced_loading->scenario + "'";

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "cedplan/model/scenario_range.hpp"
+
 namespace cedplan {
 
 namespace {
@@ -54,6 +56,7 @@ void judge(const Network& network, MainJob& job) {
   bool failed = !job.design.valid;
   for (std::size_t i = 0; i < v.scenarios.size(); ++i) {
     const ScenarioVerification& sv = v.scenarios[i];
+    if (sv.outsideRange()) continue;  // outside what the design guarantees: reported, not judged
     if (sv.ced.status != SimulationStatus::Ok) {
       reason(VerdictReasonKind::CedRunFailed).scenario = i;
       failed = true;

@@ -56,6 +56,7 @@ std::vector<LineLoading> lineLoading(const Network& network, const std::vector<S
     }
   };
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    if (scenarios[i].outsideRange()) continue;
     if (scenarios[i].ced_ran) take(scenarios[i].ced, i, &LineLoading::ced_max_loading, &LineLoading::ced_scenario);
     take(scenarios[i].droop, i, &LineLoading::droop_max_loading, &LineLoading::droop_scenario);
   }
@@ -187,11 +188,18 @@ Verification verifyScenarios(const Network& network, const ControlConfiguration*
     if (v.ced_ran) {
       v.ced_violations = violations(network, v.ced, options.flow_tolerance);
       v.under_rated = underRated(network, *control, v.ced);
-      if (!v.cedHolds()) ++out.ced_failures;
-      if (!v.under_rated.empty()) ++out.rating_failures;
     }
+    if (planned.origin == ScenarioOrigin::File) v.outside_range = inputsOutsideRange(network, scenario);
     v.scenario = std::move(scenario);
     out.extended_runs += (v.ced.extension.extended_to ? 1 : 0) + (v.droop.extension.extended_to ? 1 : 0);
+    if (v.outsideRange()) {
+      ++out.outside_range;
+      out.scenarios.push_back(std::move(v));
+      options.progress.advance(ProgressStage::Verification, out.scenarios.size(), out.planned);
+      continue;
+    }
+    if (v.ced_ran && !v.cedHolds()) ++out.ced_failures;
+    if (!v.under_rated.empty()) ++out.rating_failures;
     const bool droop_ran = v.droop.status == SimulationStatus::Ok ||
                            v.droop.status == SimulationStatus::NoInitialEquilibrium;
     if (!droop_ran) ++out.droop_failures;

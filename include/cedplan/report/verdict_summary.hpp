@@ -47,13 +47,16 @@ struct VerdictSummary {
   std::size_t ced_inverters = 0;        // in the verified configuration
   std::size_t scenarios = 0;            // verified
   std::optional<std::size_t> scenarios_planned;  // when interrupted
-  std::size_t ced_held = 0;             // scenarios where the configuration held (CED control only)
+  std::size_t ced_held = 0;             // judged scenarios where the configuration held (CED control only)
   std::size_t ced_failures = 0;
   std::size_t rating_failures = 0;      // scenarios whose simulated P_G left a CED rating
   std::size_t droop_overloads = 0;
   std::size_t droop_losses = 0;
   std::size_t droop_inconclusive = 0;
   std::size_t theorem_3_1_mismatches = 0;
+  // File scenarios outside the range (--allow-outside-range): reported, not judged.
+  std::size_t outside_range = 0;
+  std::string outside_range_note;
   RatingStatus rating_status = RatingStatus::NotBounded;
   double rating_excess = 0.0;
   std::vector<RatingNeed> rating_needed;  // every inverter outside its rating, in bus order
