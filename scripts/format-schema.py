@@ -1,3 +1,6 @@
+#!/usr/bin/env python3
+# Rewrites JSON Schema files in the layout of schemas/: one property per line, leaf schemas on one
+# line. Usage: scripts/format-schema.py schemas/run.schema.json [...]
 import json,sys
 def compact(x): return json.dumps(x,ensure_ascii=False,separators=(', ',': '))
 def fmt(x,ind,key_len=0):

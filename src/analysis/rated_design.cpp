@@ -29,6 +29,10 @@ bool better(const RatingAssessment& a, const RatingAssessment& b) {
   if (a_bounded != b_bounded) return a_bounded;
   const bool a_within = a.status == RatingStatus::WithinRating, b_within = b.status == RatingStatus::WithinRating;
   if (a_within != b_within) return a_within;
+  // A droop inverter outside its range voids every guarantee (run: invalid); a CED inverter that
+  // needs more is a rating to buy (run: needs_larger_ced_rating). The latter first.
+  const bool a_droop = a.status == RatingStatus::DroopOutOfRange, b_droop = b.status == RatingStatus::DroopOutOfRange;
+  if (a_droop != b_droop) return !a_droop;
   if (!a_within) {
     if (a.rating_excess < b.rating_excess - kDutyBoundSlack) return true;
     if (b.rating_excess < a.rating_excess - kDutyBoundSlack) return false;

@@ -264,7 +264,7 @@ TEST_CASE("with --allow-outside-range, run reports the scenario, marked, and lea
   CHECK(line12["max_abs_flow"].get<double>() == Approx(2.4).margin(1e-6));
   CHECK(line12["violated"] == true);
   for (const json& row : doc["line_loading"]) CHECK(row["ced_scenario"] != "beyond");
-  CHECK(r.err.find("the configuration held 12 of the 12 inside the range") != std::string::npos);
+  CHECK(r.err.find("held 12 of the 12 scenarios inside the range") != std::string::npos);
   CHECK(r.err.find("verdict: valid") != std::string::npos);
   // The report command accepts it as consistent.
   const CliResult html = runCli({"report", report, "-o", dir / "report.html"});

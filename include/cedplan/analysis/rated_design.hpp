@@ -7,7 +7,10 @@
 // (138) — are each bounded, and the one kept is:
 //   1. a valid design whose every inverter stays within its rating, with the least CED duty
 //      (sum over CED inverters of the power they must supply and sink), or else
-//   2. the valid design with the least rating_excess (how far the duties leave the ratings).
+//   2. the valid design with the least rating_excess (how far the duties leave the ratings),
+//      among those that keep every plain droop inverter within its range if any does (a droop
+//      inverter outside its range voids the guarantees, Lemma 6.2: `run` says invalid; a CED
+//      inverter that needs more is a rating to buy: needs_larger_ced_rating).
 // Per key set and placement the epsilon is SPEC §9's: the largest candidate within rating, else
 // the one with the least excess. Under PlacementPolicy::Auto the symmetric-only, asymmetric-only
 // and mixed alternatives are each chosen the same way and the best of the three is kept, so
