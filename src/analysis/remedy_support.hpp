@@ -17,8 +17,14 @@ inline constexpr double kDefaultDroopGain = std::numbers::pi / 10.0;
 inline constexpr double kUpratedPmaxShareOfCapacity = 0.9;
 
 // Outward rounding to a multiple of `step`.
-[[nodiscard]] inline double roundUp(double x, double step) { return std::ceil(x / step) * step + 0.0; }
-[[nodiscard]] inline double roundDown(double x, double step) { return std::floor(x / step) * step + 0.0; }
+// A multiple of `step`, as the double nearest the decimal where 1/step is a whole number (5.01,
+// not 5.010000000000001: dividing by 10000 rounds once, multiplying by 1e-4 twice).
+[[nodiscard]] inline double stepMultiple(double k, double step) {
+  const double inverse = std::round(1.0 / step);
+  return (std::abs(1.0 / step - inverse) <= 1e-9 * inverse ? k / inverse : k * step) + 0.0;
+}
+[[nodiscard]] inline double roundUp(double x, double step) { return stepMultiple(std::ceil(x / step), step); }
+[[nodiscard]] inline double roundDown(double x, double step) { return stepMultiple(std::floor(x / step), step); }
 
 // A number for a `why` line: 4 decimals.
 [[nodiscard]] std::string number(double x);

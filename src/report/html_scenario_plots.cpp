@@ -104,7 +104,11 @@ std::string leftOutNote(std::size_t left_out) {
 }
 
 // Two charts side by side (CED | plain droop), with a shared y range when `share`.
-std::string chartRow(LineChartSpec ced, LineChartSpec droop, bool share) {
+// The CED chart beside plain droop's; with no CED run (a droop-only audit) plain droop's alone.
+std::string chartRow(LineChartSpec ced, LineChartSpec droop, bool share, bool ced_ran = true) {
+  if (!ced_ran)
+    return "<div class=\"chart-row\">\n<div class=\"chart-cell note\">CED: not run (no valid design)</div>\n"
+           "<figure class=\"chart-cell\">" + lineChartSvg(droop) + "</figure>\n</div>\n";
   if (share) {
     const auto range = unite(chartYExtent(ced), chartYExtent(droop));
     ced.y_range = range;
@@ -264,7 +268,7 @@ std::string scenarioSection(const Json& scenario, const PlottedScenario& plotted
                                    "Δω (rad/s)", kFrequencySpan);
   f_ced.series = seriesOf(ced, frequencies, buses, bus_palette, "bus ");
   f_droop.series = seriesOf(droop, frequencies, buses, bus_palette, "bus ");
-  out += chartRow(std::move(f_ced), std::move(f_droop), false);
+  out += chartRow(std::move(f_ced), std::move(f_droop), false, !ced.is_null());
 
   // Line flows with ±pmax: one reference pair per line drawn, merged where lines share pmax.
   const Block flows{"lines", "p_line"};
@@ -300,7 +304,7 @@ std::string scenarioSection(const Json& scenario, const PlottedScenario& plotted
     }
   }
   p_ced.legend_notes = p_droop.legend_notes = {{"6 4", "±pmax of the lines named"}};
-  out += chartRow(std::move(p_ced), std::move(p_droop), true);
+  out += chartRow(std::move(p_ced), std::move(p_droop), true, !ced.is_null());
 
   // Inverter powers with P_F (Theorem 6.2) of each plain droop inverter.
   const Block powers{"inverters", "p_g"};
@@ -320,7 +324,7 @@ std::string scenarioSection(const Json& scenario, const PlottedScenario& plotted
       spec->references.push_back({p_f, "", seriesColor(static_cast<std::size_t>(colour)), "2 3"});
     }
   g_ced.legend_notes = g_droop.legend_notes = {{"2 3", "P_F of each plain droop inverter (Thm 6.2)"}};
-  out += chartRow(std::move(g_ced), std::move(g_droop), true);
+  out += chartRow(std::move(g_ced), std::move(g_droop), true, !ced.is_null());
 
   // γ of each CED line; plain droop has none.
   const Json& ced_series = member(ced, "series");
