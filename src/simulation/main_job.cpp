@@ -57,6 +57,7 @@ void judge(const Network& network, MainJob& job) {
   for (std::size_t i = 0; i < v.scenarios.size(); ++i) {
     const ScenarioVerification& sv = v.scenarios[i];
     if (sv.outsideRange()) continue;  // outside what the design guarantees: reported, not judged
+    if (!sv.ced_ran) continue;        // a droop-only audit: no CED run to judge (the design is invalid)
     if (sv.ced.status != SimulationStatus::Ok) {
       reason(VerdictReasonKind::CedRunFailed).scenario = i;
       failed = true;

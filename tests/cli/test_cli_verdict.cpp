@@ -131,5 +131,8 @@ TEST_CASE("verdict: with no valid design, run audits plain droop only and says s
   }
   for (const json& row : doc["line_loading"]) CHECK(row["ced_max_loading"].is_null());
   CHECK_THAT(r.err, Catch::Contains("plain droop alone was audited"));
+  // The reasons are the design's only: no CED run was judged.
+  for (const json& reason : doc["verdict"]["reasons"]) CHECK_THAT(reason.get<std::string>(), !Catch::Contains("under CED"));
+  CHECK(doc["verdict"]["reasons"].size() == 1);
   CHECK_THAT(r.err, !Catch::Contains("the CED configuration"));
 }
