@@ -14,7 +14,9 @@ option(CEDPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 option(CEDPLAN_REQUIRE_BROWSER_TEST "Fail configuration when chromium is missing (CI: the HTML report browser check must run)" OFF)
 option(CEDPLAN_BUILD_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; ASan + UBSan)" OFF)
 if(CEDPLAN_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 after the build type's -O0: Eigen at -O0 made the sanitized suite ~60x slower than the plain
+  # one (CI timed out); -O1 is what ASan's documentation recommends. Debug keeps the assertions.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

@@ -263,20 +263,20 @@ TEST_CASE("progress: Ctrl-C during a search ends it like a time limit, marked in
 }
 
 TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a rerun completes it", "[cli][progress]") {
-  const std::string list = generatedList(scratchPath("progress", "batch-nets"), 300);
+  const std::string list = generatedList(scratchPath("progress", "batch-nets"), 60);
   const std::string out = scratchPath("progress", "interrupted.jsonl"), reference = scratchPath("progress", "reference.jsonl");
   std::filesystem::remove(out);
   std::filesystem::remove(reference);
-  // A generous search budget: batch's default 0.1 s can cut a search on a loaded machine, and the
-  // comparison below needs each line to be the same in every run.
-  const std::vector<std::string> batch{"batch", "--list", list, "-j", "2", "--time-limit", "30", "-o"};
+  // A work budget and no wall clock: batch's default 0.1 s search limit can cut a search on a loaded
+  // (or sanitized) build, and the comparison below needs each line to be the same in every run.
+  const std::vector<std::string> batch{"batch", "--list", list, "-j", "2", "--search-budget", "1000000", "-o"};
   const auto with = [&](const std::string& output) {
     std::vector<std::string> args = batch;
     args.push_back(output);
     return args;
   };
   const PtyRun r = runOnTerminal(with(out),
-                                 std::regex(R"(batch: [1-9][0-9]*/300 files)"));
+                                 std::regex(R"(batch: [1-9][0-9]*/60 files)"));
   INFO(r.terminal);
   REQUIRE(r.interrupted);
   CHECK(r.exit_code == 130);
@@ -287,7 +287,7 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
   const std::vector<std::string> rows = lines(partial);  // the header line, then a row per network
   REQUIRE(!rows.empty());
   CHECK(json::parse(rows[0]).contains("cedplan_batch"));
-  CHECK(rows.size() < 1 + 300);
+  CHECK(rows.size() < 1 + 60);
   for (std::size_t i = 1; i < rows.size(); ++i) CHECK(json::parse(rows[i]).contains("status"));
 
   const CliResult resumed = runCli(with(out));
@@ -295,7 +295,7 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
   CHECK_THAT(resumed.err, Catch::Contains(std::to_string(rows.size() - 1) + " already in"));
   const CliResult whole = runCli(with(reference));
   REQUIRE(whole.exit_code == 0);
-  CHECK(lines(readFileBytes(out)).size() == 1 + 300);
+  CHECK(lines(readFileBytes(out)).size() == 1 + 60);
   CHECK(readFileBytes(out) == readFileBytes(reference));  // the same lines, in input order, as one uninterrupted run
   std::filesystem::remove(out);
   std::filesystem::remove(reference);

@@ -148,8 +148,8 @@ double numberOf(const json& value) {
 }
 
 // Generated networks (10 buses, one chord; some designable, some not) and a list of them, in a
-// fixed order. Their key line searches finish well within the --time-limit the batches are
-// given, so the output cannot depend on the machine's speed.
+// fixed order. The batches are given a work budget (--search-budget) and no wall-clock limit, so
+// the output cannot depend on the machine's speed (a sanitized CI build once cut a design).
 std::string generatedList(const ScratchDir& dir, std::size_t count = 40) {
   const CliResult generated = runCli({"generate", "--buses", "10", "--extra-lines", "1", "--count",
                                       std::to_string(count), "--seed", "20", "-o", dir / "nets"});
@@ -212,8 +212,8 @@ TEST_CASE("reliability: the same input and options give byte-identical JSON", "[
 TEST_CASE("reliability: batch -j1 and -j2 write the same file", "[cli][reliability]") {
   const ScratchDir dir{"reliability"};
   const std::string list = generatedList(dir, 12);
-  const CliResult one = runCli({"batch", "--list", list, "-j", "1", "--time-limit", "30", "-o", dir / "one.jsonl"});
-  const CliResult two = runCli({"batch", "--list", list, "-j", "2", "--time-limit", "30", "-o", dir / "two.jsonl"});
+  const CliResult one = runCli({"batch", "--list", list, "-j", "1", "--search-budget", "1000000", "-o", dir / "one.jsonl"});
+  const CliResult two = runCli({"batch", "--list", list, "-j", "2", "--search-budget", "1000000", "-o", dir / "two.jsonl"});
   INFO(one.err << two.err);
   REQUIRE(one.exit_code == 0);
   REQUIRE(two.exit_code == 0);
@@ -276,14 +276,14 @@ TEST_CASE("reliability: batch killed with SIGKILL mid-run resumes to the uninter
   const ScratchDir dir{"reliability"};
   const std::string list = generatedList(dir);
   const std::vector<std::string> inputs = splitLines(readFileBytes(list));
-  const CliResult reference = runCli({"batch", "--list", list, "-j", "1", "--time-limit", "30", "-o", dir / "reference.jsonl"});
+  const CliResult reference = runCli({"batch", "--list", list, "-j", "1", "--search-budget", "1000000", "-o", dir / "reference.jsonl"});
   INFO(reference.err);
   REQUIRE(reference.exit_code == 0);
   const std::string expected = readFileBytes(dir / "reference.jsonl");
   REQUIRE(splitLines(expected).size() == 1 + inputs.size());  // the header line, one row per input
 
   const std::string out = dir / "out.jsonl";
-  const std::vector<std::string> command{"batch", "--list", list, "-j", "2", "--time-limit", "30", "-o", out};
+  const std::vector<std::string> command{"batch", "--list", list, "-j", "2", "--search-budget", "1000000", "-o", out};
   std::size_t lines_at_kill = 0;
   {
     Child batch(command, dir / "first.log");
