@@ -24,14 +24,17 @@ Placement preferredPlacement(const Network& network, const std::vector<DeployOpt
 }
 
 // Lemma 6.1 tension bounds of a key set: eqs. (144)-(145) from the flow bounds, and with the lp
-// method also the exact LP over the joint feasible set (docs/lp-method.md); the tighter is used.
+// and kvl methods also the exact LP over the joint feasible set (docs/lp-method.md); the tighter is used.
 class KeyTension {
  public:
   KeyTension(const Network& network, const KeyLineSet& key, const FlowBounds& bounds, const BoundOptions& options)
       : network_(network), bounds_(bounds) {
-    if (options.method == BoundMethod::Lp && bounds.status == BoundsStatus::Ok) {
+    const bool relaxation = options.method == BoundMethod::Lp || options.method == BoundMethod::Kvl;
+    if (relaxation && bounds.status == BoundsStatus::Ok) {
       FlowRelaxationOptions lp;
       lp.capacity_rows = options.capacity_rows;
+      lp.angle_law = options.method == BoundMethod::Kvl;  // with the fixpoint's angle domains
+      lp.angle_domains = bounds.angle_domains;
       exact_.emplace(network, key, lp);
     }
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "analysis/angle_law_bounds.hpp"
 #include "analysis/half_edge_bounds.hpp"
 #include "analysis/lp_bounds.hpp"
 
@@ -24,6 +25,7 @@ bool withinLimit(double upper, double lower, double pmax) {
 FlowBoundEvaluator::FlowBoundEvaluator(const Network& network, BoundOptions options, Progress stop)
     : network_(&network), options_(options), stop_(stop), buffers_(std::make_unique<HalfEdgeBuffers>()) {
   if (options_.method == BoundMethod::Lp) lp_ = std::make_unique<LpBoundsEngine>(network, options_.capacity_rows);
+  if (options_.method == BoundMethod::Kvl) kvl_ = std::make_unique<AngleLawBoundsEngine>(network, options_.capacity_rows);
 }
 FlowBoundEvaluator::~FlowBoundEvaluator() = default;
 FlowBoundEvaluator::FlowBoundEvaluator(FlowBoundEvaluator&&) noexcept = default;
@@ -33,6 +35,7 @@ FlowBoundEvaluator& FlowBoundEvaluator::operator=(FlowBoundEvaluator&&) noexcept
 FlowBounds FlowBoundEvaluator::bounds(const KeyLineSet& key) {
   const Network& network = *network_;
   if (lp_) return lp_->bounds(key, stop_);
+  if (kvl_) return kvl_->bounds(key, stop_);
   FlowBounds result;
   prepareHalfEdges(network, key, *buffers_);
   if (findKeyFreeCycle(*buffers_)) {
@@ -65,6 +68,7 @@ FlowBounds FlowBoundEvaluator::bounds(const KeyLineSet& key) {
 bool FlowBoundEvaluator::isSatisficing(const KeyLineSet& key) {
   const Network& network = *network_;
   if (lp_) return lp_->isSatisficing(key, *buffers_);
+  if (kvl_) return kvl_->isSatisficing(key);
   prepareHalfEdges(network, key, *buffers_);
   if (findKeyFreeCycle(*buffers_)) return false;
   HalfEdgeEvaluator evaluator(options_.method, *buffers_);

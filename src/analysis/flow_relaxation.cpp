@@ -8,6 +8,9 @@
 #include <cstdint>
 #include <limits>
 
+#include "analysis/cycle_lines.hpp"
+#include "analysis/sine_hull.hpp"
+
 namespace cedplan {
 
 namespace {
@@ -31,9 +34,18 @@ std::pair<double, double> splitInjection(const Bus& bus, double s) {
 
 // Columns: one net injection s_b = P_G - P_L per bus, then one flow f_l per line.
 // Rows: s_b - sum_{l out of b} f_l + sum_{l into b} f_l = 0 (Kirchhoff's current law).
+// With the angle law, then one angle δ_b per bus and one θ_e per line on a cycle; rows
+// θ_e − δ_from + δ_to = 0 and, per such line, kSineHullPoints ranged cut rows
+// −C c_k ≤ f_e − C cos(t_k) θ_e ≤ C c_k, each side active only where valid (sine_hull.hpp).
 struct FlowRelaxation::Model {
   ClpSimplex simplex;
   int first_flow = 0;
+  int first_angle = 0;                 // δ columns (angle law)
+  std::vector<int> theta_column;       // per line: its θ column, -1 without an angle row
+  std::vector<int> first_cut_row;      // per line: its first cut row, -1 without an angle row
+  std::vector<double> flow_limit;      // per line: min(capacity row, key pmax), +inf if none
+  std::vector<AngleDomain> domain;     // per line (angle law)
+  std::vector<detail::SineHullCuts> cuts;  // per line: the cut sides applied now
   std::vector<int> objective_columns;  // columns with a nonzero objective coefficient now
   std::vector<double> accumulated;     // per column, scratch for optimize()
   std::vector<int> touched;            // scratch: columns of the new objective
@@ -66,56 +78,195 @@ FlowRelaxation::FlowRelaxation(const Network& network, const KeyLineSet& key, Fl
   }
   // Column-ordered arrays built in one pass (appending columns one by one to a CoinPackedMatrix
   // reallocates it each time: quadratic, minutes at 20,000 lines).
+  Model& m = *model_;
+  const std::vector<bool> on_cycle = options.angle_law ? detail::linesOnCycles(network) : std::vector<bool>(num_lines, false);
+  m.theta_column.assign(num_lines, -1);
+  m.first_cut_row.assign(num_lines, -1);
+  const int cuts = static_cast<int>(detail::kSineHullPoints);
+  int num_cyclic = 0;
+  for (int l = 0; l < num_lines; ++l) num_cyclic += on_cycle[l] ? 1 : 0;
+  const int num_angle_cols = options.angle_law ? num_buses + num_cyclic : 0;
+  const int total_cols = num_cols + num_angle_cols;
+  const int num_rows = num_buses + num_cyclic * (1 + cuts);
+  std::vector<int> angle_row(num_lines, -1);
+  for (int l = 0, j = 0; l < num_lines; ++l) {
+    if (!on_cycle[l]) continue;
+    angle_row[l] = num_buses + j;
+    m.first_cut_row[l] = num_buses + num_cyclic + j * cuts;
+    m.theta_column[l] = num_cols + num_buses + j;
+    ++j;
+  }
+  col_lb.resize(total_cols, -COIN_DBL_MAX);
+  col_ub.resize(total_cols, COIN_DBL_MAX);
+  objective.resize(total_cols, 0.0);
+  if (options.angle_law && num_buses > 0) col_lb[num_cols] = col_ub[num_cols] = 0.0;  // δ of bus 0: the reference
   std::vector<CoinBigIndex> starts;
   std::vector<int> rows;
   std::vector<double> values;
-  starts.reserve(num_cols + 1);
-  rows.reserve(num_buses + 2 * num_lines);
-  values.reserve(num_buses + 2 * num_lines);
+  starts.reserve(total_cols + 1);
+  rows.reserve(num_buses + 2 * num_lines + num_cyclic * (3 + 2 * cuts));
+  values.reserve(rows.capacity());
+  const auto entry = [&](int row, double value) {
+    rows.push_back(row);
+    values.push_back(value);
+  };
   for (int b = 0; b < num_buses; ++b) {  // injection columns: +1 in their bus's KCL row
     starts.push_back(static_cast<CoinBigIndex>(rows.size()));
-    rows.push_back(b);
-    values.push_back(1.0);
+    entry(b, 1.0);
   }
-  for (int l = 0; l < num_lines; ++l) {  // flow columns: leave `from`, enter `to`
+  for (int l = 0; l < num_lines; ++l) {  // flow columns: leave `from`, enter `to`; +1 in the cuts
     const Line& ln = network.line(LineIndex{static_cast<std::size_t>(l)});
     starts.push_back(static_cast<CoinBigIndex>(rows.size()));
-    rows.push_back(static_cast<int>(ln.from.value()));
-    values.push_back(-1.0);
-    rows.push_back(static_cast<int>(ln.to.value()));
-    values.push_back(1.0);
+    entry(static_cast<int>(ln.from.value()), -1.0);
+    entry(static_cast<int>(ln.to.value()), 1.0);
+    for (int k = 0; m.first_cut_row[l] >= 0 && k < cuts; ++k) entry(m.first_cut_row[l] + k, 1.0);
+  }
+  if (options.angle_law) {
+    for (int b = 0; b < num_buses; ++b) {  // δ columns: -1 in the rows of lines leaving b, +1 entering
+      starts.push_back(static_cast<CoinBigIndex>(rows.size()));
+      for (const Incidence& inc : network.incident(BusIndex{static_cast<std::size_t>(b)})) {
+        const int l = static_cast<int>(inc.line.value());
+        if (angle_row[l] >= 0) entry(angle_row[l], network.line(inc.line).from.value() == static_cast<std::size_t>(b) ? -1.0 : 1.0);
+      }
+    }
+    for (int l = 0; l < num_lines; ++l) {  // θ columns: +1 in the angle row, -C cos t_k in the cuts
+      if (angle_row[l] < 0) continue;
+      const double c = network.capacity(LineIndex{static_cast<std::size_t>(l)});
+      starts.push_back(static_cast<CoinBigIndex>(rows.size()));
+      entry(angle_row[l], 1.0);
+      for (int k = 0; k < cuts; ++k) entry(m.first_cut_row[l] + k, -c * std::cos(detail::sineHullPoint(static_cast<std::size_t>(k))));
+    }
   }
   starts.push_back(static_cast<CoinBigIndex>(rows.size()));
-  std::vector<int> lengths(num_cols);
-  for (int c = 0; c < num_cols; ++c) lengths[c] = static_cast<int>(starts[c + 1] - starts[c]);
-  const CoinPackedMatrix matrix(true, num_buses, num_cols, starts.back(), values.data(), rows.data(), starts.data(),
+  std::vector<int> lengths(total_cols);
+  for (int c = 0; c < total_cols; ++c) lengths[c] = static_cast<int>(starts[c + 1] - starts[c]);
+  const CoinPackedMatrix matrix(true, num_rows, total_cols, starts.back(), values.data(), rows.data(), starts.data(),
                                 lengths.data());
-  const std::vector<double> row_bound(num_buses, 0.0);
-  ClpSimplex& lp = model_->simplex;
+  std::vector<double> row_lb(num_rows, 0.0), row_ub(num_rows, 0.0);
+  for (int r = num_buses + num_cyclic; r < num_rows; ++r) {  // cuts: off until a domain says otherwise
+    row_lb[r] = -COIN_DBL_MAX;
+    row_ub[r] = COIN_DBL_MAX;
+  }
+  ClpSimplex& lp = m.simplex;
   lp.setLogLevel(0);
-  lp.loadProblem(matrix, col_lb.data(), col_ub.data(), objective.data(), row_bound.data(), row_bound.data());
+  lp.loadProblem(matrix, col_lb.data(), col_ub.data(), objective.data(), row_lb.data(), row_ub.data());
   lp.setPrimalTolerance(kLpTolerance);
   lp.setDualTolerance(kLpTolerance);
-  lp.scaling(0);  // every matrix entry is +-1: nothing to scale, and no rescaling per solve
+  // No scaling: without the angle law every entry is +-1. With it the cut rows carry C cos t, but
+  // a scaled model kept between solves (startFinishOptions) solved with stale scaled bounds after
+  // setRowBounds/setColumnBounds: measured, bounds that cut off real equilibria. Unscaled it is exact.
+  lp.scaling(0);
+  m.first_angle = num_cols;
+  m.flow_limit.assign(num_lines, kInf);
+  m.domain.assign(num_lines, AngleDomain{});
+  if (options.angle_law && !options.angle_domains.empty()) m.domain = options.angle_domains;
+  m.domain.resize(num_lines);
+  m.cuts.resize(num_lines);
+  for (int l = 0; l < num_lines; ++l) applyCuts(static_cast<std::size_t>(l));
   model_->first_flow = num_buses;
-  model_->accumulated.assign(num_cols, 0.0);
-  model_->is_touched.assign(num_cols, 0);
+  model_->accumulated.assign(total_cols, 0.0);
+  model_->is_touched.assign(total_cols, 0);
   setKeyLines(key);
 }
 
 FlowRelaxation::~FlowRelaxation() = default;
 
 void FlowRelaxation::setKeyLines(const KeyLineSet& key) {
-  ClpSimplex& lp = model_->simplex;
   for (std::size_t l = 0; l < network_.numLines(); ++l) {
     const LineIndex line{l};
     double limit = options_.capacity_rows ? options_.capacity_scale * network_.capacity(line) : kInf;
     if (key.contains(line)) limit = std::min(limit, network_.line(line).pmax);
-    lp.setColumnBounds(model_->first_flow + static_cast<int>(l), clpBound(-limit), clpBound(limit));
+    model_->flow_limit[l] = limit;
+    applyFlowBounds(l);
   }
 }
 
+// |f| <= the line's limit and, with an angle row, C sin of the domain's ends (sin is monotone
+// on the cohesive region, so the domain bounds the flow too).
+void FlowRelaxation::applyFlowBounds(std::size_t line) {
+  Model& m = *model_;
+  double lower = -m.flow_limit[line], upper = m.flow_limit[line];
+  if (m.theta_column[line] >= 0) {
+    const double c = network_.capacity(LineIndex{line});
+    lower = std::max(lower, c * std::sin(m.domain[line].lower));
+    upper = std::min(upper, c * std::sin(m.domain[line].upper));
+  }
+  m.simplex.setColumnBounds(m.first_flow + static_cast<int>(line), clpBound(lower), clpBound(upper));
+}
+
+// The θ column's bounds and the sides of the line's cut rows valid on its domain.
+void FlowRelaxation::applyCuts(std::size_t line) {
+  Model& m = *model_;
+  if (m.theta_column[line] < 0) return;
+  const AngleDomain d = m.domain[line];
+  m.simplex.setColumnBounds(m.theta_column[line], d.lower, d.upper);
+  const detail::SineHullCuts& cuts = m.cuts[line] = detail::sineHullCuts(d.lower, d.upper);
+  const double c = network_.capacity(LineIndex{line});
+  for (std::size_t k = 0; k < detail::kSineHullPoints; ++k) {
+    const double offset = c * detail::sineHullOffset(k);
+    m.simplex.setRowBounds(m.first_cut_row[line] + static_cast<int>(k), cuts.lower[k] ? -offset : -COIN_DBL_MAX,
+                           cuts.upper[k] ? offset : COIN_DBL_MAX);
+  }
+}
+
+void FlowRelaxation::setAngleDomain(LineIndex line, AngleDomain domain) {
+  if (!options_.angle_law) return;
+  model_->domain[line.value()] = domain;
+  applyCuts(line.value());
+  applyFlowBounds(line.value());
+}
+
+AngleDomain FlowRelaxation::angleDomain(LineIndex line) const { return model_->domain[line.value()]; }
+
+std::vector<double> FlowRelaxation::angleLawState() const {
+  const Model& m = *model_;
+  const double* x = m.simplex.getColSolution();
+  std::vector<double> state;
+  for (std::size_t l = 0; l < network_.numLines(); ++l) {
+    if (m.theta_column[l] < 0) continue;
+    state.push_back(x[m.theta_column[l]]);
+    state.push_back(x[m.first_flow + static_cast<int>(l)]);
+  }
+  return state;
+}
+
+bool FlowRelaxation::admits(std::span<const double> state, double tolerance) const {
+  const Model& m = *model_;
+  const double* col_lb = m.simplex.getColLower();
+  const double* col_ub = m.simplex.getColUpper();
+  std::size_t i = 0;
+  for (std::size_t l = 0; l < network_.numLines(); ++l) {
+    if (m.theta_column[l] < 0) continue;
+    if (i + 1 >= state.size()) return false;
+    const double theta = state[i], f = state[i + 1];
+    i += 2;
+    const double c = network_.capacity(LineIndex{l});
+    const int fc = m.first_flow + static_cast<int>(l);
+    if (theta < col_lb[m.theta_column[l]] - tolerance || theta > col_ub[m.theta_column[l]] + tolerance) return false;
+    if (f < col_lb[fc] - tolerance * c || f > col_ub[fc] + tolerance * c) return false;
+    for (std::size_t k = 0; k < detail::kSineHullPoints; ++k) {
+      const double row = f - c * std::cos(detail::sineHullPoint(k)) * theta;
+      const double offset = c * detail::sineHullOffset(k);
+      if (m.cuts[l].upper[k] && row > offset + tolerance * c) return false;
+      if (m.cuts[l].lower[k] && row < -offset - tolerance * c) return false;
+    }
+  }
+  return i == state.size();
+}
+
+bool FlowRelaxation::hasAngleRow(LineIndex line) const { return model_->theta_column[line.value()] >= 0; }
+
 RelaxationOptimum FlowRelaxation::optimize(std::span<const RelaxationTerm> objective, int sense) {
+  return solve(objective, sense, nullptr);
+}
+
+RelaxationOptimum FlowRelaxation::optimizeFrom(std::span<const RelaxationTerm> objective, int sense,
+                                               std::vector<unsigned char>& basis) {
+  return solve(objective, sense, &basis);
+}
+
+RelaxationOptimum FlowRelaxation::solve(std::span<const RelaxationTerm> objective, int sense,
+                                        std::vector<unsigned char>* basis) {
   ClpSimplex& lp = model_->simplex;
   Model& m = *model_;
   for (const int c : m.objective_columns) lp.setObjectiveCoefficient(c, 0.0);
@@ -137,7 +288,15 @@ RelaxationOptimum FlowRelaxation::optimize(std::span<const RelaxationTerm> objec
   }
   lp.setOptimizationDirection(sense > 0 ? -1.0 : 1.0);  // CLP: 1 minimizes, -1 maximizes
   const auto proven = [&] { return lp.isProvenOptimal() || lp.isProvenDualInfeasible() || lp.isProvenPrimalInfeasible(); };
-  lp.primal(0, kKeepFactorization);  // warm start from the previous basis
+  const std::size_t status_size = static_cast<std::size_t>(lp.numberRows() + lp.numberColumns());
+  if (basis && basis->size() == status_size && lp.statusArray()) {
+    // The basis this objective ended on last time: with only bounds tightened since, it is still
+    // dual feasible, so the dual simplex needs few pivots.
+    std::copy(basis->begin(), basis->end(), lp.statusArray());
+    lp.dual(0, 1);
+  } else {
+    lp.primal(0, kKeepFactorization);  // warm start from the previous basis
+  }
   if (!proven()) {
     // Numerical trouble (seen on infeasible ranges with free flow columns): from scratch, with
     // the dual simplex, which proves primal infeasibility directly, then the primal again.
@@ -148,6 +307,7 @@ RelaxationOptimum FlowRelaxation::optimize(std::span<const RelaxationTerm> objec
       lp.primal();
     }
   }
+  if (basis && lp.statusArray()) basis->assign(lp.statusArray(), lp.statusArray() + status_size);
 
   RelaxationOptimum out;
   if (lp.isProvenOptimal()) {

@@ -21,12 +21,13 @@ double negated(double x) { return -x + 0.0; }
 
 bool atMostLimit(double upper, double pmax) { return upper <= pmax + kSatisficingTolerance; }
 
-// The flow bound of one direction: +1 the largest flow, -1 the smallest (from -> to); nullopt
-// when the relaxation is infeasible (message in `why`).
-std::optional<double> solveBound(FlowRelaxation& relaxation, const Network& network, LineIndex line, int sense,
-                                 std::string& why) {
-  const RelaxationTerm term{RelaxationTerm::Column::Flow, line.value(), 1.0};
-  const RelaxationOptimum optimum = relaxation.optimize(std::span<const RelaxationTerm>(&term, 1), sense);
+}  // namespace
+
+namespace detail {
+
+namespace {
+std::optional<double> boundOf(const RelaxationOptimum& optimum, const FlowRelaxation& relaxation,
+                              const Network& network, LineIndex line, int sense, std::string& why) {
   switch (optimum.status) {
     case LpStatus::Optimal: return relaxation.flows()[line.value()];
     case LpStatus::Unbounded: return sense > 0 ? kInf : -kInf;
@@ -36,22 +37,42 @@ std::optional<double> solveBound(FlowRelaxation& relaxation, const Network& netw
   throw LpSolveError(std::string("LP bound of line ") + network.line(line).id + " (" +
                      (sense > 0 ? "max" : "min") + " flow): " + optimum.message);
 }
+}  // namespace
 
-// True when the relaxation has a point at all (one solve with an empty objective).
+std::optional<double> solveBoundFrom(FlowRelaxation& relaxation, const Network& network, LineIndex line, int sense,
+                                     std::string& why, std::vector<unsigned char>& basis) {
+  const RelaxationTerm term{RelaxationTerm::Column::Flow, line.value(), 1.0};
+  return boundOf(relaxation.optimizeFrom(std::span<const RelaxationTerm>(&term, 1), sense, basis), relaxation,
+                 network, line, sense, why);
+}
+
+std::optional<double> solveBound(FlowRelaxation& relaxation, const Network& network, LineIndex line, int sense,
+                                 std::string& why) {
+  const RelaxationTerm term{RelaxationTerm::Column::Flow, line.value(), 1.0};
+  return boundOf(relaxation.optimize(std::span<const RelaxationTerm>(&term, 1), sense), relaxation, network, line,
+                 sense, why);
+}
+
 bool feasible(FlowRelaxation& relaxation) {
   const RelaxationOptimum optimum = relaxation.optimize({}, +1);
   if (optimum.status == LpStatus::Failed) throw LpSolveError("LP feasibility check: " + optimum.message);
   return optimum.status != LpStatus::Infeasible;
 }
 
-// A bound within rounding of the line's own limit (pmax of a key line, B*V*V with the rows)
-// is that limit: the basic solution computes it as a sum (1.0000000000020002 for 1).
 double snappedToCap(double upper, const Network& network, const KeyLineSet& key, LineIndex line, bool capacity_rows) {
   double cap = capacity_rows ? network.capacity(line) : kInf;
   if (key.contains(line)) cap = std::min(cap, network.line(line).pmax);
   if (std::isfinite(cap) && std::abs(upper - cap) <= kLpSnapTolerance * (1.0 + cap)) return cap;
   return upper + 0.0;
 }
+
+}  // namespace detail
+
+namespace {
+
+using detail::feasible;
+using detail::snappedToCap;
+using detail::solveBound;
 
 // First non-key line of the last solution whose flow exceeds its pmax, if any.
 std::optional<std::size_t> violatedLine(const FlowRelaxation& relaxation, const Network& network,

@@ -7,6 +7,8 @@
 // column bounds, so every solve (2L per key set) is warm-started from the last basis.
 #include <cstddef>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "cedplan/analysis/flow_bounds.hpp"
@@ -16,6 +18,22 @@
 #include "analysis/half_edge_bounds.hpp"
 
 namespace cedplan {
+
+namespace detail {
+// The flow bound of one direction: +1 the largest flow, -1 the smallest (from -> to); nullopt
+// when the relaxation is infeasible (message in `why`); throws LpSolveError when CLP fails.
+[[nodiscard]] std::optional<double> solveBound(FlowRelaxation& relaxation, const Network& network, LineIndex line,
+                                               int sense, std::string& why);
+// The same from a remembered basis of this line and sense (FlowRelaxation::optimizeFrom).
+[[nodiscard]] std::optional<double> solveBoundFrom(FlowRelaxation& relaxation, const Network& network, LineIndex line,
+                                                   int sense, std::string& why, std::vector<unsigned char>& basis);
+// True when the relaxation has a point at all (one solve with an empty objective).
+[[nodiscard]] bool feasible(FlowRelaxation& relaxation);
+// A bound within rounding of the line's own limit (pmax of a key line, B*V*V with the rows)
+// is that limit: the basic solution computes it as a sum (1.0000000000020002 for 1).
+[[nodiscard]] double snappedToCap(double upper, const Network& network, const KeyLineSet& key, LineIndex line,
+                                  bool capacity_rows);
+}  // namespace detail
 
 // The LP engine of one network (owned by its FlowBoundEvaluator).
 struct LpBoundsEngine {

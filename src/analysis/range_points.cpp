@@ -74,7 +74,7 @@ StressPoints lineStressPoints(const Network& network, const Progress& stop) {
   // such points would sit exactly at the capacity, a marginal case for every verdict.
   FlowRelaxation relaxation(network, KeyLineSet(network.numLines()),
                             {.capacity_rows = true, .capacity_scale = kStressCapacityScale,
-                             .grid_limit = gridLimit(network)});
+                             .grid_limit = gridLimit(network), .angle_law = false, .angle_domains = {}});
   for (std::size_t l = 0; l < network.numLines(); ++l) {
     if (stop.stopRequested()) {
       out.stopped = true;

@@ -113,7 +113,7 @@ int runBounds(const GlobalOptions& global, const BoundsCommand& command) {
   const KeyLineSet key = parseKeySet(network, command.key);
   nlohmann::ordered_json doc =
       boundsReport(network, key, command.bounds.method, boundLineFlows(network, key, command.bounds));
-  if (command.bounds.method == BoundMethod::Lp) doc["capacity_rows"] = command.bounds.capacity_rows;
+  if (command.bounds.method == BoundMethod::Lp || command.bounds.method == BoundMethod::Kvl) doc["capacity_rows"] = command.bounds.capacity_rows;
   emit(doc, command.io.output);
   if (doc["status"] == "unbounded_cycle") std::cerr << "cedplan bounds: unbounded_cycle: " << kUnboundedCycleHint << "\n";
   return kDone;

@@ -162,14 +162,21 @@ std::string diagramSection(const NetworkDiagramSpec& diagram) {
          "are drawn in the scenario sections below.</p>\n</section>\n";
 }
 
+std::string boundMethodTitle(const std::string& method) {
+  switch (parseEnum<BoundMethod>(method).value_or(BoundMethod::Faithful)) {
+    case BoundMethod::Lp: return "LP relaxation";
+    case BoundMethod::Kvl: return "LP relaxation with the angle law";
+    default: return "Procedure 5.1, " + method;
+  }
+}
+
 std::string boundsTable(const Json& design) {
   const Json& bounds = member(design, "bounds");
   if (!bounds.is_array() || bounds.empty()) return "<p class=\"note\">No bounds in this report.</p>\n";
   const bool four = member(bounds[0], "ub_sourcing").is_number() || member(bounds[0], "ub_sourcing").is_string();
   const std::string method = text(design, "method");
   std::string out = "<h3>Bounds on line flows (" +
-                    esc(parseEnum<BoundMethod>(method) == BoundMethod::Lp ? std::string("LP relaxation")
-                                                                          : "Procedure 5.1, " + method) +
+                    esc(boundMethodTitle(method)) +
                     ") for key lines " + esc(setText(strings(member(design, "key_lines")))) + "</h3>\n<table>\n<tr>"
                     "<th>line</th><th>from</th><th>to</th><th>key</th>";
   if (four) out += "<th>ub sourcing</th><th>ub sinking</th><th>lb sourcing</th><th>lb sinking</th>";

@@ -259,7 +259,7 @@ json designReport(const Network& network, const DesignOptions& options, const De
   doc["valid"] = design.valid;
   if (!design.valid) doc["reason"] = designReason(network, design);
   doc["method"] = toString(options.bounds().method);
-  if (options.bounds().method == BoundMethod::Lp) doc["capacity_rows"] = options.bounds().capacity_rows;
+  if (options.bounds().method == BoundMethod::Lp || options.bounds().method == BoundMethod::Kvl) doc["capacity_rows"] = options.bounds().capacity_rows;
   doc["placement_policy"] = toString(options.placement);
   doc["key_lines"] = lineIdsJson(network, design.key);
   doc["key_source"] = toString(design.key_source);

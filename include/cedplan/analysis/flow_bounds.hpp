@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "cedplan/analysis/angle_domain.hpp"
 #include "cedplan/analysis/bound_method.hpp"
 #include "cedplan/model/enum_names.hpp"
 #include "cedplan/model/ids.hpp"
@@ -48,10 +49,14 @@ struct FlowBounds {
   std::vector<LineIndex> cycle;       // the key-free cycle's lines when UnboundedCycle
   bool satisficing = false;           // Theorem 5.1 verdict for the key line set
   std::vector<LineFlowBounds> lines;  // per line, empty when UnboundedCycle
+  // kvl only (empty otherwise): per line, the angle interval every covered state satisfies
+  // (docs/lp-method.md §4); ExactTension reuses it.
+  std::vector<AngleDomain> angle_domains;
+  std::size_t sweeps = 0;             // kvl only: Gauss-Seidel sweeps of the angle-domain fixpoint
 };
 
-// How to bound (SPEC §5): the method, and for BoundMethod::Lp whether the per-line capacity
-// rows |P| <= B*V*V are in the relaxation. Ignored by faithful and tightened.
+// How to bound (SPEC §5): the method, and for BoundMethod::Lp / Kvl whether the per-line
+// capacity rows |P| <= B*V*V are in the relaxation. Ignored by faithful and tightened.
 struct BoundOptions {
   BoundMethod method = BoundMethod::Faithful;
   bool capacity_rows = true;
@@ -68,6 +73,7 @@ struct BoundOptions {
 
 struct HalfEdgeBuffers;  // private, src/analysis/half_edge_bounds.hpp
 struct LpBoundsEngine;   // private, src/analysis/lp_bounds.hpp
+struct AngleLawBoundsEngine;  // private, src/analysis/angle_law_bounds.hpp
 
 // Procedure 5.1 / the LP bounds of one network, for any number of key line sets: it owns the
 // half-edge buffers and, for BoundMethod::Lp, one CLP model of the network, warm-started from
@@ -107,6 +113,7 @@ class FlowBoundEvaluator {
   Progress stop_;
   std::unique_ptr<HalfEdgeBuffers> buffers_;
   std::unique_ptr<LpBoundsEngine> lp_;  // BoundMethod::Lp only
+  std::unique_ptr<AngleLawBoundsEngine> kvl_;  // BoundMethod::Kvl only
 };
 
 // One-off forms of the evaluator's calls (a fresh evaluator each).

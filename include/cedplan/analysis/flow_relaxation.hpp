@@ -1,4 +1,5 @@
 #pragma once
+#include "cedplan/analysis/angle_domain.hpp"
 #include "cedplan/model/enum_names.hpp"
 #include <memory>
 #include <optional>
@@ -64,6 +65,10 @@ struct FlowRelaxationOptions {
   double capacity_scale = 1.0; // rows read |P| <= scale*B*V*V; > 1 only to find range points
                                // whose demand exceeds what a line can carry (stress scenarios)
   std::optional<double> grid_limit;  // |injection of the infinite bus| <= this (none: unbounded)
+  // The angle law (docs/lp-method.md §4): bus angles δ, θ = δ_from − δ_to on every line of a
+  // cycle, and (θ, f/C) within the tangent hull of the sine arc over the line's AngleDomain.
+  bool angle_law = false;
+  std::vector<AngleDomain> angle_domains;  // per line; empty: the cohesive region everywhere
 };
 
 // The flow relaxation of SPEC §5: line flows subject to Kirchhoff's current law at every bus,
@@ -83,10 +88,29 @@ class FlowRelaxation {
   // Maximize (sense = +1) or minimize (sense = -1) sum(coefficient * column). Terms on the
   // same column add up. Never throws; the status says what happened.
   [[nodiscard]] RelaxationOptimum optimize(std::span<const RelaxationTerm> objective, int sense);
+  // The same, started from `basis` (a CLP status array this objective ended on before; empty:
+  // from the last basis), which is then replaced by the final one. For re-solving the same
+  // objectives after bounds tightened (the angle-law fixpoint): the dual simplex from there.
+  [[nodiscard]] RelaxationOptimum optimizeFrom(std::span<const RelaxationTerm> objective, int sense,
+                                               std::vector<unsigned char>& basis);
 
   // Replaces the key line set: |P| <= pmax on exactly these lines (with the capacity rows,
   // if on, everywhere). Keeps the basis, so the next solve is warm-started.
   void setKeyLines(const KeyLineSet& key);
+
+  // With the angle law: the domain of a line's angle, its cuts and |f| <= C sin(bound) follow
+  // it (a bridge only gets the flow limits: its angle is free). Keeps the basis.
+  void setAngleDomain(LineIndex line, AngleDomain domain);
+  [[nodiscard]] AngleDomain angleDomain(LineIndex line) const;
+  // True for the lines with angle rows (on a cycle), when the angle law is on.
+  [[nodiscard]] bool hasAngleRow(LineIndex line) const;
+
+  // The angle-law part of the last solution: (θ, f) of every line with an angle row, in line
+  // order. admits() says whether such a state still satisfies the current domains, flow limits
+  // and cuts (within `tolerance`, as a share of C): then that solution is still optimal for its
+  // objective, the feasible set having only shrunk since.
+  [[nodiscard]] std::vector<double> angleLawState() const;
+  [[nodiscard]] bool admits(std::span<const double> state, double tolerance) const;
 
   // Solution of the last Optimal solve: flows per line (from -> to), net injections per bus.
   [[nodiscard]] std::span<const double> flows() const;
@@ -96,6 +120,10 @@ class FlowRelaxation {
 
  private:
   struct Model;
+  RelaxationOptimum solve(std::span<const RelaxationTerm> objective, int sense, std::vector<unsigned char>* basis);
+  void applyFlowBounds(std::size_t line);
+  void applyCuts(std::size_t line);
+
   const Network& network_;
   FlowRelaxationOptions options_;
   std::unique_ptr<Model> model_;

@@ -1,0 +1,214 @@
+#include "analysis/angle_law_bounds.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+#include "analysis/lp_bounds.hpp"
+
+namespace cedplan {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Each new domain end is widened by this much of C before asin: the LP solves to 1e-10, so
+// the bound it returns may sit that far inside the true optimum, and a domain must never cut a
+// physical state off.
+constexpr double kDomainPad = 1e-9;
+// A sweep that shrinks no domain end by more than this (rad) ends the fixpoint.
+constexpr double kShrinkTolerance = 1e-7;
+// A remembered solution is reused while it violates the tightened model by at most this share
+// of C (the LP's own tolerance): the value it gives is then at most that much looser.
+constexpr double kReuseTolerance = 1e-10;
+// Fixpoints remembered for later key sets (the key-free one always among them).
+constexpr std::size_t kKnownSets = 16;
+// At most this many sweeps (each a valid bound; measured: 3-12 reach the tolerance).
+constexpr std::size_t kMaxSweeps = 40;
+
+bool atMostLimit(double upper, double pmax) { return upper <= pmax + kSatisficingTolerance; }
+
+double asinClamped(double ratio) { return std::asin(std::clamp(ratio, -1.0, 1.0)); }
+
+// The angle interval a flow interval [lb, ub] implies on the cohesive region (sin is increasing
+// on [−π/2, π/2]), padded outward.
+AngleDomain domainOf(double lb, double ub, double capacity) {
+  return {asinClamped(lb / capacity - kDomainPad), asinClamped(ub / capacity + kDomainPad)};
+}
+
+}  // namespace
+
+FlowRelaxation& AngleLawBoundsEngine::relaxationFor(const KeyLineSet& key) {
+  if (!relaxation) {
+    FlowRelaxationOptions options;
+    options.capacity_rows = capacity_rows;
+    options.angle_law = true;
+    relaxation = std::make_unique<FlowRelaxation>(network, key, options);
+    return *relaxation;
+  }
+  relaxation->setKeyLines(key);
+  // Start from the cohesive region, narrowed by the fixpoint of every remembered subset of the
+  // key set: the states this key set covers are among those a subset covers (monotonicity), so
+  // each such domain is valid here and the sweeps start close to the end.
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    if (!relaxation->hasAngleRow(LineIndex{l})) continue;
+    AngleDomain start;
+    for (const Known& k : known) {
+      if (!k.key.isSubsetOf(key)) continue;
+      start.lower = std::max(start.lower, k.domains[l].lower);
+      start.upper = std::min(start.upper, k.domains[l].upper);
+    }
+    relaxation->setAngleDomain(LineIndex{l}, start);
+  }
+  return *relaxation;
+}
+
+void AngleLawBoundsEngine::remember(const KeyLineSet& key) {
+  std::vector<AngleDomain> domains(network.numLines());
+  for (std::size_t l = 0; l < network.numLines(); ++l) domains[l] = relaxation->angleDomain(LineIndex{l});
+  const auto same = std::find_if(known.begin(), known.end(), [&](const Known& k) { return k.key == key; });
+  if (same != known.end()) known.erase(same);
+  if (known.size() >= kKnownSets) known.erase(known.begin() + (key.empty() ? 0 : 1));  // keep the key-free one
+  known.push_back(Known{key, std::move(domains)});
+  std::stable_partition(known.begin(), known.end(), [](const Known& k) { return k.key.empty(); });
+}
+
+// One side of a line's bound. When the last solution of this objective still satisfies the
+// (only tightened) model, it is still optimal: its value is reused without a solve.
+std::optional<double> AngleLawBoundsEngine::bound(LineIndex line, int sense, std::string& why) {
+  const std::size_t slot = 2 * line.value() + (sense > 0 ? 0 : 1);
+  Solved& last = solved[slot];
+  if (last.valid && relaxation->admits(last.state, kReuseTolerance)) return last.value;
+  const std::optional<double> value = detail::solveBoundFrom(*relaxation, network, line, sense, why, bases[slot]);
+  last.valid = value.has_value() && std::isfinite(*value);
+  if (last.valid) {
+    last.value = *value;
+    last.state = relaxation->angleLawState();
+  }
+  return value;
+}
+
+// docs/lp-method.md §4: the angle-domain fixpoint, Gauss-Seidel over the lines of cycles.
+AngleLawBoundsEngine::Outcome AngleLawBoundsEngine::tighten(const KeyLineSet& key, bool until_satisficing,
+                                                            const Progress& stop, std::string& why) {
+  FlowRelaxation& lp = relaxationFor(key);
+  const std::size_t num_lines = network.numLines();
+  upper.assign(num_lines, kInf);
+  lower.assign(num_lines, -kInf);
+  std::vector<bool> within(num_lines, false);
+  solved.assign(2 * num_lines, Solved{});  // a new key set: no solution carries over
+  bases.resize(2 * num_lines);
+  for (std::size_t l = 0; l < num_lines; ++l) within[l] = key.contains(LineIndex{l});  // |f| <= pmax is a row
+  sweeps_ = 0;
+  while (sweeps_ < kMaxSweeps) {
+    ++sweeps_;
+    bool shrunk = false, all_within = true;
+    for (std::size_t l = 0; l < num_lines; ++l) {
+      const LineIndex line{l};
+      const bool cyclic = lp.hasAngleRow(line);
+      // A bridge's bound does not feed the fixpoint: bounds() takes it once at the end, and the
+      // satisficing test only until it is within (the model only shrinks).
+      if (!cyclic && (!until_satisficing || within[l])) continue;
+      if (stop.stopRequested()) return Outcome::Stopped;
+      const std::optional<double> ub = bound(line, +1, why);
+      if (!ub) return Outcome::Infeasible;
+      const std::optional<double> lb = bound(line, -1, why);
+      if (!lb) return Outcome::Infeasible;
+      upper[l] = std::min(upper[l], *ub);
+      lower[l] = std::max(lower[l], *lb);
+      const double pmax = network.line(line).pmax;
+      within[l] = within[l] || (atMostLimit(upper[l], pmax) && atMostLimit(-lower[l], pmax));
+      all_within = all_within && within[l];
+      if (!cyclic) continue;
+      const AngleDomain old = lp.angleDomain(line);
+      const AngleDomain found = domainOf(lower[l], upper[l], network.capacity(line));
+      const AngleDomain next{std::max(old.lower, found.lower), std::min(old.upper, found.upper)};
+      if (next.lower > old.lower || next.upper < old.upper) lp.setAngleDomain(line, next);
+      shrunk = shrunk || next.lower > old.lower + kShrinkTolerance || next.upper < old.upper - kShrinkTolerance;
+    }
+    if (until_satisficing && all_within) {
+      remember(key);
+      return Outcome::Satisficing;
+    }
+    if (!shrunk) break;
+  }
+  remember(key);
+  return Outcome::Converged;
+}
+
+// SPEC §5 `kvl`: the fixpoint, then the bridges' bounds in the final model.
+FlowBounds AngleLawBoundsEngine::bounds(const KeyLineSet& key, const Progress& stop) {
+  std::string why;
+  const auto infeasible = [&] {
+    FlowBounds out;
+    out.status = BoundsStatus::Infeasible;
+    out.message = why;
+    return out;
+  };
+  const auto stopped = [&](std::size_t bounded) {
+    FlowBounds out;
+    out.status = BoundsStatus::Stopped;
+    out.message = std::to_string(bounded) + " of " + std::to_string(network.numLines()) + " lines bounded";
+    return out;
+  };
+  const Outcome outcome = tighten(key, false, stop, why);
+  if (outcome == Outcome::Infeasible) return infeasible();
+  if (outcome == Outcome::Stopped) return stopped(0);
+  FlowRelaxation& lp = *relaxation;
+  if (network.numLines() == 0 && !detail::feasible(lp)) {
+    why = "no balanced operating point exists";
+    return infeasible();
+  }
+  FlowBounds result;
+  result.lines.resize(network.numLines());
+  result.angle_domains.resize(network.numLines());
+  result.sweeps = sweeps_;
+  result.satisficing = true;
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    const LineIndex line{l};
+    if (!lp.hasAngleRow(line)) {
+      if (stop.stopRequested()) return stopped(l);
+      const std::optional<double> ub = detail::solveBound(lp, network, line, +1, why);
+      if (!ub) return infeasible();
+      const std::optional<double> lb = detail::solveBound(lp, network, line, -1, why);
+      if (!lb) return infeasible();
+      upper[l] = *ub;
+      lower[l] = *lb;
+    }
+    LineFlowBounds& b = result.lines[l];
+    b.has_sourcing_sinking = false;
+    b.ub = detail::snappedToCap(upper[l], network, key, line, capacity_rows);
+    b.lb = -detail::snappedToCap(-lower[l], network, key, line, capacity_rows) + 0.0;
+    b.ub_sourcing = b.ub_sinking = b.ub;
+    b.lb_sourcing = b.lb_sinking = b.lb;
+    const double pmax = network.line(line).pmax;
+    b.ok = atMostLimit(b.ub, pmax) && atMostLimit(-b.lb, pmax);
+    result.satisficing = result.satisficing && b.ok;
+    result.angle_domains[l] =
+        lp.hasAngleRow(line) ? lp.angleDomain(line) : domainOf(lower[l], upper[l], network.capacity(line));
+  }
+  return result;
+}
+
+bool AngleLawBoundsEngine::isSatisficing(const KeyLineSet& key) {
+  std::string why;
+  // A search tests many key sets: the key-free fixpoint, once, starts every one of them.
+  if (known.empty() && !key.empty() && tighten(KeyLineSet(network.numLines()), false, Progress{}, why) == Outcome::Infeasible)
+    return false;
+  const Outcome outcome = tighten(key, true, Progress{}, why);
+  if (outcome == Outcome::Satisficing) return true;
+  if (outcome == Outcome::Infeasible) return false;
+  // Converged with a line beyond its pmax (or no line at all: then a point must exist).
+  if (network.numLines() == 0) return detail::feasible(*relaxation);
+  const std::size_t num_lines = network.numLines();
+  for (std::size_t l = 0; l < num_lines; ++l) {
+    const LineIndex line{l};
+    if (key.contains(line)) continue;
+    const double pmax = network.line(line).pmax;
+    if (!atMostLimit(upper[l], pmax) || !atMostLimit(-lower[l], pmax)) return false;
+  }
+  return true;
+}
+
+}  // namespace cedplan
