@@ -18,7 +18,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // physical state off.
 constexpr double kDomainPad = 1e-9;
 // A sweep that shrinks no domain end by more than this (rad) ends the fixpoint.
-constexpr double kShrinkTolerance = 1e-7;
+constexpr double kShrinkTolerance = 1e-5;
 // A remembered solution is reused while it violates the tightened model by at most this share
 // of C (the LP's own tolerance): the value it gives is then at most that much looser.
 constexpr double kReuseTolerance = 1e-10;

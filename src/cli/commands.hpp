@@ -37,15 +37,20 @@ struct ValidateCommand {
   std::vector<std::string> networks;
 };
 
+// bounds and search default to the method design uses (kvl: the tightest rigorous one).
 struct BoundsCommand {
   NetworkOutput io;
   std::string key;  // comma-separated line ids
-  BoundOptions bounds;
+  BoundOptions bounds{BoundMethod::Kvl};
 };
 
 struct SearchCommand {
   NetworkOutput io;
-  SearchOptions search;
+  SearchOptions search = [] {
+    SearchOptions options;
+    options.bounds = BoundOptions{BoundMethod::Kvl};
+    return options;
+  }();
 };
 
 struct CutsCommand {

@@ -42,7 +42,7 @@ std::string tempPath(const std::string& name) {
 }  // namespace
 
 TEST_CASE("cedplan bounds prints Table 5.2 for the six-bus radial example", "[cli]") {
-  const CliResult r = runCli({"bounds", kRadial});
+  const CliResult r = runCli({"bounds", kRadial, "--method", "faithful"});  // the dissertation's recursion
   REQUIRE(r.exit_code == 0);
   const json doc = parsedOutput(r);
   CHECK(schemaViolations(doc, "bounds.schema.json").empty());
@@ -60,7 +60,7 @@ TEST_CASE("cedplan bounds prints Table 5.2 for the six-bus radial example", "[cl
 }
 
 TEST_CASE("cedplan bounds --key 3-4 prints Table 5.3", "[cli]") {
-  const CliResult r = runCli({"bounds", kRadial, "--key", "3-4"});
+  const CliResult r = runCli({"bounds", kRadial, "--key", "3-4", "--method", "faithful"});
   REQUIRE(r.exit_code == 0);
   const json doc = parsedOutput(r);
   CHECK(doc["satisficing"] == true);
@@ -321,16 +321,18 @@ TEST_CASE("cuts on a lossy network: exact is false and the lossy note says why (
 
 TEST_CASE("bounds on a meshed network without a key line says unbounded_cycle with what to do (issue 11)",
           "[cli][bounds][issue11]") {
-  const CliResult r = runCli({"bounds", sourcePath("examples/six_bus_meshed.yaml")});
+  const CliResult r = runCli({"bounds", sourcePath("examples/six_bus_meshed.yaml"), "--method", "faithful"});
   REQUIRE(r.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(r.out);
   CHECK(doc["status"] == "unbounded_cycle");
   CHECK(schemaViolations(doc, "bounds.schema.json").empty());
-  CHECK_THAT(doc["hint"].get<std::string>(), Catch::Contains("--method lp") && Catch::Contains("--key"));
+  CHECK_THAT(doc["hint"].get<std::string>(), Catch::Contains("--method kvl") && Catch::Contains("--key"));
   CHECK_THAT(r.err, Catch::StartsWith("cedplan bounds: unbounded_cycle: Procedure 5.1"));
-  // With the hint's advice it answers.
-  const CliResult lp = runCli({"bounds", sourcePath("examples/six_bus_meshed.yaml"), "--method", "lp"});
-  REQUIRE(lp.exit_code == 0);
-  CHECK(nlohmann::json::parse(lp.out)["status"] == "ok");
-  CHECK(lp.err.empty());
+  // With the hint's advice it answers: kvl (the default) and lp both bound a key-free cycle.
+  for (const char* method : {"kvl", "lp"}) {
+    const CliResult other = runCli({"bounds", sourcePath("examples/six_bus_meshed.yaml"), "--method", method});
+    REQUIRE(other.exit_code == 0);
+    CHECK(nlohmann::json::parse(other.out)["status"] == "ok");
+    CHECK(other.err.empty());
+  }
 }

@@ -49,15 +49,24 @@ TEST_CASE("case33bw with storage inverters at its loads has a valid CED configur
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.err, Catch::Contains("33 inverters"));
+  // With the angle law (the default, kvl) no line can pass its pmax anywhere in the range: plain
+  // droop is enough (every bound is within 2 % of its line's pmax). Without the angle law
+  // (lp), loop flows are free and the proven minimum is 10 key lines.
   const CliResult d = runCli({"design", out});
   INFO(d.err);
   CHECK(d.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(d.out);
   CHECK(doc["valid"] == true);
-  CHECK(doc["method"] == "lp");
-  CHECK(doc["search"]["proven"] == true);
-  CHECK(doc["key_lines"].size() == 10);  // the proven lp minimum of case33bw (docs/performance.md)
+  CHECK(doc["method"] == "kvl");
+  CHECK(doc["key_lines"].empty());
   CHECK(cedplan::testing::schemaViolations(doc, "design.schema.json").empty());
+  const CliResult lp = runCli({"design", out, "--method", "lp"});
+  INFO(lp.err);
+  CHECK(lp.exit_code == 0);
+  const nlohmann::json lp_doc = nlohmann::json::parse(lp.out);
+  CHECK(lp_doc["method"] == "lp");
+  CHECK(lp_doc["search"]["proven"] == true);
+  CHECK(lp_doc["key_lines"].size() == 10);  // the proven lp minimum of case33bw (docs/performance.md)
   const CliResult passive = runCli({"design", out + ".passive"});
   CHECK(passive.exit_code == 2);  // no such file
   std::filesystem::remove(out);

@@ -402,7 +402,7 @@ TEST_CASE("hostile: disconnected and cyclic graphs get the errors and statuses o
     validateRefuses(edited("{from: 2, to: 3,", "{from: 2, to: 1,"), "joins the same buses");
   }
   SECTION("a key-free cycle is a result, not an error: faithful bounds report unbounded_cycle") {
-    const auto result = runCli({"bounds", sourcePath("examples/six_bus_meshed.yaml")});
+    const auto result = runCli({"bounds", sourcePath("examples/six_bus_meshed.yaml"), "--method", "faithful"});
     CHECK(result.exit_code == 0);
     CHECK(result.out.find("\"status\": \"unbounded_cycle\"") != std::string::npos);
     CHECK(result.out.find("\"satisficing\": false") != std::string::npos);

@@ -43,7 +43,7 @@ TEST_CASE("every named enum has exactly one name per value, parsed back to it", 
   checkTable(BusKind::Infinite, {"inverter", "network", "infinite"});
   checkTable(ScenarioInput::Pload, {"pref", "pload"});
   checkTable(ProgressStage::Batch, {"search", "rating", "verify", "batch"});
-  checkTable(BoundMethod::Lp, {"faithful", "tightened", "lp"});
+  checkTable(BoundMethod::Kvl, {"faithful", "tightened", "lp", "kvl"});
   checkTable(SearchMode::Minimal, {"all", "irreducible", "minimal"});
   checkTable(SearchStop::Interrupted, {"none", "time_limit", "work_budget", "memory_cap", "interrupted"});
   checkTable(Placement::Symmetric, {"asymmetric", "symmetric"});
@@ -70,6 +70,6 @@ TEST_CASE("every named enum has exactly one name per value, parsed back to it", 
 }
 
 TEST_CASE("enumChoices lists the names in order, for messages and help", "[enum-names]") {
-  CHECK(enumChoices<BoundMethod>() == "faithful, tightened, lp");
+  CHECK(enumChoices<BoundMethod>() == "faithful, tightened, lp, kvl");
   CHECK(enumChoices<SearchStop>("|") == "none|time_limit|work_budget|memory_cap|interrupted");
 }
