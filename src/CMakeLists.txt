@@ -29,7 +29,7 @@ endfunction()
 
 cedplan_layer(model)
 cedplan_layer(io PUBLIC_DEPS cedplan::model nlohmann_json::nlohmann_json PRIVATE_DEPS yaml-cpp valijson)
-cedplan_layer(analysis PUBLIC_DEPS cedplan::model PRIVATE_DEPS Boost::boost PkgConfig::CLP)
+cedplan_layer(analysis PUBLIC_DEPS cedplan::model PRIVATE_DEPS Boost::boost PkgConfig::CLP Eigen3::Eigen)
 cedplan_layer(simulation PUBLIC_DEPS cedplan::analysis
   PRIVATE_DEPS Eigen3::Eigen SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
                SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared

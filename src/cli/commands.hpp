@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cedplan/analysis/audit.hpp"
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/io/diagnostic.hpp"
 #include "cedplan/io/importers.hpp"
@@ -79,6 +80,14 @@ struct RunCommand {
   std::optional<std::string> csv;   // --csv LOADING.csv: the line loading table
 };
 
+struct AuditCommand {
+  NetworkOutput io;
+  AuditOptions audit;
+  bool no_witness = false;          // --no-witness: no equilibria at the corners
+  std::optional<std::string> html;  // --html AUDIT.html
+  std::optional<std::string> csv;   // --csv LINES.csv
+};
+
 struct ReportCommand {
   std::string input;                  // REPORT.json of `cedplan run`
   std::optional<std::string> output;  // -o REPORT.html (stdout when absent)
@@ -140,6 +149,7 @@ struct GenerateCommand {
 [[nodiscard]] int runDesign(const GlobalOptions& global, const DesignCommand& command);
 [[nodiscard]] int runSimulate(const GlobalOptions& global, const SimulateCommand& command);
 [[nodiscard]] int runRun(const GlobalOptions& global, const RunCommand& command);
+[[nodiscard]] int runAudit(const GlobalOptions& global, const AuditCommand& command);
 [[nodiscard]] int runBatch(const GlobalOptions& global, const BatchCommand& command);
 [[nodiscard]] int runImport(const ImportCommand& command);
 [[nodiscard]] int runGenerate(const GlobalOptions& global, const GenerateCommand& command);

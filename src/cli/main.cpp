@@ -88,6 +88,15 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_option("--html", run.html, "Also write the HTML report here (collects the time series for its plots)");
   run_cmd->add_option("--csv", run.csv, "Also write the line loading table (CED and plain droop) here as CSV");
 
+  AuditCommand audit;
+  auto* audit_cmd = app.add_subcommand("audit", "An existing network's synchronization margins over its whole range (N-1 too)");
+  addNetworkAndOutput(*audit_cmd, audit.io);
+  bindOptions(*audit_cmd, audit.audit, {"threads"});
+  audit_cmd->add_option("-j,--jobs", audit.audit.threads, "Worker threads for N-1 and the witnesses")->capture_default_str();
+  audit_cmd->add_flag("--no-witness", audit.no_witness, "No nonlinear witness (equilibria at the worst-case corners)");
+  audit_cmd->add_option("--html", audit.html, "Also write the HTML page (ranked table, diagram coloured by loading) here");
+  audit_cmd->add_option("--csv", audit.csv, "Also write the per-line table here as CSV");
+
   BatchCommand batch;
   batch.design.search.search_budget = kBatchSearchBudget;
   auto* batch_cmd = app.add_subcommand("batch", "Design many networks: one JSON line each (resumable, shardable)");
@@ -142,6 +151,7 @@ int dispatch(int argc, char** argv) {
   }
   if (simulate_cmd->parsed()) return runSimulate(global, simulate);
   if (run_cmd->parsed()) return runRun(global, run);
+  if (audit_cmd->parsed()) return runAudit(global, audit);
   if (batch_cmd->parsed()) {
     // A --time-limit given alone replaces the default work budget (machine time, as asked).
     if (batch_cmd->count("--time-limit") > 0 && batch_cmd->count("--search-budget") == 0)

@@ -19,6 +19,7 @@ const char* unitOf(ProgressStage stage) {
     case ProgressStage::Rating: return "duty evaluations";
     case ProgressStage::Verification: return "scenarios";
     case ProgressStage::Batch: return "files";
+    case ProgressStage::Audit: return "contingencies";
   }
   return "";
 }

@@ -104,6 +104,13 @@ DiagramBusKind diagramBusKind(const std::string& file_kind, double pg_min, doubl
   return pg_min < 0.0 ? DiagramBusKind::Storage : DiagramBusKind::Inverter;
 }
 
+const char* loadingColor(double loading) {
+  if (!(loading < 1.0)) return "#c62828";
+  if (loading < 0.5) return "#2e7d32";
+  if (loading < 0.8) return "#f9a825";
+  return "#ef6c00";
+}
+
 std::string networkDiagramSvg(const NetworkDiagramSpec& spec) {
   const std::vector<DiagramPoint> layout = layoutBuses(spec.buses, spec.lines);
   const double area_w = spec.width - 2 * kMargin, area_h = spec.height - 2 * kMargin;
@@ -165,8 +172,14 @@ std::string networkDiagramSvg(const NetworkDiagramSpec& spec) {
     if (!l.bounds_ok) css += " exceeds";
     svg.open("g", {{"id", spec.id + "-line-" + std::to_string(i)}, {"data-line", l.id}, {"class", "line-group"}});
     svg.title(boundsText(l) + (l.key ? " · key line" : "") + (l.bounds_ok ? "" : " · bounds exceed pmax"));
-    svg.element("line", {coordinate("x1", a.x), coordinate("y1", a.y), coordinate("x2", b.x), coordinate("y2", b.y),
-                         {"class", css}});
+    if (l.loading) {
+      svg.element("line", {coordinate("x1", a.x), coordinate("y1", a.y), coordinate("x2", b.x), coordinate("y2", b.y),
+                           {"class", css}, {"data-loading", formatNumber(*l.loading, 4)},
+                           {"style", std::string("stroke:") + loadingColor(*l.loading) + ";stroke-width:4"}});
+    } else {
+      svg.element("line", {coordinate("x1", a.x), coordinate("y1", a.y), coordinate("x2", b.x), coordinate("y2", b.y),
+                           {"class", css}});
+    }
     if (cut_lines.count(l.id)) {
       svg.element("line", {coordinate("x1", a.x), coordinate("y1", a.y), coordinate("x2", b.x), coordinate("y2", b.y),
                            {"class", "cut-line"}, {"stroke-dasharray", "7 4"}, {"data-cut-line", l.id}});

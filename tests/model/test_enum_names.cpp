@@ -42,7 +42,7 @@ void checkTable(E last, std::initializer_list<const char*> names) {
 TEST_CASE("every named enum has exactly one name per value, parsed back to it", "[enum-names]") {
   checkTable(BusKind::Infinite, {"inverter", "network", "infinite"});
   checkTable(ScenarioInput::Pload, {"pref", "pload"});
-  checkTable(ProgressStage::Batch, {"search", "rating", "verify", "batch"});
+  checkTable(ProgressStage::Audit, {"search", "rating", "verify", "batch", "audit"});
   checkTable(BoundMethod::Lp, {"faithful", "tightened", "lp"});
   checkTable(SearchMode::Minimal, {"all", "irreducible", "minimal"});
   checkTable(SearchStop::Interrupted, {"none", "time_limit", "work_budget", "memory_cap", "interrupted"});

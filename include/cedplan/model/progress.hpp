@@ -17,11 +17,12 @@ enum class ProgressStage {
   Rating,        // worst-case duty bounds of the design alternatives (key set, placement, epsilon)
   Verification,  // scenarios simulated under CED and plain droop (SPEC §9)
   Batch,         // network files designed
+  Audit,         // contingencies (lines out) audited
 };
 
 template <>
 struct EnumNames<ProgressStage> {
-  static constexpr std::array<EnumName<ProgressStage>, 4> entries{{{ProgressStage::Search, "search"}, {ProgressStage::Rating, "rating"}, {ProgressStage::Verification, "verify"}, {ProgressStage::Batch, "batch"}}};
+  static constexpr std::array<EnumName<ProgressStage>, 5> entries{{{ProgressStage::Search, "search"}, {ProgressStage::Rating, "rating"}, {ProgressStage::Verification, "verify"}, {ProgressStage::Batch, "batch"}, {ProgressStage::Audit, "audit"}}};
 };
 
 // Why work stopped early, if it did.

@@ -35,7 +35,11 @@ struct DiagramLine {
   std::optional<double> ub;
   bool key = false;
   bool bounds_ok = true;
+  std::optional<double> loading;  // worst-case |P| / pmax (audit): the line is coloured by it
 };
+
+// The colour of a loading (audit diagram): green below 0.5, amber below 0.8, orange below 1, red.
+[[nodiscard]] const char* loadingColor(double loading);
 
 struct DiagramCut {
   std::vector<std::string> buses;  // V_C
