@@ -25,10 +25,14 @@ NetworkDiagramSpec diagramOf(const Network& network, const json& report) {
   NetworkDiagramSpec spec;
   spec.id = "audit-diagram";
   spec.title = "Network " + network.name() + ": lines coloured by worst-case |P|/pmax (rigorous bound)";
-  for (const Bus& b : network.buses())
-    spec.buses.push_back({b.id, diagramBusKind(std::string(toString(b.kind)), b.pg_min, b.pl_max)});
+  for (const Bus& b : network.buses()) {
+    DiagramBus d{};
+    d.id = b.id;
+    d.kind = diagramBusKind(std::string(toString(b.kind)), b.pg_min, b.pl_max);
+    spec.buses.push_back(std::move(d));
+  }
   for (const json& l : report.at("lines")) {
-    DiagramLine d;
+    DiagramLine d{};
     d.id = l.at("id").get<std::string>();
     d.from = l.at("from").get<std::string>();
     d.to = l.at("to").get<std::string>();
@@ -97,8 +101,12 @@ std::string contingencyTable(const json& report) {
       std::string islands;
       for (const json& part : c.at("islands")) {
         std::string ids;
-        for (const json& b : part) ids += (ids.empty() ? "" : " ") + b.get<std::string>();
-        islands += (islands.empty() ? "" : " | ") + ("{" + ids + "}");
+        for (const json& b : part) {
+          if (!ids.empty()) ids += ' ';
+          ids += b.get<std::string>();
+        }
+        if (!islands.empty()) islands += " | ";
+        islands += "{" + ids + "}";
       }
       out += "<td>islanding</td><td>–</td><td>–</td><td>–</td><td>" + esc(islands) + "</td></tr>\n";
       continue;

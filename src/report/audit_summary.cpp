@@ -20,7 +20,8 @@ std::string idList(const json& ids, std::size_t most) {
   std::size_t i = 0;
   for (const json& id : ids) {
     if (i == most) return out + ", ... (" + std::to_string(ids.size()) + " in all)";
-    out += (i++ > 0 ? ", " : "") + id.get<std::string>();
+    if (i++ > 0) out += ", ";
+    out += id.get<std::string>();
   }
   return out;
 }
