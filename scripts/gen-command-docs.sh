@@ -176,6 +176,24 @@ if has_option run --html; then
   example "With an HTML report beside the JSON (open grid.html in a browser):" 14 "cedplan run examples/grid_tied3.yaml -o grid.json --html grid.html"
 fi
 
+if has_command audit; then
+  cat <<'EOT'
+
+## audit — an existing network's synchronization margins
+
+Per line the worst-case flow over the whole range by the tightest rigorous bound (`--method kvl`,
+or `lp`) and by the nonlinear witness (a plain-droop equilibrium at a range point), ranked; the
+whole-range loadability λ* (Theorem 3.1 minimized over the range, with its critical cut and
+corner); the DCB value (approximate) and the cutset-projection test (sufficient) with their
+margins; with `--contingencies n-1` the same bounds with each line out (`--contingency-method`,
+default lp), ranked by margin, islanding named; the lines that would need CED. `--csv`, `--html`
+(`docs/audit.md`).
+EOT
+  help audit
+  example "The meshed six-bus network with N-1 (summary on stderr):" 12 "cedplan audit examples/six_bus_meshed.yaml --contingencies n-1 -o audit.json"
+  example "Its three most loaded lines:" 6 "jq -c '.lines[:3][] | {id, bound, loading, witness: .witness.abs_flow}' audit.json"
+fi
+
 if has_command report; then
   cat <<'EOT'
 
