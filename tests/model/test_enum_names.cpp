@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "cedplan/analysis/audit.hpp"
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/flow_relaxation.hpp"
 #include "cedplan/analysis/remedies.hpp"
@@ -43,7 +44,9 @@ TEST_CASE("every named enum has exactly one name per value, parsed back to it", 
   checkTable(BusKind::Infinite, {"inverter", "network", "infinite"});
   checkTable(ScenarioInput::Pload, {"pref", "pload"});
   checkTable(ProgressStage::Audit, {"search", "rating", "verify", "batch", "audit"});
-  checkTable(BoundMethod::Lp, {"faithful", "tightened", "lp"});
+  checkTable(BoundMethod::Kvl, {"faithful", "tightened", "lp", "kvl"});
+  checkTable(ContingencyMode::N1, {"none", "n-1"});
+  checkTable(RangeLoadabilityMethod::Search, {"infinite_bus", "tree", "enumeration", "search"});
   checkTable(SearchMode::Minimal, {"all", "irreducible", "minimal"});
   checkTable(SearchStop::Interrupted, {"none", "time_limit", "work_budget", "memory_cap", "interrupted"});
   checkTable(Placement::Symmetric, {"asymmetric", "symmetric"});
@@ -70,6 +73,6 @@ TEST_CASE("every named enum has exactly one name per value, parsed back to it", 
 }
 
 TEST_CASE("enumChoices lists the names in order, for messages and help", "[enum-names]") {
-  CHECK(enumChoices<BoundMethod>() == "faithful, tightened, lp");
+  CHECK(enumChoices<BoundMethod>() == "faithful, tightened, lp, kvl");
   CHECK(enumChoices<SearchStop>("|") == "none|time_limit|work_budget|memory_cap|interrupted");
 }
