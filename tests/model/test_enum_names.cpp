@@ -5,6 +5,7 @@
 #include <set>
 #include <string>
 
+#include "cedplan/analysis/audit.hpp"
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/analysis/flow_relaxation.hpp"
 #include "cedplan/analysis/remedies.hpp"
@@ -42,8 +43,10 @@ void checkTable(E last, std::initializer_list<const char*> names) {
 TEST_CASE("every named enum has exactly one name per value, parsed back to it", "[enum-names]") {
   checkTable(BusKind::Infinite, {"inverter", "network", "infinite"});
   checkTable(ScenarioInput::Pload, {"pref", "pload"});
-  checkTable(ProgressStage::Batch, {"search", "rating", "verify", "batch"});
+  checkTable(ProgressStage::Audit, {"search", "rating", "verify", "batch", "audit"});
   checkTable(BoundMethod::Kvl, {"faithful", "tightened", "lp", "kvl"});
+  checkTable(ContingencyMode::N1, {"none", "n-1"});
+  checkTable(RangeLoadabilityMethod::Search, {"infinite_bus", "tree", "enumeration", "search"});
   checkTable(SearchMode::Minimal, {"all", "irreducible", "minimal"});
   checkTable(SearchStop::Interrupted, {"none", "time_limit", "work_budget", "memory_cap", "interrupted"});
   checkTable(Placement::Symmetric, {"asymmetric", "symmetric"});
