@@ -190,7 +190,9 @@ TEST_CASE("remedies: on random trees without a deployable key set, the added inv
   std::size_t tested = 0;
   std::size_t two_or_more = 0;
   std::size_t settled_by_rule_only = 0;  // smaller sets excluded only by the rating rule
-  for (std::uint64_t seed = 1; seed < 3000 && tested < 12; ++seed) {
+  // The sanitized build checks memory on a few (each network takes minutes there).
+  const std::size_t wanted = CEDPLAN_SANITIZED_BUILD ? 3 : 12;
+  for (std::uint64_t seed = 1; seed < 3000 && tested < wanted; ++seed) {
     cedplan::testing::GeneratorOptions g;
     g.num_buses = 5 + seed % 2;
     g.network_bus_fraction = 0.45;
@@ -239,8 +241,8 @@ TEST_CASE("remedies: on random trees without a deployable key set, the added inv
       CHECK_FALSE(settlesByRule(net, subset));
     }
   }
-  CHECK(tested >= 10);
-  CHECK(two_or_more >= 1);
+  CHECK(tested >= wanted - (CEDPLAN_SANITIZED_BUILD ? 0 : 2));
+  if (!CEDPLAN_SANITIZED_BUILD) CHECK(two_or_more >= 1);
   WARN(tested << " networks, " << two_or_more << " needing two or more inverters, " << settled_by_rule_only
               << " smaller sets deployable but not settling");
 }

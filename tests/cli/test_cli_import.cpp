@@ -60,13 +60,13 @@ TEST_CASE("case33bw with storage inverters at its loads has a valid CED configur
   CHECK(doc["method"] == "kvl");
   CHECK(doc["key_lines"].empty());
   CHECK(cedplan::testing::schemaViolations(doc, "design.schema.json").empty());
-  const CliResult lp = runCli({"design", out, "--method", "lp"});
+  const CliResult lp = runCli({"search", out, "--mode", "minimal", "--method", "lp", "--deployable"});
   INFO(lp.err);
   CHECK(lp.exit_code == 0);
   const nlohmann::json lp_doc = nlohmann::json::parse(lp.out);
   CHECK(lp_doc["method"] == "lp");
-  CHECK(lp_doc["search"]["proven"] == true);
-  CHECK(lp_doc["key_lines"].size() == 10);  // the proven lp minimum of case33bw (docs/performance.md)
+  CHECK(lp_doc["proven"] == true);
+  CHECK(lp_doc["minimum_size"] == 10);  // the proven lp minimum of case33bw (docs/performance.md)
   const CliResult passive = runCli({"design", out + ".passive"});
   CHECK(passive.exit_code == 2);  // no such file
   std::filesystem::remove(out);

@@ -263,7 +263,9 @@ TEST_CASE("progress: Ctrl-C during a search ends it like a time limit, marked in
 }
 
 TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a rerun completes it", "[cli][progress]") {
-  const std::string list = generatedList(scratchPath("progress", "batch-nets"), 60);
+  // Enough networks that the batch is still running at the Ctrl-C; the sanitized build is slower.
+  const std::size_t count = CEDPLAN_SANITIZED_BUILD ? 16 : 60;
+  const std::string list = generatedList(scratchPath("progress", "batch-nets"), count);
   const std::string out = scratchPath("progress", "interrupted.jsonl"), reference = scratchPath("progress", "reference.jsonl");
   std::filesystem::remove(out);
   std::filesystem::remove(reference);
@@ -276,7 +278,7 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
     return args;
   };
   const PtyRun r = runOnTerminal(with(out),
-                                 std::regex(R"(batch: [1-9][0-9]*/60 files)"));
+                                 std::regex(R"(batch: [1-9][0-9]*/)" + std::to_string(count) + " files"));
   INFO(r.terminal);
   REQUIRE(r.interrupted);
   CHECK(r.exit_code == 130);
@@ -287,7 +289,7 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
   const std::vector<std::string> rows = lines(partial);  // the header line, then a row per network
   REQUIRE(!rows.empty());
   CHECK(json::parse(rows[0]).contains("cedplan_batch"));
-  CHECK(rows.size() < 1 + 60);
+  CHECK(rows.size() < 1 + count);
   for (std::size_t i = 1; i < rows.size(); ++i) CHECK(json::parse(rows[i]).contains("status"));
 
   const CliResult resumed = runCli(with(out));
@@ -295,7 +297,7 @@ TEST_CASE("progress: Ctrl-C during batch keeps whole lines only, exit 130, and a
   CHECK_THAT(resumed.err, Catch::Contains(std::to_string(rows.size() - 1) + " already in"));
   const CliResult whole = runCli(with(reference));
   REQUIRE(whole.exit_code == 0);
-  CHECK(lines(readFileBytes(out)).size() == 1 + 60);
+  CHECK(lines(readFileBytes(out)).size() == 1 + count);
   CHECK(readFileBytes(out) == readFileBytes(reference));  // the same lines, in input order, as one uninterrupted run
   std::filesystem::remove(out);
   std::filesystem::remove(reference);
