@@ -38,20 +38,15 @@ struct ValidateCommand {
   std::vector<std::string> networks;
 };
 
-// bounds and search default to the method design uses (kvl: the tightest rigorous one).
 struct BoundsCommand {
   NetworkOutput io;
   std::string key;  // comma-separated line ids
-  BoundOptions bounds{BoundMethod::Kvl};
+  BoundOptions bounds;
 };
 
 struct SearchCommand {
   NetworkOutput io;
-  SearchOptions search = [] {
-    SearchOptions options;
-    options.bounds = BoundOptions{BoundMethod::Kvl};
-    return options;
-  }();
+  SearchOptions search;
 };
 
 struct CutsCommand {

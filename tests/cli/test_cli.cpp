@@ -326,9 +326,9 @@ TEST_CASE("bounds on a meshed network without a key line says unbounded_cycle wi
   const nlohmann::json doc = nlohmann::json::parse(r.out);
   CHECK(doc["status"] == "unbounded_cycle");
   CHECK(schemaViolations(doc, "bounds.schema.json").empty());
-  CHECK_THAT(doc["hint"].get<std::string>(), Catch::Contains("--method kvl") && Catch::Contains("--key"));
+  CHECK_THAT(doc["hint"].get<std::string>(), Catch::Contains("--method lp") && Catch::Contains("kvl") && Catch::Contains("--key"));
   CHECK_THAT(r.err, Catch::StartsWith("cedplan bounds: unbounded_cycle: Procedure 5.1"));
-  // With the hint's advice it answers: kvl (the default) and lp both bound a key-free cycle.
+  // With the hint's advice it answers: lp and kvl both bound a key-free cycle.
   for (const char* method : {"kvl", "lp"}) {
     const CliResult other = runCli({"bounds", sourcePath("examples/six_bus_meshed.yaml"), "--method", method});
     REQUIRE(other.exit_code == 0);

@@ -49,10 +49,10 @@ TEST_CASE("case33bw with storage inverters at its loads has a valid CED configur
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK_THAT(r.err, Catch::Contains("33 inverters"));
-  // With the angle law (the default, kvl) no line can pass its pmax anywhere in the range: plain
+  // With the angle law (--method kvl) no line can pass its pmax anywhere in the range: plain
   // droop is enough (every bound is within 2 % of its line's pmax). Without the angle law
   // (lp), loop flows are free and the proven minimum is 10 key lines.
-  const CliResult d = runCli({"design", out});
+  const CliResult d = runCli({"design", out, "--method", "kvl"});
   INFO(d.err);
   CHECK(d.exit_code == 0);
   const nlohmann::json doc = nlohmann::json::parse(d.out);

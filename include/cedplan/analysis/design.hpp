@@ -24,12 +24,13 @@ namespace cedplan {
 struct DesignOptions {
   std::optional<KeyLineSet> key;  // given key set; otherwise chosen by the search
   // The search used when no key set is given: a proven-minimal key set among those that admit
-  // a Definition 6.6 placement. Its bound options are the design's for every bound (kvl: the
-  // tightest valid method, docs/lp-method.md §4; on trees the same numbers as lp).
+  // a Definition 6.6 placement. Its bound options are the design's for every bound (lp by
+  // default; kvl, docs/lp-method.md §4, is tighter on meshes but not yet fast enough on large
+  // ones to be the default: docs/performance.md).
   SearchOptions search = [] {
     SearchOptions options;
     options.mode = SearchMode::Minimal;
-    options.bounds = BoundOptions{BoundMethod::Kvl};
+    options.bounds = BoundOptions{BoundMethod::Lp};
     options.deployable = true;
     return options;
   }();
@@ -88,7 +89,7 @@ enum class KeySelectionOutcome {
 // satisficing, so no deployable key set exists.
 struct NoDeployableSetProof {
   std::size_t capable_lines = 0;  // lines with no network-bus end
-  BoundMethod method = BoundMethod::Kvl;
+  BoundMethod method = BoundMethod::Lp;
 };
 
 // Step 2: the Definition 6.6 placement of one key line (the options its policy allows) and
