@@ -15,16 +15,7 @@
 namespace cedplan::cli {
 
 int runAudit(const GlobalOptions& global, const AuditCommand& command) {
-  if (command.io.output) refuseSameFile("-o", *command.io.output, "the network file", command.io.network);
-  if (command.html) {
-    refuseSameFile("--html", *command.html, "the network file", command.io.network);
-    if (command.io.output) refuseSameFile("-o", *command.io.output, "--html", *command.html);
-  }
-  if (command.csv) {
-    refuseSameFile("--csv", *command.csv, "the network file", command.io.network);
-    if (command.io.output) refuseSameFile("-o", *command.io.output, "--csv", *command.csv);
-    if (command.html) refuseSameFile("--html", *command.html, "--csv", *command.csv);
-  }
+  refuseReportClashes(command.io, command.html, command.csv);
   const Network network = loadInputNetwork(global, command.io.network);
   AuditOptions options = command.audit;
   throwOnProblems(optionProblems(options));

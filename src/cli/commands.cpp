@@ -55,6 +55,20 @@ OutsideRange outsideRangePolicy(const GlobalOptions& global) {
 
 }  // namespace
 
+void refuseReportClashes(const NetworkOutput& io, const std::optional<std::string>& html,
+                         const std::optional<std::string>& csv) {
+  refuseOutputOverNetwork(io);
+  if (html) {
+    refuseSameFile("--html", *html, "the network file", io.network);
+    if (io.output) refuseSameFile("-o", *io.output, "--html", *html);
+  }
+  if (csv) {
+    refuseSameFile("--csv", *csv, "the network file", io.network);
+    if (io.output) refuseSameFile("-o", *io.output, "--csv", *csv);
+    if (html) refuseSameFile("--html", *html, "--csv", *csv);
+  }
+}
+
 Network loadInputNetwork(const GlobalOptions& global, const std::string& path,
                          std::vector<Diagnostic>& warnings) {
   LoadResult result = readNetworkFile(path, global.limits, outsideRangePolicy(global));
@@ -215,16 +229,7 @@ int runSimulate(const GlobalOptions& global, const SimulateCommand& command) {
 }
 
 int runRun(const GlobalOptions& global, const RunCommand& command) {
-  refuseOutputOverNetwork(command.io);
-  if (command.html) {
-    refuseSameFile("--html", *command.html, "the network file", command.io.network);
-    if (command.io.output) refuseSameFile("-o", *command.io.output, "--html", *command.html);
-  }
-  if (command.csv) {
-    refuseSameFile("--csv", *command.csv, "the network file", command.io.network);
-    if (command.io.output) refuseSameFile("-o", *command.io.output, "--csv", *command.csv);
-    if (command.html) refuseSameFile("--html", *command.html, "--csv", *command.csv);
-  }
+  refuseReportClashes(command.io, command.html, command.csv);
   const Network network = loadInputNetwork(global, command.io.network);
   MainJobOptions options = command.job;
   options.design = checkedDesignOptions(network, options.design, command.key);

@@ -148,6 +148,10 @@ struct GenerateCommand {
 [[nodiscard]] int runCuts(const GlobalOptions& global, const CutsCommand& command);
 [[nodiscard]] int runDesign(const GlobalOptions& global, const DesignCommand& command);
 [[nodiscard]] int runSimulate(const GlobalOptions& global, const SimulateCommand& command);
+// -o, --html and --csv must name neither the network file nor each other (refuseSameFile).
+void refuseReportClashes(const NetworkOutput& io, const std::optional<std::string>& html,
+                         const std::optional<std::string>& csv);
+
 [[nodiscard]] int runRun(const GlobalOptions& global, const RunCommand& command);
 [[nodiscard]] int runAudit(const GlobalOptions& global, const AuditCommand& command);
 [[nodiscard]] int runBatch(const GlobalOptions& global, const BatchCommand& command);
