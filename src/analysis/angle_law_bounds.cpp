@@ -26,6 +26,11 @@ constexpr double kReuseTolerance = 1e-10;
 constexpr std::size_t kKnownSets = 16;
 // At most this many sweeps (each a valid bound; measured: 3-12 reach the tolerance).
 constexpr std::size_t kMaxSweeps = 40;
+// In the first sweeps every domain moves far, and a line's own basis from the last sweep is far
+// from optimal: these sweeps start each line from the basis the previous line of the sweep
+// ended on for the same sense, with the primal simplex (measured on case118: half the pivots).
+constexpr std::size_t kPrimalSweeps = 2;
+constexpr std::size_t kNoSlot = static_cast<std::size_t>(-1);
 
 bool atMostLimit(double upper, double pmax) { return upper <= pmax + kSatisficingTolerance; }
 
@@ -80,7 +85,18 @@ std::optional<double> AngleLawBoundsEngine::bound(LineIndex line, int sense, std
   const std::size_t slot = 2 * line.value() + (sense > 0 ? 0 : 1);
   Solved& last = solved[slot];
   if (last.valid && relaxation->admits(last.state, kReuseTolerance)) return last.value;
-  const std::optional<double> value = detail::solveBoundFrom(*relaxation, network, line, sense, why, bases[slot]);
+  std::vector<unsigned char>& basis = bases[slot];
+  auto start = FlowRelaxation::WarmStart::Dual;
+  std::size_t& previous = previous_slot[sense > 0 ? 0 : 1];
+  if (sweeps_ <= kPrimalSweeps) {
+    start = FlowRelaxation::WarmStart::Primal;
+    if (previous != kNoSlot)
+      basis = bases[previous];
+    else
+      basis.clear();  // from the model's current basis
+  }
+  previous = slot;
+  const std::optional<double> value = detail::solveBoundFrom(*relaxation, network, line, sense, why, basis, start);
   last.valid = value.has_value() && std::isfinite(*value);
   if (last.valid) {
     last.value = *value;
@@ -99,6 +115,7 @@ AngleLawBoundsEngine::Outcome AngleLawBoundsEngine::tighten(const KeyLineSet& ke
   std::vector<bool> within(num_lines, false);
   solved.assign(2 * num_lines, Solved{});  // a new key set: no solution carries over
   bases.resize(2 * num_lines);
+  previous_slot = {kNoSlot, kNoSlot};
   for (std::size_t l = 0; l < num_lines; ++l) within[l] = key.contains(LineIndex{l});  // |f| <= pmax is a row
   sweeps_ = 0;
   while (sweeps_ < kMaxSweeps) {

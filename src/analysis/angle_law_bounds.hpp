@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 // Private engine of BoundMethod::Kvl (docs/lp-method.md §4): the flow relaxation of `lp` plus
 // the angle law — bus angles, θ = δ_from − δ_to on every line of a cycle, (θ, f/C) in the
 // tangent hull of the sine arc over the line's angle domain — with the domains tightened to a
@@ -62,6 +63,9 @@ struct AngleLawBoundsEngine {
   // Per line and sense (2l: max, 2l+1: min), the CLP basis its last solve ended on: the next
   // sweep (and the next key set) re-solves from there with the dual simplex.
   std::vector<std::vector<unsigned char>> bases;
+  // The slot solved last for each sense (max, min) in this sweep: the next one of the same sense
+  // starts from its basis in the first sweeps.
+  std::array<std::size_t, 2> previous_slot{};
 };
 
 }  // namespace cedplan

@@ -35,8 +35,8 @@ std::pair<double, double> splitInjection(const Bus& bus, double s) {
 // Columns: one net injection s_b = P_G - P_L per bus, then one flow f_l per line.
 // Rows: s_b - sum_{l out of b} f_l + sum_{l into b} f_l = 0 (Kirchhoff's current law).
 // With the angle law, then one angle δ_b per bus and one θ_e per line on a cycle; rows
-// θ_e − δ_from + δ_to = 0 and, per such line, kSineHullPoints ranged cut rows
-// −C c_k ≤ f_e − C cos(t_k) θ_e ≤ C c_k, each side active only where valid (sine_hull.hpp).
+// θ_e − δ_from + δ_to = 0 and, per such line, kSineHullSlopes ranged slab rows
+// C lo_k ≤ f_e − C a_k θ_e ≤ C hi_k over the line's domain (sine_hull.hpp).
 struct FlowRelaxation::Model {
   ClpSimplex simplex;
   int first_flow = 0;
@@ -45,7 +45,7 @@ struct FlowRelaxation::Model {
   std::vector<int> first_cut_row;      // per line: its first cut row, -1 without an angle row
   std::vector<double> flow_limit;      // per line: min(capacity row, key pmax), +inf if none
   std::vector<AngleDomain> domain;     // per line (angle law)
-  std::vector<detail::SineHullCuts> cuts;  // per line: the cut sides applied now
+  std::vector<detail::SineHullSlabs> slabs;  // per line: the slabs applied now
   std::vector<int> objective_columns;  // columns with a nonzero objective coefficient now
   std::vector<double> accumulated;     // per column, scratch for optimize()
   std::vector<int> touched;            // scratch: columns of the new objective
@@ -82,7 +82,7 @@ FlowRelaxation::FlowRelaxation(const Network& network, const KeyLineSet& key, Fl
   const std::vector<bool> on_cycle = options.angle_law ? detail::linesOnCycles(network) : std::vector<bool>(num_lines, false);
   m.theta_column.assign(num_lines, -1);
   m.first_cut_row.assign(num_lines, -1);
-  const int cuts = static_cast<int>(detail::kSineHullPoints);
+  const int cuts = static_cast<int>(detail::kSineHullSlopes);
   int num_cyclic = 0;
   for (int l = 0; l < num_lines; ++l) num_cyclic += on_cycle[l] ? 1 : 0;
   const int num_angle_cols = options.angle_law ? num_buses + num_cyclic : 0;
@@ -129,12 +129,12 @@ FlowRelaxation::FlowRelaxation(const Network& network, const KeyLineSet& key, Fl
         if (angle_row[l] >= 0) entry(angle_row[l], network.line(inc.line).from.value() == static_cast<std::size_t>(b) ? -1.0 : 1.0);
       }
     }
-    for (int l = 0; l < num_lines; ++l) {  // θ columns: +1 in the angle row, -C cos t_k in the cuts
+    for (int l = 0; l < num_lines; ++l) {  // θ columns: +1 in the angle row, -C a_k in the slabs
       if (angle_row[l] < 0) continue;
       const double c = network.capacity(LineIndex{static_cast<std::size_t>(l)});
       starts.push_back(static_cast<CoinBigIndex>(rows.size()));
       entry(angle_row[l], 1.0);
-      for (int k = 0; k < cuts; ++k) entry(m.first_cut_row[l] + k, -c * std::cos(detail::sineHullPoint(static_cast<std::size_t>(k))));
+      for (int k = 0; k < cuts; ++k) entry(m.first_cut_row[l] + k, -c * detail::sineHullSlope(static_cast<std::size_t>(k)));
     }
   }
   starts.push_back(static_cast<CoinBigIndex>(rows.size()));
@@ -161,7 +161,7 @@ FlowRelaxation::FlowRelaxation(const Network& network, const KeyLineSet& key, Fl
   m.domain.assign(num_lines, AngleDomain{});
   if (options.angle_law && !options.angle_domains.empty()) m.domain = options.angle_domains;
   m.domain.resize(num_lines);
-  m.cuts.resize(num_lines);
+  m.slabs.resize(num_lines);
   for (int l = 0; l < num_lines; ++l) applyCuts(static_cast<std::size_t>(l));
   model_->first_flow = num_buses;
   model_->accumulated.assign(total_cols, 0.0);
@@ -194,19 +194,16 @@ void FlowRelaxation::applyFlowBounds(std::size_t line) {
   m.simplex.setColumnBounds(m.first_flow + static_cast<int>(line), clpBound(lower), clpBound(upper));
 }
 
-// The θ column's bounds and the sides of the line's cut rows valid on its domain.
+// The θ column's bounds and the line's slabs over its domain.
 void FlowRelaxation::applyCuts(std::size_t line) {
   Model& m = *model_;
   if (m.theta_column[line] < 0) return;
   const AngleDomain d = m.domain[line];
   m.simplex.setColumnBounds(m.theta_column[line], d.lower, d.upper);
-  const detail::SineHullCuts& cuts = m.cuts[line] = detail::sineHullCuts(d.lower, d.upper);
+  const detail::SineHullSlabs& slabs = m.slabs[line] = detail::sineHullSlabs(d.lower, d.upper);
   const double c = network_.capacity(LineIndex{line});
-  for (std::size_t k = 0; k < detail::kSineHullPoints; ++k) {
-    const double offset = c * detail::sineHullOffset(k);
-    m.simplex.setRowBounds(m.first_cut_row[line] + static_cast<int>(k), cuts.lower[k] ? -offset : -COIN_DBL_MAX,
-                           cuts.upper[k] ? offset : COIN_DBL_MAX);
-  }
+  for (std::size_t k = 0; k < detail::kSineHullSlopes; ++k)
+    m.simplex.setRowBounds(m.first_cut_row[line] + static_cast<int>(k), c * slabs[k].lower, c * slabs[k].upper);
 }
 
 void FlowRelaxation::setAngleDomain(LineIndex line, AngleDomain domain) {
@@ -244,11 +241,9 @@ bool FlowRelaxation::admits(std::span<const double> state, double tolerance) con
     const int fc = m.first_flow + static_cast<int>(l);
     if (theta < col_lb[m.theta_column[l]] - tolerance || theta > col_ub[m.theta_column[l]] + tolerance) return false;
     if (f < col_lb[fc] - tolerance * c || f > col_ub[fc] + tolerance * c) return false;
-    for (std::size_t k = 0; k < detail::kSineHullPoints; ++k) {
-      const double row = f - c * std::cos(detail::sineHullPoint(k)) * theta;
-      const double offset = c * detail::sineHullOffset(k);
-      if (m.cuts[l].upper[k] && row > offset + tolerance * c) return false;
-      if (m.cuts[l].lower[k] && row < -offset - tolerance * c) return false;
+    for (std::size_t k = 0; k < detail::kSineHullSlopes; ++k) {
+      const double row = f - c * detail::sineHullSlope(k) * theta;
+      if (row > c * (m.slabs[l][k].upper + tolerance) || row < c * (m.slabs[l][k].lower - tolerance)) return false;
     }
   }
   return i == state.size();
@@ -257,16 +252,16 @@ bool FlowRelaxation::admits(std::span<const double> state, double tolerance) con
 bool FlowRelaxation::hasAngleRow(LineIndex line) const { return model_->theta_column[line.value()] >= 0; }
 
 RelaxationOptimum FlowRelaxation::optimize(std::span<const RelaxationTerm> objective, int sense) {
-  return solve(objective, sense, nullptr);
+  return solve(objective, sense, nullptr, WarmStart::Dual);
 }
 
 RelaxationOptimum FlowRelaxation::optimizeFrom(std::span<const RelaxationTerm> objective, int sense,
-                                               std::vector<unsigned char>& basis) {
-  return solve(objective, sense, &basis);
+                                               std::vector<unsigned char>& basis, WarmStart start) {
+  return solve(objective, sense, &basis, start);
 }
 
 RelaxationOptimum FlowRelaxation::solve(std::span<const RelaxationTerm> objective, int sense,
-                                        std::vector<unsigned char>* basis) {
+                                        std::vector<unsigned char>* basis, WarmStart start) {
   ClpSimplex& lp = model_->simplex;
   Model& m = *model_;
   for (const int c : m.objective_columns) lp.setObjectiveCoefficient(c, 0.0);
@@ -290,10 +285,14 @@ RelaxationOptimum FlowRelaxation::solve(std::span<const RelaxationTerm> objectiv
   const auto proven = [&] { return lp.isProvenOptimal() || lp.isProvenDualInfeasible() || lp.isProvenPrimalInfeasible(); };
   const std::size_t status_size = static_cast<std::size_t>(lp.numberRows() + lp.numberColumns());
   if (basis && basis->size() == status_size && lp.statusArray()) {
-    // The basis this objective ended on last time: with only bounds tightened since, it is still
-    // dual feasible, so the dual simplex needs few pivots.
+    // Dual: the basis this objective ended on last time; with only bounds tightened since, it is
+    // still dual feasible, so the dual simplex needs few pivots. Primal: a basis of another
+    // objective, primal feasible up to the bounds tightened since.
     std::copy(basis->begin(), basis->end(), lp.statusArray());
-    lp.dual(0, 1);
+    if (start == WarmStart::Dual)
+      lp.dual(0, 1);
+    else
+      lp.primal(0, 1);
   } else {
     lp.primal(0, kKeepFactorization);  // warm start from the previous basis
   }

@@ -40,9 +40,10 @@ std::optional<double> boundOf(const RelaxationOptimum& optimum, const FlowRelaxa
 }  // namespace
 
 std::optional<double> solveBoundFrom(FlowRelaxation& relaxation, const Network& network, LineIndex line, int sense,
-                                     std::string& why, std::vector<unsigned char>& basis) {
+                                     std::string& why, std::vector<unsigned char>& basis,
+                                     FlowRelaxation::WarmStart start) {
   const RelaxationTerm term{RelaxationTerm::Column::Flow, line.value(), 1.0};
-  return boundOf(relaxation.optimizeFrom(std::span<const RelaxationTerm>(&term, 1), sense, basis), relaxation,
+  return boundOf(relaxation.optimizeFrom(std::span<const RelaxationTerm>(&term, 1), sense, basis, start), relaxation,
                  network, line, sense, why);
 }
 

@@ -24,9 +24,10 @@ namespace detail {
 // when the relaxation is infeasible (message in `why`); throws LpSolveError when CLP fails.
 [[nodiscard]] std::optional<double> solveBound(FlowRelaxation& relaxation, const Network& network, LineIndex line,
                                                int sense, std::string& why);
-// The same from a remembered basis of this line and sense (FlowRelaxation::optimizeFrom).
+// The same from a remembered basis (FlowRelaxation::optimizeFrom).
 [[nodiscard]] std::optional<double> solveBoundFrom(FlowRelaxation& relaxation, const Network& network, LineIndex line,
-                                                   int sense, std::string& why, std::vector<unsigned char>& basis);
+                                                   int sense, std::string& why, std::vector<unsigned char>& basis,
+                                                   FlowRelaxation::WarmStart start);
 // True when the relaxation has a point at all (one solve with an empty objective).
 [[nodiscard]] bool feasible(FlowRelaxation& relaxation);
 // A bound within rounding of the line's own limit (pmax of a key line, B*V*V with the rows)

@@ -1,31 +1,29 @@
 #pragma once
 // The outer approximation of the sine arc {(θ, sin θ) : θ ∈ [α, β]} ⊂ [−π/2, π/2] used by the
-// angle-law relaxation (docs/lp-method.md §4): tangent lines at a fixed grid of points ±t_k.
-// The tangent at t > 0 bounds sin from above on [α, β] when it lies above the arc at α (always
-// when α ≥ 0, the arc being concave there); the tangent at −t bounds it from below likewise at
-// β. A fixed grid keeps the approximation monotone: a smaller interval validates a superset of
-// the cuts, so the relaxation only shrinks as the domains do.
+// angle-law relaxation (docs/lp-method.md §5): for each slope a_k of a fixed grid, the slab
+// between the arc's two support lines of that slope, i.e. the exact minimum and maximum of
+// sin θ − a_k·θ over the domain, padded outward. Every slab contains the arc, and a smaller
+// domain gives narrower slabs (a max over a smaller set), so the relaxation only shrinks as the
+// domains do. On a domain of one sign the slabs approach the chord as well as the tangents.
 #include <array>
 #include <cstddef>
 
 namespace cedplan::detail {
 
-inline constexpr std::size_t kSineHullPoints = 12;
+inline constexpr std::size_t kSineHullSlopes = 6;
 
-// Tangent point t_k = (k + 1)·(π/2)/kSineHullPoints, k < kSineHullPoints.
-[[nodiscard]] double sineHullPoint(std::size_t k);
+// Slope a_k = cos t_k of the k-th slab, t_k = k·(π/2)/kSineHullSlopes: 1 (the tangent at 0)
+// down to cos of the last grid point.
+[[nodiscard]] double sineHullSlope(std::size_t k);
 
-// The cut pair at t_k reads  −c_k ≤ y − cos(t_k)·θ ≤ c_k  with c_k = sin t_k − t_k cos t_k
-// (y = f/C); the right side is the upper tangent, the left side the lower one.
-[[nodiscard]] double sineHullOffset(std::size_t k);
-
-// Which sides of each cut are valid (and useful) on the domain [lower, upper]: upper[k] for the
-// tangent at t_k from above, lower[k] for the tangent at −t_k from below. Valid cuts beyond the
-// first one past the domain's end are implied by it on the domain and left out.
-struct SineHullCuts {
-  std::array<bool, kSineHullPoints> upper{};
-  std::array<bool, kSineHullPoints> lower{};
+// lower ≤ sin θ − a_k·θ ≤ upper for every θ of the domain, both ends attained up to the pad.
+struct SineHullSlab {
+  double lower = 0.0;
+  double upper = 0.0;
 };
-[[nodiscard]] SineHullCuts sineHullCuts(double lower, double upper);
+using SineHullSlabs = std::array<SineHullSlab, kSineHullSlopes>;
+
+// The slabs of the domain [lower, upper] ⊆ [−π/2, π/2] (lower ≤ upper).
+[[nodiscard]] SineHullSlabs sineHullSlabs(double lower, double upper);
 
 }  // namespace cedplan::detail

@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <queue>
 #include <random>
@@ -125,36 +126,50 @@ Network randomMesh(std::uint64_t seed) {
 
 }  // namespace
 
-TEST_CASE("sine hull: every cut it calls valid bounds sin over the whole domain", "[analysis][kvl]") {
+TEST_CASE("sine hull: every slab contains the arc over its domain, is attained, and shrinks with it", "[analysis][kvl]") {
   std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> end(-kPi / 2, kPi / 2);
-  std::size_t cuts_checked = 0;
+  std::uniform_real_distribution<double> end(-kPi / 2, kPi / 2), share(0.0, 1.0);
+  constexpr int kSamples = 2000;
   for (int trial = 0; trial < 400; ++trial) {
     double lo = end(rng), hi = end(rng);
     if (lo > hi) std::swap(lo, hi);
-    const detail::SineHullCuts cuts = detail::sineHullCuts(lo, hi);
-    CHECK(std::any_of(cuts.upper.begin(), cuts.upper.end(), [](bool b) { return b; }));
-    CHECK(std::any_of(cuts.lower.begin(), cuts.lower.end(), [](bool b) { return b; }));
-    for (std::size_t k = 0; k < detail::kSineHullPoints; ++k) {
-      const double t = detail::sineHullPoint(k), c = detail::sineHullOffset(k);
-      for (int i = 0; i <= 200; ++i) {
-        const double theta = lo + (hi - lo) * i / 200.0;
-        const double tangent = std::cos(t) * theta;  // y = tangent ± c on the cut
-        if (cuts.upper[k]) CHECK(std::sin(theta) <= tangent + c + 1e-12);
-        if (cuts.lower[k]) CHECK(std::sin(theta) >= tangent - c - 1e-12);
+    const detail::SineHullSlabs slabs = detail::sineHullSlabs(lo, hi);
+    // A nested domain: its slabs lie within these (a max over a smaller set).
+    const double inner_lo = lo + (hi - lo) * share(rng) / 2, inner_hi = hi - (hi - lo) * share(rng) / 2;
+    const detail::SineHullSlabs inner = detail::sineHullSlabs(inner_lo, inner_hi);
+    for (std::size_t k = 0; k < detail::kSineHullSlopes; ++k) {
+      const double a = detail::sineHullSlope(k);
+      double sampled_min = std::numeric_limits<double>::infinity(), sampled_max = -sampled_min;
+      for (int i = 0; i <= kSamples; ++i) {
+        const double theta = lo + (hi - lo) * i / kSamples;
+        const double g = std::sin(theta) - a * theta;
+        CHECK(g >= slabs[k].lower);
+        CHECK(g <= slabs[k].upper);
+        sampled_min = std::min(sampled_min, g);
+        sampled_max = std::max(sampled_max, g);
       }
-      cuts_checked += (cuts.upper[k] ? 1 : 0) + (cuts.lower[k] ? 1 : 0);
+      // Attained: a grid of step h <= π/2000 misses an extremum of g (|g''| <= 1) by at most h²/8.
+      CHECK(slabs[k].upper - sampled_max <= 1e-6);
+      CHECK(sampled_min - slabs[k].lower <= 1e-6);
+      CHECK(inner[k].lower >= slabs[k].lower);
+      CHECK(inner[k].upper <= slabs[k].upper);
     }
   }
-  CHECK(cuts_checked > 1000);
-  // On the cohesive region the upper tangents start where the tangent through (−π/2, −1) does
-  // (t* ≈ 0.6: sin t + 1 = cos t·(t + π/2)); below it they would cut the arc.
-  const detail::SineHullCuts cohesive = detail::sineHullCuts(-kPi / 2, kPi / 2);
-  for (std::size_t k = 0; k < detail::kSineHullPoints; ++k) {
-    const double t = detail::sineHullPoint(k);
-    const double clearance = std::sin(t) + 1.0 - std::cos(t) * (t + kPi / 2);
-    CHECK(cohesive.upper[k] == (clearance >= 1e-12));
+  // By hand on the cohesive region [−π/2, π/2]: slope 1 (the tangent at 0) gives sin θ − θ
+  // within ±(π/2 − 1); slope cos(π/4) has its maximum at θ = π/4 (sin = cos there), where
+  // sin θ − cos(π/4)·θ = (√2/2)(1 − π/4) ≈ 0.1517, above its value −1 + (√2/2)(π/2) ≈ 0.1107 at −π/2.
+  const detail::SineHullSlabs cohesive = detail::sineHullSlabs(-kPi / 2, kPi / 2);
+  CHECK(detail::sineHullSlope(0) == 1.0);
+  CHECK(cohesive[0].upper == Approx(kPi / 2 - 1).margin(1e-11));
+  CHECK(cohesive[0].lower == Approx(1 - kPi / 2).margin(1e-11));
+  bool quarter = false;  // the grid t_k = k·(π/2)/K has π/4 for every even K
+  for (std::size_t k = 0; k < detail::kSineHullSlopes; ++k) {
+    if (std::abs(detail::sineHullSlope(k) - std::sqrt(0.5)) > 1e-12) continue;
+    quarter = true;
+    CHECK(cohesive[k].upper == Approx(std::sqrt(0.5) * (1 - kPi / 4)).margin(1e-11));
+    CHECK(cohesive[k].lower == Approx(-std::sqrt(0.5) * (1 - kPi / 4)).margin(1e-11));
   }
+  CHECK(quarter);
 }
 
 TEST_CASE("cycle lines: a line is off every cycle exactly when removing it disconnects its ends", "[analysis][kvl]") {

@@ -88,11 +88,13 @@ class FlowRelaxation {
   // Maximize (sense = +1) or minimize (sense = -1) sum(coefficient * column). Terms on the
   // same column add up. Never throws; the status says what happened.
   [[nodiscard]] RelaxationOptimum optimize(std::span<const RelaxationTerm> objective, int sense);
-  // The same, started from `basis` (a CLP status array this objective ended on before; empty:
-  // from the last basis), which is then replaced by the final one. For re-solving the same
-  // objectives after bounds tightened (the angle-law fixpoint): the dual simplex from there.
+  // The same, started from `basis` (a CLP status array; empty: from the last basis), which is
+  // then replaced by the final one. For the angle-law fixpoint: `Dual` re-solves an objective
+  // from the basis it ended on before, after bounds tightened (still dual feasible, few
+  // pivots); `Primal` starts a new objective from the basis of a similar one.
+  enum class WarmStart { Dual, Primal };
   [[nodiscard]] RelaxationOptimum optimizeFrom(std::span<const RelaxationTerm> objective, int sense,
-                                               std::vector<unsigned char>& basis);
+                                               std::vector<unsigned char>& basis, WarmStart start = WarmStart::Dual);
 
   // Replaces the key line set: |P| <= pmax on exactly these lines (with the capacity rows,
   // if on, everywhere). Keeps the basis, so the next solve is warm-started.
@@ -120,7 +122,8 @@ class FlowRelaxation {
 
  private:
   struct Model;
-  RelaxationOptimum solve(std::span<const RelaxationTerm> objective, int sense, std::vector<unsigned char>* basis);
+  RelaxationOptimum solve(std::span<const RelaxationTerm> objective, int sense, std::vector<unsigned char>* basis,
+                          WarmStart start);
   void applyFlowBounds(std::size_t line);
   void applyCuts(std::size_t line);
 
