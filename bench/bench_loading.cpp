@@ -1,7 +1,7 @@
 // Loading benchmarks (issue 13 item 3): a generated 10,000-bus mesh file (bench/issue13-networks.sh,
 // path in $CEDPLAN_BENCH_NETWORK, default /tmp/issue13/mesh10000-1.yaml) read by parseNetwork, and
-// each of its stages on its own: text checks, YAML events to the located tree, the JSON document
-// and path index, the JSON-schema check, the network builder, checkNetwork.
+// each of its stages on its own: text checks, YAML events to the located tree, the path index
+// (and the .nan/.inf check), the JSON-schema check, the network builder, checkNetwork.
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
@@ -11,7 +11,7 @@
 
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/model/validation.hpp"
-#include "io/document_json.hpp"
+#include "io/located_document.hpp"
 #include "io/network_builder.hpp"
 #include "io/schema_validation.hpp"
 #include "io/text_checks.hpp"
@@ -51,23 +51,23 @@ void BM_Stage_YamlTree(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(io::detail::parseYamlTree(networkText()));
 }
 
-void BM_Stage_JsonDocument(benchmark::State& state) {
+void BM_Stage_LocatedDocument(benchmark::State& state) {
   const io::detail::YamlTree tree = io::detail::parseYamlTree(networkText());
-  for (auto _ : state) benchmark::DoNotOptimize(io::detail::toJsonDocument(tree.root));
+  for (auto _ : state) benchmark::DoNotOptimize(io::detail::locateDocument(tree));
 }
 
 void BM_Stage_Schema(benchmark::State& state) {
-  const io::detail::JsonDocument document = io::detail::toJsonDocument(io::detail::parseYamlTree(networkText()).root);
+  const io::detail::LocatedDocument document = io::detail::locateDocument(io::detail::parseYamlTree(networkText()));
   for (auto _ : state) benchmark::DoNotOptimize(io::detail::validateAgainstSchema(document));
 }
 
 void BM_Stage_BuildNetwork(benchmark::State& state) {
-  const io::detail::JsonDocument document = io::detail::toJsonDocument(io::detail::parseYamlTree(networkText()).root);
+  const io::detail::LocatedDocument document = io::detail::locateDocument(io::detail::parseYamlTree(networkText()));
   for (auto _ : state) benchmark::DoNotOptimize(io::detail::buildNetwork(document));
 }
 
 void BM_Stage_CheckNetwork(benchmark::State& state) {
-  const io::detail::JsonDocument document = io::detail::toJsonDocument(io::detail::parseYamlTree(networkText()).root);
+  const io::detail::LocatedDocument document = io::detail::locateDocument(io::detail::parseYamlTree(networkText()));
   const io::detail::BuiltNetwork built = io::detail::buildNetwork(document);
   for (auto _ : state) benchmark::DoNotOptimize(checkNetwork(*built.network));
 }
@@ -77,7 +77,7 @@ void BM_Stage_CheckNetwork(benchmark::State& state) {
 BENCHMARK(BM_ParseNetwork)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stage_TextChecks)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stage_YamlTree)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Stage_JsonDocument)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Stage_LocatedDocument)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stage_Schema)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stage_BuildNetwork)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Stage_CheckNetwork)->Unit(benchmark::kMillisecond);

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "cedplan/model/validation.hpp"
-#include "io/document_json.hpp"
+#include "io/located_document.hpp"
 #include "io/network_builder.hpp"
 #include "io/source_position.hpp"
 

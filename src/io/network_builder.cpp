@@ -10,61 +10,67 @@ namespace cedplan::io::detail {
 
 namespace {
 
-using nlohmann::json;
-
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
+bool isKind(const YamlNode* node, YamlNode::Kind kind) { return node != nullptr && node->kind == kind; }
+
+// The text of a string scalar (as the schema check sees it: .nan/.inf are strings too).
+std::optional<std::string> stringOf(const YamlNode* node) {
+  if (node == nullptr || !isJsonString(*node)) return std::nullopt;
+  return std::string(node->text);
+}
+
 // Bus ids are strings or integers; an integer id is its decimal text ("1").
-std::optional<std::string> idText(const json& object, const char* key) {
-  const auto it = object.find(key);
-  if (it == object.end()) return std::nullopt;
-  if (it->is_string()) return it->get<std::string>();
-  if (it->is_number_integer()) return std::to_string(it->get<std::int64_t>());
+std::optional<std::string> idText(const YamlNode& object, std::string_view key) {
+  const YamlNode* value = memberValue(&object, key);
+  if (value == nullptr) return std::nullopt;
+  if (isScalarOf(*value, ScalarType::Int)) return std::to_string(value->int_value);
+  return stringOf(value);
+}
+
+// A finite number: an integer or a finite float.
+std::optional<double> numberOf(const YamlNode* node) {
+  if (node == nullptr) return std::nullopt;
+  if (isScalarOf(*node, ScalarType::Int)) return static_cast<double>(node->int_value);
+  if (isFiniteFloat(*node)) return node->float_value;
   return std::nullopt;
 }
 
-double numberOr(const json& object, const char* key, double fallback) {
-  const auto it = object.find(key);
-  return it != object.end() && it->is_number() ? it->get<double>() : fallback;
+double numberOr(const YamlNode& object, std::string_view key, double fallback) {
+  return numberOf(memberValue(&object, key)).value_or(fallback);
 }
 
-std::optional<BusKind> kindOf(const json& bus) {
-  const auto it = bus.find("kind");
-  if (it == bus.end() || !it->is_string()) return std::nullopt;
-  return parseEnum<BusKind>(it->get<std::string>());
-}
-
-const json* member(const json& object, const char* key) {
-  if (!object.is_object()) return nullptr;
-  const auto it = object.find(key);
-  return it == object.end() ? nullptr : &*it;
+std::optional<BusKind> kindOf(const YamlNode& bus) {
+  const std::optional<std::string> kind = stringOf(memberValue(&bus, "kind"));
+  if (!kind) return std::nullopt;
+  return parseEnum<BusKind>(*kind);
 }
 
 class Builder {
  public:
-  explicit Builder(const JsonDocument& document) : document_(document) {}
+  explicit Builder(const LocatedDocument& document) : document_(document) {}
 
   BuiltNetwork build() {
-    const json& root = document_.json;
-    const json* buses = member(root, "buses");
-    if (!root.is_object() || buses == nullptr || !buses->is_array()) return std::move(result_);
-    const json* lines = member(root, "lines");
-    if (lines == nullptr || !lines->is_array()) result_.complete = false;
+    const YamlNode* root = document_.root();
+    const YamlNode* buses = memberValue(root, "buses");
+    if (!isKind(buses, YamlNode::Kind::Sequence)) return std::move(result_);
+    const YamlNode* lines = memberValue(root, "lines");
+    if (!isKind(lines, YamlNode::Kind::Sequence)) result_.complete = false;
     readBuses(*buses);
-    if (lines != nullptr && lines->is_array()) readLines(*lines);
-    if (const json* scenarios = member(root, "scenarios"); scenarios != nullptr && scenarios->is_array())
+    if (isKind(lines, YamlNode::Kind::Sequence)) readLines(*lines);
+    if (const YamlNode* scenarios = memberValue(root, "scenarios"); isKind(scenarios, YamlNode::Kind::Sequence))
       readScenarios(*scenarios);
-    const json* name = member(root, "name");
-    result_.network.emplace(name != nullptr && name->is_string() ? name->get<std::string>() : std::string(),
-                            std::move(buses_), std::move(lines_), std::move(scenarios_));
+    result_.network.emplace(stringOf(memberValue(root, "name")).value_or(std::string()), std::move(buses_),
+                            std::move(lines_), std::move(scenarios_));
     return std::move(result_);
   }
 
  private:
-  void readBuses(const json& buses) {
-    for (std::size_t i = 0; i < buses.size(); ++i) {
-      const json& entry = buses[i];
-      const std::optional<std::string> id = entry.is_object() ? idText(entry, "id") : std::nullopt;
+  void readBuses(const YamlNode& buses) {
+    for (std::size_t i = 0; i < buses.items.size(); ++i) {
+      const YamlNode& entry = *buses.items[i];
+      const bool is_object = entry.kind == YamlNode::Kind::Mapping;
+      const std::optional<std::string> id = is_object ? idText(entry, "id") : std::nullopt;
       if (!id) {
         result_.complete = false;
         all_bus_ids_known_ = false;
@@ -118,12 +124,13 @@ class Builder {
     return std::nullopt;
   }
 
-  void readLines(const json& lines) {
-    for (std::size_t i = 0; i < lines.size(); ++i) {
-      const json& entry = lines[i];
+  void readLines(const YamlNode& lines) {
+    for (std::size_t i = 0; i < lines.items.size(); ++i) {
+      const YamlNode& entry = *lines.items[i];
       const std::string position = std::to_string(i);
-      const std::optional<std::string> from_id = entry.is_object() ? idText(entry, "from") : std::nullopt;
-      const std::optional<std::string> to_id = entry.is_object() ? idText(entry, "to") : std::nullopt;
+      const bool is_object = entry.kind == YamlNode::Kind::Mapping;
+      const std::optional<std::string> from_id = is_object ? idText(entry, "from") : std::nullopt;
+      const std::optional<std::string> to_id = is_object ? idText(entry, "to") : std::nullopt;
       if (!from_id || !to_id) {
         result_.complete = false;
         continue;
@@ -155,8 +162,8 @@ class Builder {
     if (!entry || entry->node->kind != YamlNode::Kind::Mapping) return values;
     for (const YamlMember& item : entry->node->members) {
       DocumentPath item_path = path;
-      item_path.push_back(item.key);
-      const auto bus = resolve(item.key, item_path, PathIndex::Anchor::Key, referrer);
+      item_path.emplace_back(item.key);
+      const auto bus = resolve(std::string(item.key), item_path, PathIndex::Anchor::Key, referrer);
       const YamlNode& value = *item.value;
       const bool is_number = value.kind == YamlNode::Kind::Scalar &&
                              (value.scalar_type == ScalarType::Int || value.scalar_type == ScalarType::Float);
@@ -178,21 +185,20 @@ class Builder {
     return change;
   }
 
-  void readScenarios(const json& scenarios) {
-    for (std::size_t i = 0; i < scenarios.size(); ++i) {
-      const json& entry = scenarios[i];
-      if (!entry.is_object()) continue;
+  void readScenarios(const YamlNode& scenarios) {
+    for (std::size_t i = 0; i < scenarios.items.size(); ++i) {
+      const YamlNode& entry = *scenarios.items[i];
+      if (entry.kind != YamlNode::Kind::Mapping) continue;
       const std::string position = std::to_string(i);
       Scenario scenario;
-      const json* name = member(entry, "name");
-      scenario.name = name != nullptr && name->is_string() ? name->get<std::string>() : std::string();
+      scenario.name = stringOf(memberValue(&entry, "name")).value_or(std::string());
       scenario.duration = numberOr(entry, "duration", 0.0);
       const std::string referrer = "scenario '" + scenario.name + "'";
       scenario.initial = readChange({"scenarios", position, "initial"}, referrer);
-      if (const json* steps = member(entry, "steps"); steps != nullptr && steps->is_array()) {
-        for (std::size_t k = 0; k < steps->size(); ++k) {
-          const json& step_entry = (*steps)[k];
-          if (!step_entry.is_object()) continue;
+      if (const YamlNode* steps = memberValue(&entry, "steps"); isKind(steps, YamlNode::Kind::Sequence)) {
+        for (std::size_t k = 0; k < steps->items.size(); ++k) {
+          const YamlNode& step_entry = *steps->items[k];
+          if (step_entry.kind != YamlNode::Kind::Mapping) continue;
           ScenarioStep step;
           step.at = numberOr(step_entry, "at", 0.0);
           step.change = readChange({"scenarios", position, "steps", std::to_string(k)}, referrer);
@@ -204,7 +210,7 @@ class Builder {
     }
   }
 
-  const JsonDocument& document_;
+  const LocatedDocument& document_;
   BuiltNetwork result_;
   std::vector<Bus> buses_;
   std::vector<Line> lines_;
@@ -215,6 +221,6 @@ class Builder {
 
 }  // namespace
 
-BuiltNetwork buildNetwork(const JsonDocument& document) { return Builder(document).build(); }
+BuiltNetwork buildNetwork(const LocatedDocument& document) { return Builder(document).build(); }
 
 }  // namespace cedplan::io::detail

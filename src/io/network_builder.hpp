@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "cedplan/model/network.hpp"
-#include "io/document_json.hpp"
+#include "io/located_document.hpp"
 #include "io/source_position.hpp"
 
 namespace cedplan::io::detail {
@@ -21,6 +21,6 @@ struct BuiltNetwork {
   std::vector<DocumentPath> problem_paths;
 };
 
-[[nodiscard]] BuiltNetwork buildNetwork(const JsonDocument& document);
+[[nodiscard]] BuiltNetwork buildNetwork(const LocatedDocument& document);
 
 }  // namespace cedplan::io::detail

@@ -12,7 +12,7 @@
 #include <utility>
 
 #include "cedplan/model/validation.hpp"
-#include "io/document_json.hpp"
+#include "io/located_document.hpp"
 #include "io/input_limits.hpp"
 #include "io/model_problem_location.hpp"
 #include "io/network_builder.hpp"
@@ -54,9 +54,9 @@ StagesOutcome runStages(std::string_view text, const InputLimits& limits, Outsid
 
   io::detail::YamlTree tree = io::detail::parseYamlTree(text, limits);
   problems = std::move(tree.problems);
-  if (!tree.root) return outcome;
+  if (tree.root == nullptr) return outcome;
 
-  const io::detail::JsonDocument document = io::detail::toJsonDocument(std::move(tree.root));
+  const io::detail::LocatedDocument document = io::detail::locateDocument(std::move(tree));
   std::vector<DocumentPath> error_paths = document.non_finite_paths;
   problems.insert(problems.end(), document.problems.begin(), document.problems.end());
 
@@ -149,16 +149,19 @@ LoadResult readNetworkFile(const std::filesystem::path& path, const InputLimits&
     const auto status = std::filesystem::status(path, ec);
     if (ec || !std::filesystem::exists(status)) return failure(file, "cannot open the file: no such file", "a readable file");
     if (std::filesystem::is_directory(status)) return failure(file, "cannot read the file: it is a directory", "a network file");
+    std::size_t expected_size = 0;
     if (std::filesystem::is_regular_file(status)) {
       const auto size = std::filesystem::file_size(path, ec);
       if (!ec && size > limits.max_bytes) {
         io::detail::LocatedProblem problem = io::detail::fileTooLarge(size, limits.max_bytes);
         return failure(file, std::move(problem.what), std::move(problem.expected));
       }
+      if (!ec) expected_size = static_cast<std::size_t>(size);
     }
     std::ifstream input(path, std::ios::binary);
     if (!input) return failure(file, std::string("cannot open the file: ") + std::strerror(errno), "a readable file");
     std::string text;
+    text.reserve(expected_size + 1);  // a regular file is read without growing the string
     // Read at most one byte past the limit, so that a pipe or device cannot exhaust memory.
     std::vector<char> buffer(1 << 16);
     while (input && text.size() <= limits.max_bytes) {

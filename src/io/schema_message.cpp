@@ -67,35 +67,15 @@ std::string withDescription(const std::string& key, const std::string& descripti
 
 }  // namespace
 
-const nlohmann::json* SchemaMessages::valueAt(const DocumentPath& path) const {
-  const nlohmann::json* current = &document_.json;
-  for (const std::string& segment : path) {
-    if (current->is_object()) {
-      const auto it = current->find(segment);
-      if (it == current->end()) return nullptr;
-      current = &*it;
-    } else if (current->is_array()) {
-      std::size_t index = 0;
-      try {
-        index = std::stoul(segment);
-      } catch (const std::exception&) {
-        return nullptr;
-      }
-      if (index >= current->size()) return nullptr;
-      current = &(*current)[index];
-    } else {
-      return nullptr;
-    }
-  }
-  return current;
+const YamlNode* SchemaMessages::valueAt(const DocumentPath& path) const {
+  const std::optional<PathIndex::Entry> entry = document_.index.find(path);
+  return entry ? entry->node : nullptr;
 }
 
 std::string SchemaMessages::busKindAt(const DocumentPath& path) const {
   if (path.size() != 2 || path[0] != "buses") return "";
-  const nlohmann::json* bus = valueAt(path);
-  if (bus == nullptr || !bus->is_object()) return "";
-  const auto kind = bus->find("kind");
-  return kind != bus->end() && kind->is_string() ? kind->get<std::string>() : "";
+  const YamlNode* kind = memberValue(valueAt(path), "kind");
+  return kind != nullptr && isJsonString(*kind) ? std::string(kind->text) : "";
 }
 
 bool SchemaMessages::underNonFinite(const DocumentPath& path) const {
@@ -104,7 +84,7 @@ bool SchemaMessages::underNonFinite(const DocumentPath& path) const {
   return false;
 }
 
-SchemaMessages::SchemaMessages(const nlohmann::ordered_json& schema, const JsonDocument& document,
+SchemaMessages::SchemaMessages(const nlohmann::ordered_json& schema, const LocatedDocument& document,
                                const std::vector<RawSchemaError>& all)
     : walker_(schema), document_(document) {
   for (const RawSchemaError& error : all) error_paths_.insert(error.path);
@@ -163,13 +143,13 @@ std::vector<SchemaProblem> SchemaMessages::unknownKeys(const DocumentPath& objec
   if (subschema == nullptr || !entry) return problems;
   const std::vector<std::string> allowed = walker_.propertyNames(*subschema);
   for (const YamlMember& member : entry->node->members) {
-    if (walker_.isProperty(*subschema, member.key)) continue;
+    const std::string key(member.key);
+    if (walker_.isProperty(*subschema, key)) continue;
     DocumentPath key_path = object_path;
-    key_path.push_back(member.key);
-    problems.push_back(
-        located(std::move(key_path), PathIndex::Anchor::Key, "unknown key '" + member.key + "'",
-                "expected one of " + joinNames(allowed) + " (keys are case-sensitive)" +
-                    suggestion(member.key, allowed)));
+    key_path.push_back(key);
+    problems.push_back(located(std::move(key_path), PathIndex::Anchor::Key, "unknown key '" + key + "'",
+                               "expected one of " + joinNames(allowed) + " (keys are case-sensitive)" +
+                                   suggestion(key, allowed)));
   }
   return problems;
 }
@@ -213,7 +193,7 @@ SchemaProblem SchemaMessages::wrongType(const DocumentPath& path) const {
 SchemaProblem SchemaMessages::outOfRange(const DocumentPath& path) const {
   const nlohmann::ordered_json* subschema = walker_.at(path);
   const std::optional<PathIndex::Entry> entry = document_.index.find(path);
-  const std::string value = entry.has_value() ? entry->node->text : "?";
+  const std::string value = entry.has_value() ? std::string(entry->node->text) : "?";
   const std::string key = path.empty() ? "value" : path.back();
   std::string rule = "a value within range";
   if (subschema != nullptr) {

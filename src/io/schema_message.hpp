@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "io/document_json.hpp"
+#include "io/located_document.hpp"
 #include "io/schema_walker.hpp"
 #include "io/source_position.hpp"
 
@@ -26,7 +26,7 @@ struct SchemaProblem {
 
 class SchemaMessages {
  public:
-  SchemaMessages(const nlohmann::ordered_json& schema, const JsonDocument& document,
+  SchemaMessages(const nlohmann::ordered_json& schema, const LocatedDocument& document,
                  const std::vector<RawSchemaError>& all);
 
   // Zero or more problems for one valijson error; summary errors are dropped
@@ -34,7 +34,7 @@ class SchemaMessages {
   [[nodiscard]] std::vector<SchemaProblem> rewrite(const RawSchemaError& error) const;
 
  private:
-  [[nodiscard]] const nlohmann::json* valueAt(const DocumentPath& path) const;
+  [[nodiscard]] const YamlNode* valueAt(const DocumentPath& path) const;
   [[nodiscard]] std::string busKindAt(const DocumentPath& path) const;  // "" unless a bus with a kind
   [[nodiscard]] bool underNonFinite(const DocumentPath& path) const;
   [[nodiscard]] bool hasErrorBelow(const DocumentPath& path) const;
@@ -51,7 +51,7 @@ class SchemaMessages {
   [[nodiscard]] SchemaProblem tooFewItems(const DocumentPath& path) const;
 
   SchemaWalker walker_;
-  const JsonDocument& document_;
+  const LocatedDocument& document_;
   std::set<DocumentPath> error_paths_;  // of all valijson errors, for prefix queries
 };
 

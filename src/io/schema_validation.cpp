@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "io/embedded_schema.hpp"
+#include "io/schema_adapter.hpp"
 #include "io/schema_message.hpp"
 
 namespace cedplan::io::detail {
@@ -32,16 +33,34 @@ DocumentPath toDocumentPath(const std::vector<std::string>& context) {
   return path;
 }
 
-std::vector<RawSchemaError> runValijson(const nlohmann::json& document) {
-  const nlohmann::json schema_json = nlohmann::json::parse(networkSchemaText());
+// The embedded schema, parsed and compiled once per process (validation only reads it).
+struct CompiledSchema {
+  CompiledSchema() {
+    const nlohmann::json schema_json = nlohmann::json::parse(networkSchemaText());
+    valijson::SchemaParser parser;
+    parser.populateSchema(valijson::adapters::NlohmannJsonAdapter(schema_json), schema);
+  }
   valijson::Schema schema;
-  valijson::SchemaParser parser;
-  const valijson::adapters::NlohmannJsonAdapter schema_adapter(schema_json);
-  parser.populateSchema(schema_adapter, schema);
+};
 
+const valijson::Schema& compiledSchema() {
+  static const CompiledSchema compiled;
+  return compiled.schema;
+}
+
+const nlohmann::ordered_json& schemaForMessages() {
+  static const nlohmann::ordered_json schema = nlohmann::ordered_json::parse(networkSchemaText());
+  return schema;
+}
+
+std::vector<RawSchemaError> runValijson(const LocatedDocument& document) {
+  const valijson::Schema& schema = compiledSchema();
+  const YamlTreeAdapter target({document.root(), &document.index});
   valijson::Validator validator;
+  // A valid document (the usual case) is checked without collecting results: valijson then
+  // stops at the first error, and only an invalid document is checked again for all of them.
+  if (validator.validate(schema, target, nullptr)) return {};
   valijson::ValidationResults results;
-  const valijson::adapters::NlohmannJsonAdapter target(document);
   validator.validate(schema, target, &results);
 
   std::vector<RawSchemaError> errors;
@@ -51,19 +70,20 @@ std::vector<RawSchemaError> runValijson(const nlohmann::json& document) {
 
 }  // namespace
 
-SchemaReport validateAgainstSchema(const JsonDocument& document) {
+SchemaReport validateAgainstSchema(const LocatedDocument& document) {
   SchemaReport report;
+  if (document.root() == nullptr) return report;
   std::vector<RawSchemaError> raw;
   try {
-    raw = runValijson(document.json);
+    raw = runValijson(document);
   } catch (const std::exception& e) {
     report.problems.push_back({{0, 0}, std::string("internal error: the embedded schema failed: ") + e.what(), "",
                                "a valid schemas/network.schema.json"});
     report.error_paths.push_back({});
     return report;
   }
-  const nlohmann::ordered_json schema = nlohmann::ordered_json::parse(networkSchemaText());
-  const SchemaMessages messages(schema, document, raw);
+  if (raw.empty()) return report;
+  const SchemaMessages messages(schemaForMessages(), document, raw);
   std::set<std::pair<DocumentPath, std::string>> seen;
   for (const RawSchemaError& error : raw) {
     for (SchemaProblem& problem : messages.rewrite(error)) {

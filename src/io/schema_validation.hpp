@@ -3,7 +3,7 @@
 // rewritten into a located, specific message.
 #include <vector>
 
-#include "io/document_json.hpp"
+#include "io/located_document.hpp"
 #include "io/source_position.hpp"
 
 namespace cedplan::io::detail {
@@ -13,6 +13,6 @@ struct SchemaReport {
   std::vector<DocumentPath> error_paths;  // the offending key of each problem
 };
 
-[[nodiscard]] SchemaReport validateAgainstSchema(const JsonDocument& document);
+[[nodiscard]] SchemaReport validateAgainstSchema(const LocatedDocument& document);
 
 }  // namespace cedplan::io::detail

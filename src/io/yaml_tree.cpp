@@ -5,7 +5,9 @@
 #include <yaml-cpp/mark.h>
 #include <yaml-cpp/parser.h>
 
+#include <algorithm>
 #include <exception>
+#include <new>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -13,6 +15,7 @@
 #include <unordered_map>
 #include <utility>
 
+#include "io/huge_page_resource.hpp"
 #include "io/input_limits.hpp"
 #include "io/plain_yaml_reader.hpp"
 #include "io/yaml_scalar.hpp"
@@ -32,19 +35,25 @@ struct FatalTreeError {
   LocatedProblem problem;
 };
 
-// Builds a YamlNode tree from parser events.
+// Builds a YamlNode tree from parser events. A node is kept in the storage once it is complete;
+// mapping keys become member keys and are not kept as nodes.
 class TreeBuilder final : public YAML::EventHandler {
  public:
   TreeBuilder(std::string_view text, const InputLimits& limits, std::vector<LocatedProblem>& problems)
-      : text_(text), limits_(limits), max_nodes_(maxDocumentNodes(limits)), problems_(problems) {}
+      : text_(text),
+        limits_(limits),
+        max_nodes_(maxDocumentNodes(limits)),
+        problems_(problems),
+        storage_(std::make_shared<YamlStorage>(text.size())) {}
 
-  [[nodiscard]] YamlNodePtr root() const { return root_; }
+  [[nodiscard]] const YamlNode* root() const { return root_; }
+  [[nodiscard]] std::shared_ptr<const YamlStorage> storage() const { return storage_; }
   // Where the parser was, for syntax errors: the key path of the innermost open node.
   [[nodiscard]] std::string currentPath() const {
     std::string path;
     for (const OpenNode& open : stack_) {
-      if (open.node->kind == YamlNode::Kind::Sequence) {
-        path += '[' + std::to_string(open.node->items.size()) + ']';
+      if (open.node.kind == YamlNode::Kind::Sequence) {
+        path += '[' + std::to_string(open.items.size()) + ']';
       } else if (open.pending_key) {
         if (!path.empty()) path += '.';
         path += open.pending_key->key;
@@ -58,9 +67,9 @@ class TreeBuilder final : public YAML::EventHandler {
   void OnDocumentEnd() override {}
 
   void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
-    auto node = newNode(YamlNode::Kind::Scalar, mark);
-    node->scalar_type = ScalarType::Null;
-    complete(std::move(node), anchor);
+    YamlNode node = newNode(YamlNode::Kind::Scalar, mark);
+    node.scalar_type = ScalarType::Null;
+    complete(node, anchor);
   }
 
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
@@ -70,7 +79,7 @@ class TreeBuilder final : public YAML::EventHandler {
                             "an alias may only refer to a node that is already complete"}};
     used_aliases_ = true;
     countNodes(it->second->expanded_size, mark);
-    attach(it->second, mark);
+    attachAt(it->second, toPosition(mark));
   }
 
   void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
@@ -78,22 +87,24 @@ class TreeBuilder final : public YAML::EventHandler {
     if (tag == "!" && !isTerminatedQuote(mark))
       throw FatalTreeError{{toPosition(mark), "unterminated quoted string", currentPath(),
                             "a closing quote before the end of the file"}};
-    auto node = newNode(YamlNode::Kind::Scalar, mark);
-    node->text = value;
+    YamlNode node = newNode(YamlNode::Kind::Scalar, mark);
+    node.text = value;  // a view of the event's text until complete() stores it
     // After the YAML escapes are decoded ("\e", "\u202e"): names and ids are printable text.
+    std::string escaped;
     if (const auto bad = firstUnprintable(value)) {
       problems_.push_back({toPosition(mark), "control character " + codePointName(bad->code) + " in a string",
                            currentPath(),
                            "printable text: names and ids may not hold control characters, line breaks or "
                            "bidirectional overrides"});
-      node->text = escapeUnprintable(value);
+      escaped = escapeUnprintable(value);
+      node.text = escaped;
     }
-    if (const auto error = resolveScalar(*node, tag)) {
+    if (const auto error = resolveScalar(node, tag)) {
       problems_.push_back({toPosition(mark), *error, currentPath(),
                            "plain or quoted scalars (tags !!str, !!int, !!float, !!bool, !!null)"});
-      node->scalar_type = ScalarType::String;
+      node.scalar_type = ScalarType::String;
     }
-    complete(std::move(node), anchor);
+    complete(node, anchor);
   }
 
   void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
@@ -110,22 +121,26 @@ class TreeBuilder final : public YAML::EventHandler {
 
  private:
   struct PendingKey {
-    std::string key;
+    std::string_view key;  // in the storage
     Position position;
     bool usable = true;  // false for a non-scalar key (already reported)
   };
+  // A list or mapping being read: its children gather here and are copied to the storage, in
+  // one array, when it closes. Closed entries are kept in spare_ to reuse their capacity.
   struct OpenNode {
-    std::shared_ptr<YamlNode> node;
+    YamlNode node;
     YAML::anchor_t anchor = 0;
-    std::optional<PendingKey> pending_key;             // mappings: key waiting for its value
+    std::optional<PendingKey> pending_key;  // mappings: key waiting for its value
+    std::vector<const YamlNode*> items;
+    std::vector<YamlMember> members;
     // Mappings of more than kLinearKeySearch keys: key -> member; smaller ones search `members`.
-    std::unordered_map<std::string, std::size_t> keys;
+    std::unordered_map<std::string_view, std::size_t> keys;
   };
   static constexpr std::size_t kLinearKeySearch = 16;
 
   // The member of the open mapping with this key, if any.
-  [[nodiscard]] static const YamlMember* findMember(const OpenNode& open, const std::string& key) {
-    const std::vector<YamlMember>& members = open.node->members;
+  [[nodiscard]] static const YamlMember* findMember(const OpenNode& open, std::string_view key) {
+    const std::vector<YamlMember>& members = open.members;
     if (members.size() <= kLinearKeySearch) {
       for (const YamlMember& m : members)
         if (m.key == key) return &m;
@@ -135,9 +150,9 @@ class TreeBuilder final : public YAML::EventHandler {
     return it == open.keys.end() ? nullptr : &members[it->second];
   }
 
-  static void addMember(OpenNode& open, YamlMember member) {
-    std::vector<YamlMember>& members = open.node->members;
-    members.push_back(std::move(member));
+  static void addMember(OpenNode& open, const YamlMember& member) {
+    std::vector<YamlMember>& members = open.members;
+    members.push_back(member);
     if (members.size() == kLinearKeySearch + 1) {
       for (std::size_t i = 0; i < members.size(); ++i) open.keys.emplace(members[i].key, i);
     } else if (members.size() > kLinearKeySearch + 1) {
@@ -165,11 +180,11 @@ class TreeBuilder final : public YAML::EventHandler {
     return false;
   }
 
-  std::shared_ptr<YamlNode> newNode(YamlNode::Kind kind, const YAML::Mark& mark) {
+  YamlNode newNode(YamlNode::Kind kind, const YAML::Mark& mark) {
     countNodes(1, mark);
-    auto node = std::make_shared<YamlNode>();
-    node->kind = kind;
-    node->position = toPosition(mark);
+    YamlNode node;
+    node.kind = kind;
+    node.position = toPosition(mark);
     return node;
   }
 
@@ -189,13 +204,13 @@ class TreeBuilder final : public YAML::EventHandler {
   // oversized network is refused before it is built.
   void countElement(const OpenNode& list, Position position) {
     if (stack_.size() != 2 || !stack_[0].pending_key) return;
-    const std::string& key = stack_[0].pending_key->key;
+    const std::string_view key = stack_[0].pending_key->key;
     const bool buses = key == "buses";
     if (!buses && key != "lines") return;
     const std::size_t limit = buses ? limits_.max_buses : limits_.max_lines;
-    if (list.node->items.size() < limit) return;
+    if (list.items.size() < limit) return;
     const std::string what = buses ? "buses" : "lines";
-    throw FatalTreeError{{position, "too many " + what + " (more than " + std::to_string(limit) + ")", key,
+    throw FatalTreeError{{position, "too many " + what + " (more than " + std::to_string(limit) + ")", std::string(key),
                           "at most " + std::to_string(limit) + " " + what + " (the network size limit; raise it with --max-" +
                               what + ")"}};
   }
@@ -209,55 +224,80 @@ class TreeBuilder final : public YAML::EventHandler {
     if (!standard_tag)
       problems_.push_back({toPosition(mark), "unsupported tag '" + tag + "'", currentPath(),
                            "untagged lists and mappings"});
-    stack_.push_back({newNode(kind, mark), anchor, std::nullopt, {}});
+    const YamlNode node = newNode(kind, mark);
+    if (spare_.empty()) {
+      stack_.emplace_back();
+    } else {
+      stack_.push_back(std::move(spare_.back()));
+      spare_.pop_back();
+    }
+    OpenNode& entry = stack_.back();
+    entry.node = node;
+    entry.anchor = anchor;
+    entry.pending_key.reset();
+    entry.items.clear();
+    entry.members.clear();
+    entry.keys.clear();
   }
 
   void close() {
-    OpenNode done = std::move(stack_.back());
+    OpenNode& done = stack_.back();
+    YamlNode node = done.node;
+    node.items = storage_->copyArray(done.items);
+    node.members = storage_->copyArray(done.members);
+    const YAML::anchor_t anchor = done.anchor;
+    spare_.push_back(std::move(done));
     stack_.pop_back();
-    complete(std::move(done.node), done.anchor);
+    complete(node, anchor);
   }
 
-  void complete(std::shared_ptr<YamlNode> node, YAML::anchor_t anchor) {
-    const Position position = node->position;
-    YamlNodePtr finished = std::move(node);
-    if (anchor != 0) anchors_[anchor] = finished;
-    attachAt(std::move(finished), position);
+  // A complete node: the pending key of the open mapping (not kept as a node unless anchored),
+  // or a value kept in the storage and attached to its parent.
+  void complete(YamlNode& node, YAML::anchor_t anchor) {
+    const bool is_key = !stack_.empty() && stack_.back().node.kind == YamlNode::Kind::Mapping &&
+                        !stack_.back().pending_key;
+    if (is_key && anchor == 0) {
+      stack_.back().node.expanded_size += node.expanded_size;
+      stack_.back().pending_key = keyOf(node, node.position);
+      return;
+    }
+    node.text = storage_->copyText(node.text);
+    const YamlNode* stored = storage_->add(node);
+    if (anchor != 0) anchors_[anchor] = stored;
+    attachAt(stored, node.position);
   }
 
-  void attach(YamlNodePtr node, const YAML::Mark& mark) { attachAt(std::move(node), toPosition(mark)); }
-
-  void attachAt(YamlNodePtr node, Position position) {
+  void attachAt(const YamlNode* node, Position position) {
     if (stack_.empty()) {
-      if (!root_) root_ = std::move(node);
+      if (root_ == nullptr) root_ = node;
       return;
     }
     OpenNode& parent = stack_.back();
-    parent.node->expanded_size += node->expanded_size;
-    if (parent.node->kind == YamlNode::Kind::Sequence) {
+    parent.node.expanded_size += node->expanded_size;
+    if (parent.node.kind == YamlNode::Kind::Sequence) {
       countElement(parent, position);
-      parent.node->items.push_back(std::move(node));
+      parent.items.push_back(node);
       return;
     }
     if (!parent.pending_key) {
       parent.pending_key = keyOf(*node, position);
       return;
     }
-    PendingKey key = std::move(*parent.pending_key);
+    const PendingKey key = *parent.pending_key;
     parent.pending_key.reset();
     if (!key.usable) return;
     if (const YamlMember* first = findMember(parent, key.key)) {
-      problems_.push_back({key.position, "duplicate key '" + key.key + "'", currentPathWith(key.key),
+      problems_.push_back({key.position, "duplicate key '" + std::string(key.key) + "'", currentPathWith(key.key),
                            "each key once per mapping (first given at line " + std::to_string(first->key_position.line) +
                                ", column " + std::to_string(first->key_position.column) + ")"});
       return;
     }
-    addMember(parent, {std::move(key.key), key.position, std::move(node)});
+    addMember(parent, {key.key, key.position, node});
   }
 
-  std::string currentPathWith(const std::string& key) const {
+  std::string currentPathWith(std::string_view key) const {
     const std::string base = currentPath();
-    return base.empty() ? key : base + '.' + key;
+    return base.empty() ? std::string(key) : base + '.' + std::string(key);
   }
 
   PendingKey keyOf(const YamlNode& node, Position position) {
@@ -266,17 +306,19 @@ class TreeBuilder final : public YAML::EventHandler {
                            "keys are plain scalars such as 'pmax' or a bus id"});
       return {"", position, false};
     }
-    if (node.scalar_type == ScalarType::Int) return {std::to_string(node.int_value), position, true};
-    return {node.text, position, true};
+    if (node.scalar_type == ScalarType::Int) return {storage_->copyText(std::to_string(node.int_value)), position, true};
+    return {storage_->copyText(node.text), position, true};
   }
 
   std::string_view text_;
   InputLimits limits_;
   std::size_t max_nodes_;
   std::vector<LocatedProblem>& problems_;
+  std::shared_ptr<YamlStorage> storage_;
   std::vector<OpenNode> stack_;
-  std::map<YAML::anchor_t, YamlNodePtr> anchors_;
-  YamlNodePtr root_;
+  std::vector<OpenNode> spare_;
+  std::map<YAML::anchor_t, const YamlNode*> anchors_;
+  const YamlNode* root_ = nullptr;
   std::size_t expanded_nodes_ = 0;
   bool used_aliases_ = false;
 };
@@ -332,12 +374,29 @@ std::optional<YamlTree> readPlainTree(std::string_view text, const InputLimits& 
   } catch (const FatalTreeError&) {
     return std::nullopt;
   }
-  if (!tree.problems.empty() || !builder.root()) return std::nullopt;
+  if (!tree.problems.empty() || builder.root() == nullptr) return std::nullopt;
   tree.root = builder.root();
+  tree.storage = builder.storage();
   return tree;
 }
 
 }  // namespace
+
+YamlStorage::YamlStorage(std::size_t text_size)
+    // About 12 bytes of nodes, arrays and text per byte of input; the arena grows from there.
+    : arena_(std::max<std::size_t>(4096, text_size * 4), &hugePageResource()) {}
+
+std::string_view YamlStorage::copyText(std::string_view text) {
+  if (text.empty()) return {};
+  char* copy = static_cast<char*>(arena_.allocate(text.size(), 1));
+  std::copy(text.begin(), text.end(), copy);
+  return {copy, text.size()};
+}
+
+const YamlNode* YamlStorage::add(const YamlNode& node) {
+  void* place = arena_.allocate(sizeof(YamlNode), alignof(YamlNode));
+  return new (place) YamlNode(node);
+}
 
 YamlTree parseYamlTree(std::string_view text, const InputLimits& limits, YamlReading reading) {
   if (reading == YamlReading::PlainFirst)
@@ -357,11 +416,12 @@ YamlTree parseYamlTree(std::string_view text, const InputLimits& limits, YamlRea
       tree.problems.push_back(e.problem);
       return tree;
     }
-    if (!has_document || !builder.root()) {
+    if (!has_document || builder.root() == nullptr) {
       tree.problems.push_back({{1, 1}, "the file holds no YAML document", "", "a network description (SPEC §10)"});
       return tree;
     }
     tree.root = builder.root();
+    tree.storage = builder.storage();
     DocumentProbe probe;
     try {
       (void)parser.HandleNextDocument(probe);
@@ -385,7 +445,8 @@ std::string describeValue(const YamlNode& node) {
     case YamlNode::Kind::Scalar: break;
   }
   constexpr std::size_t kShown = 40;
-  const std::string shown = node.text.size() > kShown ? node.text.substr(0, kShown) + "..." : node.text;
+  const std::string shown =
+      node.text.size() > kShown ? std::string(node.text.substr(0, kShown)) + "..." : std::string(node.text);
   switch (node.scalar_type) {
     case ScalarType::Null: return "nothing (null)";
     case ScalarType::Bool: return "boolean " + shown;

@@ -49,7 +49,7 @@ void requireSameNode(const YamlNode& a, const YamlNode& b, const std::string& wh
     REQUIRE(a.members[i].key == b.members[i].key);
     REQUIRE(a.members[i].key_position.line == b.members[i].key_position.line);
     REQUIRE(a.members[i].key_position.column == b.members[i].key_position.column);
-    requireSameNode(*a.members[i].value, *b.members[i].value, where + "." + a.members[i].key);
+    requireSameNode(*a.members[i].value, *b.members[i].value, where + "." + std::string(a.members[i].key));
   }
 }
 

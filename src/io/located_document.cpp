@@ -1,4 +1,4 @@
-#include "io/document_json.hpp"
+#include "io/located_document.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,57 +7,6 @@
 namespace cedplan::io::detail {
 
 namespace {
-
-class Converter {
- public:
-  explicit Converter(JsonDocument& document) : document_(document) {}
-
-  nlohmann::json convert(const YamlNode& node, DocumentPath& path) {
-    switch (node.kind) {
-      case YamlNode::Kind::Sequence: {
-        nlohmann::json array = nlohmann::json::array();
-        for (std::size_t i = 0; i < node.items.size(); ++i) {
-          path.push_back(std::to_string(i));
-          array.push_back(convert(*node.items[i], path));
-          path.pop_back();
-        }
-        return array;
-      }
-      case YamlNode::Kind::Mapping: {
-        nlohmann::json object = nlohmann::json::object();
-        for (const YamlMember& member : node.members) {
-          path.push_back(member.key);
-          object[member.key] = convert(*member.value, path);
-          path.pop_back();
-        }
-        return object;
-      }
-      case YamlNode::Kind::Scalar: return scalar(node, path);
-    }
-    return nullptr;
-  }
-
- private:
-  nlohmann::json scalar(const YamlNode& node, const DocumentPath& path) {
-    switch (node.scalar_type) {
-      case ScalarType::Null: return nullptr;
-      case ScalarType::Bool: return node.bool_value;
-      case ScalarType::Int: return node.int_value;
-      case ScalarType::String: return node.text;
-      case ScalarType::Float:
-        if (std::isfinite(node.float_value)) return node.float_value;
-        document_.problems.push_back({document_.index.position(path, PathIndex::Anchor::Value),
-                                      "value " + node.text + " is not a finite number",
-                                      document_.index.keyText(path),
-                                      "a finite number (NaN and infinities are not accepted in input files)"});
-        document_.non_finite_paths.push_back(path);
-        return node.text;  // placeholder; schema errors at this path are suppressed
-    }
-    return nullptr;
-  }
-
-  JsonDocument& document_;
-};
 
 bool isIndex(const std::string& segment) {
   return !segment.empty() && std::all_of(segment.begin(), segment.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -87,12 +36,12 @@ void PathIndex::indexLargeMappings(const YamlNode& node) {
         continue;  // an alias to a mapping already indexed
       }
     }
-    for (const YamlNodePtr& item : current->items) pending.push_back(item.get());
-    for (const YamlMember& m : current->members) pending.push_back(m.value.get());
+    for (const YamlNode* item : current->items) pending.push_back(item);
+    for (const YamlMember& m : current->members) pending.push_back(m.value);
   }
 }
 
-const YamlMember* PathIndex::member(const YamlNode& mapping, const std::string& key) const {
+const YamlMember* PathIndex::member(const YamlNode& mapping, std::string_view key) const {
   if (const auto large = large_mappings_.find(&mapping); large != large_mappings_.end()) {
     const auto it = large->second.find(key);
     return it == large->second.end() ? nullptr : &mapping.members[it->second];
@@ -112,11 +61,11 @@ std::optional<PathIndex::Entry> PathIndex::find(const DocumentPath& path) const 
       if (!isIndex(segment) || (segment.size() > 1 && segment[0] == '0') || segment.size() > 18) return std::nullopt;
       const std::size_t i = std::stoull(segment);
       if (i >= node.items.size()) return std::nullopt;
-      entry = {node.items[i].get(), false, {}};
+      entry = {node.items[i], false, {}};
     } else if (node.kind == YamlNode::Kind::Mapping) {
       const YamlMember* m = member(node, segment);
       if (m == nullptr) return std::nullopt;
-      entry = {m->value.get(), true, m->key_position};
+      entry = {m->value, true, m->key_position};
     } else {
       return std::nullopt;
     }
@@ -158,15 +107,74 @@ std::string PathIndex::keyText(const DocumentPath& path) const {
   return text;
 }
 
-JsonDocument toJsonDocument(YamlNodePtr root) {
-  JsonDocument document;
-  document.root = std::move(root);
-  if (!document.root) return document;
-  document.index = PathIndex(document.root.get());
-  DocumentPath path;
-  Converter converter(document);
-  document.json = converter.convert(*document.root, path);
+namespace {
+
+// The .nan/.inf scalars of the tree, in document order, each with its path.
+class NonFiniteFinder {
+ public:
+  explicit NonFiniteFinder(LocatedDocument& document) : document_(document) {}
+
+  void visit(const YamlNode& node) {
+    switch (node.kind) {
+      case YamlNode::Kind::Sequence:
+        for (std::size_t i = 0; i < node.items.size(); ++i) {
+          path_.push_back({{}, i, true});
+          visit(*node.items[i]);
+          path_.pop_back();
+        }
+        return;
+      case YamlNode::Kind::Mapping:
+        for (const YamlMember& member : node.members) {
+          path_.push_back({member.key, 0, false});
+          visit(*member.value);
+          path_.pop_back();
+        }
+        return;
+      case YamlNode::Kind::Scalar:
+        if (node.scalar_type == ScalarType::Float && !std::isfinite(node.float_value)) report(node);
+        return;
+    }
+  }
+
+ private:
+  struct Segment {
+    std::string_view key;
+    std::size_t index = 0;
+    bool is_index = false;
+  };
+
+  void report(const YamlNode& node) {
+    DocumentPath path;
+    path.reserve(path_.size());
+    for (const Segment& segment : path_)
+      path.push_back(segment.is_index ? std::to_string(segment.index) : std::string(segment.key));
+    document_.problems.push_back({document_.index.position(path, PathIndex::Anchor::Value),
+                                  "value " + std::string(node.text) + " is not a finite number",
+                                  document_.index.keyText(path),
+                                  "a finite number (NaN and infinities are not accepted in input files)"});
+    document_.non_finite_paths.push_back(std::move(path));
+  }
+
+  LocatedDocument& document_;
+  std::vector<Segment> path_;
+};
+
+}  // namespace
+
+LocatedDocument locateDocument(YamlTree tree) {
+  LocatedDocument document;
+  document.tree = std::move(tree);
+  if (document.root() == nullptr) return document;
+  document.index = PathIndex(document.root());
+  NonFiniteFinder(document).visit(*document.root());
   return document;
+}
+
+const YamlNode* memberValue(const YamlNode* mapping, std::string_view key) {
+  if (mapping == nullptr || mapping->kind != YamlNode::Kind::Mapping) return nullptr;
+  for (const YamlMember& m : mapping->members)
+    if (m.key == key) return m.value;
+  return nullptr;
 }
 
 bool startsWith(const DocumentPath& path, const DocumentPath& prefix) {
