@@ -18,6 +18,7 @@ packages=(
   coinor-libclp-dev              # linear programs (stress scenarios, LP bounds)
   catch2                         # tests (Catch2 v2)
   jq python3                     # the tutorials read JSON with them; python3 also checks screenshots
+  parallel                       # GNU parallel: batch --shard across processes (docs/batch.md, its test)
 )
 
 missing=()

@@ -1,9 +1,11 @@
 // `cedplan batch`: a header line, then one line per input, errors isolated, resumable, shardable,
 // deterministic; it only appends to its own files, with the same options, and redoes changed inputs.
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -188,4 +190,61 @@ TEST_CASE("batch resume designs an input again when its file changed since its r
   CHECK(rows[0]["file"] == other);  // kept, in place
   CHECK(rows[1]["file"] == net);    // designed again, appended
   CHECK(rows[1]["status"] == "invalid_input");
+}
+
+namespace {
+
+// The merge program of docs/batch.md (its ```awk block), so that the page's tool is the tested one.
+std::string mergeProgramOfDocs() {
+  const std::string doc = slurp(sourcePath("docs/batch.md"));
+  const std::size_t start = doc.find("```awk\n");
+  REQUIRE(start != std::string::npos);
+  const std::size_t body = start + 7;
+  const std::size_t end = doc.find("```\n", body);
+  REQUIRE(end != std::string::npos);
+  return doc.substr(body, end - body);
+}
+
+// Runs `command` under sh; its exit status.
+int shell(const std::string& command) {
+  const int status = std::system(command.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_CASE("batch shards under GNU parallel, merged by docs/batch.md's awk, are byte-identical to one process",
+          "[cli][batch]") {
+  const ScratchDir dir("batch-parallel");
+  const std::string d = dir.path().string();
+  // 7 networks over 3 shards: shards of 3, 2 and 2 rows.
+  const CliResult generated = runCli({"generate", "--buses", "10", "--extra-lines", "2", "--count", "7", "--seed", "11",
+                                      "--prefix", "net", "-o", d});
+  REQUIRE(generated.exit_code == 0);
+  const std::string list = dir.write("nets.list", generated.out);
+  const std::string merge = dir.write("merge-shards.awk", mergeProgramOfDocs());
+  const std::string budget = "400";  // a counted budget: the same rows on any machine and load
+  const std::string one = dir / "one.jsonl";
+  REQUIRE(runCli({"batch", "--list", list, "--search-budget", budget, "-o", one}).exit_code == 0);
+
+  const std::string binary = CEDPLAN_BINARY;
+  REQUIRE(shell("parallel --will-cite -j 3 '" + binary + "' --quiet batch --list '" + list + "' --shard {}/3 --search-budget " +
+                budget + " -o '" + d + "/results.{}.jsonl' ::: 1 2 3") == 0);
+  const std::string shards = "'" + d + "/results.1.jsonl' '" + d + "/results.2.jsonl' '" + d + "/results.3.jsonl'";
+  REQUIRE(shell("awk -v n=3 -f '" + merge + "' '" + list + "' " + shards + " > '" + d + "/merged.jsonl'") == 0);
+  CHECK(readLines(dir / "results.1.jsonl").size() == 3);
+  CHECK(readLines(dir / "results.3.jsonl").size() == 2);
+  CHECK(readLines(one).size() == 7);
+  CHECK(slurp(dir / "merged.jsonl") == slurp(one));
+
+  SECTION("the merge refuses shards out of order, missing, or written with other options") {
+    const std::string swapped = "'" + d + "/results.2.jsonl' '" + d + "/results.1.jsonl' '" + d + "/results.3.jsonl'";
+    CHECK(shell("awk -v n=3 -f '" + merge + "' '" + list + "' " + swapped + " > /dev/null 2>&1") == 2);
+    CHECK(shell("awk -v n=3 -f '" + merge + "' '" + list + "' '" + d + "/results.1.jsonl' '" + d +
+                "/results.2.jsonl' > /dev/null 2>&1") == 2);
+    REQUIRE(runCli({"batch", "--list", list, "--shard", "3/3", "--search-budget", "401", "-o", dir / "other.jsonl"})
+                .exit_code == 0);
+    CHECK(shell("awk -v n=3 -f '" + merge + "' '" + list + "' '" + d + "/results.1.jsonl' '" + d +
+                "/results.2.jsonl' '" + d + "/other.jsonl' > /dev/null 2>&1") == 2);
+  }
 }
