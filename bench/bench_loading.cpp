@@ -36,7 +36,8 @@ void BM_ParseNetwork(benchmark::State& state) {
   const std::string& text = networkText();
   if (text.empty()) state.SkipWithError("no network file: run bench/issue13-networks.sh");
   for (auto _ : state) {
-    LoadResult result = parseNetwork(text, "bench.yaml");
+    // The generated scenario puts a few inputs just outside their range: allowed, as warnings.
+    LoadResult result = parseNetwork(text, "bench.yaml", {}, OutsideRange::Allow);
     if (!result.ok()) state.SkipWithError("the network file has problems");
     benchmark::DoNotOptimize(result);
   }
