@@ -50,21 +50,27 @@ FlowRelaxation& AngleLawBoundsEngine::relaxationFor(const KeyLineSet& key) {
     options.capacity_rows = capacity_rows;
     options.angle_law = true;
     relaxation = std::make_unique<FlowRelaxation>(network, key, options);
-    return *relaxation;
+  } else {
+    relaxation->setKeyLines(key);
   }
-  relaxation->setKeyLines(key);
   // Start from the cohesive region, narrowed by the fixpoint of every remembered subset of the
   // key set: the states this key set covers are among those a subset covers (monotonicity), so
-  // each such domain is valid here and the sweeps start close to the end.
+  // each such domain is valid here and the sweeps start close to the end. A key line's flow is
+  // within ±pmax (premise (ii) of the theorem), so its angle is within ±asin(pmax/C) at once.
   for (std::size_t l = 0; l < network.numLines(); ++l) {
-    if (!relaxation->hasAngleRow(LineIndex{l})) continue;
+    const LineIndex line{l};
+    if (!relaxation->hasAngleRow(line)) continue;
     AngleDomain start;
+    if (key.contains(line)) {
+      const double limit = asinClamped(network.line(line).pmax / network.capacity(line) + kDomainPad);
+      start = {-limit, limit};
+    }
     for (const Known& k : known) {
       if (!k.key.isSubsetOf(key)) continue;
       start.lower = std::max(start.lower, k.domains[l].lower);
       start.upper = std::min(start.upper, k.domains[l].upper);
     }
-    relaxation->setAngleDomain(LineIndex{l}, start);
+    relaxation->setAngleDomain(line, start);
   }
   return *relaxation;
 }

@@ -87,19 +87,31 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   }
   const LineBits forced = forcedLines(tester, deadline);
   for (const std::size_t l : forced.indices()) out.size.forced.push_back(LineIndex{l});
+  // Every deployable set lies within the placeable lines; a forced line outside them, or the
+  // placeable lines failing Q, proves that no deployable set is satisficing.
+  const LineBits universe = options.deployable ? placeableLines(network) : everything;
+  const LineBits never = universe.complement();
+  if (forced.intersects(never) || !tester.relaxed(universe, 0)) {
+    out.size.proven = true;
+    result.summary.placeable_fail = !forced.intersects(never);
+    for (const std::size_t l : forced.indices())
+      if (never.test(l)) result.summary.needed_undeployable.push_back(LineIndex{l});
+    result.summary.tested = tester.tested();
+    return result;
+  }
 
   Incumbent incumbent;
-  const bool everything_passes = tester.target(everything, 0);
+  const bool universe_passes = tester.target(universe, 0);
   settle();
-  if (everything_passes) {
+  if (universe_passes) {
     const auto orders = descentOrders(network);
     std::vector<Descent> found(orders.size());
     pool.run(orders.size(), [&](std::size_t i, std::size_t worker) {
-      found[i] = descend(tester, Test::Target, everything, orders[i], worker, deadline);
+      found[i] = descend(tester, Test::Target, universe, orders[i], worker, deadline);
     });
     for (const Descent& d : found) incumbent.offer(d.set);
   } else {
-    descendInto(tester, everything, incumbent, deadline);
+    descendInto(tester, universe, incumbent, deadline);
   }
 
   HittingSetProblem problem{&network, forced, tester.cyclesMustBeHit(), {}};
@@ -149,6 +161,13 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
         start.set(core.indices().front());
         descendInto(tester, start, incumbent, deadline);
       }
+    }
+    // A deployable satisficing set meets the core inside the placeable lines.
+    core = core.without(never);
+    if (core.none()) {  // no deployable set meets it: none is satisficing
+      out.size.proven = true;
+      lower = num_lines + 1;
+      break;
     }
     core_bytes += core.bytes();
     problem.cores.push_back(std::move(core));

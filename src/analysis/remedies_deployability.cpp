@@ -87,7 +87,9 @@ std::vector<Remedy> addedInverters(const Network& network, const Settled& s) {
     const std::string role = !r.line ? std::string("on no key line")
                              : r.enforces_line ? "enforcing key line " + network.line(*r.line).id
                                                : "as the droop end of key line " + network.line(*r.line).id;
-    r.why = busName(network, c.bus) + " is a network bus: an inverter there (R " + number(c.droop_gain) + ") " + role +
+    r.why = "add a CED-capable inverter at " + busName(network, c.bus) +
+            (r.line ? " (line " + network.line(*r.line).id + ")" : std::string()) + ": " + busName(network, c.bus) +
+            " is a network bus; an inverter there (R " + number(c.droop_gain) + ") " + role +
             " makes the key set deployable; its worst-case duty is [" + number(d->sink.bound) + ", " +
             number(d->supply.bound) + "], so it is rated [" + number(c.pg_min) + ", " + number(c.pg_max) + "]";
     out.push_back(std::move(r));

@@ -30,6 +30,16 @@ bool isDeployable(const Network& network, const KeyLineSet& key) {
   return true;
 }
 
+LineBits placeableLines(const Network& network) {
+  LineBits out(network.numLines());
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    KeyLineSet alone(network.numLines());
+    alone.insert(LineIndex{l});
+    if (!deployOptions(network, alone, LineIndex{l}, PlacementPolicy::Auto).empty()) out.set(l);
+  }
+  return out;
+}
+
 SetTester::SetTester(const Network& network, const SearchOptions& options, WorkerPool& pool)
     : network_(network),
       deployable_(options.deployable),

@@ -76,6 +76,10 @@ class Deadline {
 // different lines never compete for a bus (a CED bus is incident to no other key line, and a
 // droop end may serve several lines), so this is also a joint assignment.
 [[nodiscard]] bool isDeployable(const Network& network, const KeyLineSet& key);
+// The lines some key set deploys: those with a deployment as the only key line. A larger key set
+// only raises key degrees (canBeCed needs degree 1), so a line not placeable alone is placeable
+// in no set: every deployable key set lies within these lines.
+[[nodiscard]] LineBits placeableLines(const Network& network);
 
 class SetTester {
  public:

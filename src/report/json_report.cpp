@@ -106,6 +106,7 @@ json searchReport(const Network& network, const SearchOptions& options, const Se
     doc["upper_bound"] = optionalSize(result.upperBound());
     doc["gap"] = optionalSize(result.gap());
     doc["forced"] = lineIdsJson(network, size->forced);
+    if (options.deployable) doc["needed_undeployable"] = lineIdsJson(network, result.summary.needed_undeployable);
     json proofs = json::array();
     for (const IrreducibilityProof& p : result.proofs()) {
       json removals = json::array();

@@ -70,7 +70,16 @@ std::string minimalNote(const SearchOptions& options, const SearchResult& result
     note += "; the faithful test is not monotone: pruning and forced lines come from the tightened test, which "
             "every faithful-satisficing set passes";
   if (result.summary.everything_fails) return note + "; E itself fails, so no key line set is satisficing";
-  if (result.minimal().empty() && result.proven()) note += "; no key line set is satisficing";
+  if (!result.summary.needed_undeployable.empty())
+    return note + "; no deployable key line set is satisficing: every satisficing set contains " +
+           std::to_string(result.summary.needed_undeployable.size()) +
+           " line(s) with a network-bus end (needed_undeployable), which no key set can deploy; a CED-capable "
+           "inverter at such an end would make them deployable";
+  if (result.summary.placeable_fail)
+    return note + "; no deployable key line set is satisficing: even keying every line without a network-bus end "
+                  "is not (the test is monotone)";
+  if (result.minimal().empty() && result.proven())
+    note += options.deployable ? "; no deployable key line set is satisficing" : "; no key line set is satisficing";
   note += "; " + std::to_string(result.summary.cores) + " cores, " + std::to_string(result.summary.nodes) +
           " hitting-set nodes";
   if (!result.complete())

@@ -201,7 +201,7 @@ TEST_CASE("faithful-satisficing sets pass tightened (the relaxation the search p
 }
 
 TEST_CASE("deployable minimal equals brute force over deployable satisficing sets", "[search][scalable][property]") {
-  std::size_t compared = 0;
+  std::size_t compared = 0, shortcuts = 0;
   for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened}) {
     for (const Network& net : smallNetworks(40, 12, 1700)) {
       INFO(toString(method) << " " << net.name());
@@ -213,11 +213,30 @@ TEST_CASE("deployable minimal equals brute force over deployable satisficing set
       options.deployable = true;
       const SearchResult result = searchKeyLineSets(net, options);
       REQUIRE(result.proven());
+      // The short proofs that no deployable set exists: each named line is in every satisficing
+      // set and has a network-bus end; or keying every line without one fails.
+      for (const LineIndex l : result.summary.needed_undeployable) {
+        const Line& line = net.line(l);
+        CHECK((net.bus(line.from).kind == BusKind::Network || net.bus(line.to).kind == BusKind::Network));
+        for (const KeyLineSet& set : brute.satisficing) CHECK(set.contains(l));
+      }
+      if (result.summary.placeable_fail) {
+        KeyLineSet placeable(net.numLines());
+        for (std::size_t l = 0; l < net.numLines(); ++l) {
+          const Line& line = net.line(LineIndex{l});
+          if (net.bus(line.from).kind != BusKind::Network && net.bus(line.to).kind != BusKind::Network)
+            placeable.insert(LineIndex{l});
+        }
+        CHECK_FALSE(satisfices(net, placeable, BoundMethod::Tightened));
+      }
+      const bool short_proof = !result.summary.needed_undeployable.empty() || result.summary.placeable_fail;
+      shortcuts += short_proof ? 1 : 0;
       const auto smallest = smallestSize(ok);
       if (!smallest) {
         CHECK(result.minimal().empty());
         continue;
       }
+      CHECK_FALSE(short_proof);
       ++compared;
       REQUIRE(result.minimal().size() == 1);
       CHECK(result.minimal().front().size() == *smallest);
@@ -225,6 +244,7 @@ TEST_CASE("deployable minimal equals brute force over deployable satisficing set
     }
   }
   CHECK(compared >= 10);
+  CHECK(shortcuts >= 3);
 }
 
 TEST_CASE("six-bus radial: minimal and irreducible are {3-4} for every method", "[search][scalable][golden]") {

@@ -109,6 +109,10 @@ struct SearchSummary {
   std::size_t cores = 0;          // failing cores stored (minimal)
   std::size_t undeployable = 0;   // irreducible sets found but not deployable (irreducible, deployable)
   bool everything_fails = false;  // E itself fails: no key line set is satisficing (scalable modes)
+  // --deployable, minimal mode: the lines no key set can deploy (a network-bus end, Definition
+  // 6.6) that every satisficing set needs; non-empty means no deployable set is satisficing.
+  std::vector<LineIndex> needed_undeployable;
+  bool placeable_fail = false;  // --deployable: keying every placeable line is not satisficing either
 
   [[nodiscard]] bool complete() const { return stopped_by == SearchStop::None; }
   [[nodiscard]] bool interrupted() const { return stopped_by == SearchStop::Interrupted; }
