@@ -1,7 +1,9 @@
 #include "commands.hpp"
 
 #include <cmath>
+#include <algorithm>
 #include <iostream>
+#include <thread>
 
 #include "cedplan/analysis/cut_check.hpp"
 #include "cedplan/analysis/design.hpp"
@@ -47,6 +49,12 @@ nlohmann::ordered_json cutsAt(const Network& network, const Scenario& scenario, 
 // -o must not name the network file (nor, for run, the --html file; see refuseSameFile).
 void refuseOutputOverNetwork(const NetworkOutput& io) {
   if (io.output) refuseSameFile("-o", *io.output, "the network file", io.network);
+}
+
+// run -j: as given (at least 1), else one worker per core.
+std::size_t scenarioJobs(const std::optional<std::size_t>& jobs) {
+  if (jobs && *jobs == 0) throw UsageError("-j: must be at least 1");
+  return jobs.value_or(std::max<std::size_t>(std::thread::hardware_concurrency(), 1));
 }
 
 OutsideRange outsideRangePolicy(const GlobalOptions& global) {
@@ -237,13 +245,15 @@ int runRun(const GlobalOptions& global, const RunCommand& command) {
   throwOnProblems(verificationOptionProblems(options.verification));
   const bool json_series = options.verification.simulation.series;  // --series: the JSON keeps them
   if (command.html) options.verification.simulation.series = true;  // the HTML plots need them
+  options.verification.jobs = scenarioJobs(command.jobs);
 
   const InterruptScope interrupts;
   ProgressLine progress(progressWanted(global.quiet));
   options.progress = Progress(progress);
   const MainJob job = runMainJob(network, options);
   progress.finish();
-  nlohmann::ordered_json report = runReport(network, options.design, job, options.verification.simulation.series);
+  nlohmann::ordered_json report =
+      runReport(network, options.design, job, options.verification.simulation.series, command.detail);
   if (command.html) writeRunHtml(report, *command.html);
   if (command.csv) writeFileAtomically(*command.csv, lineLoadingCsv(network, job.verification));
   if (command.html && !json_series) stripSeries(report);

@@ -16,6 +16,7 @@
 #include "cedplan/io/input_limits.hpp"
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/network_generator.hpp"
+#include "cedplan/report/run_detail.hpp"
 #include "cedplan/simulation/main_job.hpp"
 
 namespace cedplan::cli {
@@ -78,6 +79,8 @@ struct RunCommand {
   MainJobOptions job;
   std::optional<std::string> html;  // --html REPORT.html (collects the series for it)
   std::optional<std::string> csv;   // --csv LOADING.csv: the line loading table
+  std::optional<std::size_t> jobs;  // -j: scenarios verified in parallel (default: the number of cores)
+  ReportDetail detail = ReportDetail::Summary;  // --detail: which scenarios the JSON keeps in full
 };
 
 struct AuditCommand {

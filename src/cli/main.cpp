@@ -87,6 +87,12 @@ int dispatch(int argc, char** argv) {
   bindOptions(*run_cmd, run.job);
   run_cmd->add_option("--html", run.html, "Also write the HTML report here (collects the time series for its plots)");
   run_cmd->add_option("--csv", run.csv, "Also write the line loading table (CED and plain droop) here as CSV");
+  run_cmd->add_option("-j,--jobs", run.jobs, "Scenarios verified in parallel (default: the number of cores)");
+  run_cmd->add_option("--detail", run.detail,
+                      "summary: every scenario's summary, per-line/per-bus results only where they decide the "
+                      "verdict; full: for every scenario")
+      ->transform(enumTransformer<ReportDetail>())
+      ->default_str(toString(run.detail));
 
   AuditCommand audit;
   auto* audit_cmd = app.add_subcommand("audit", "An existing network's synchronization margins over its whole range (N-1 too)");

@@ -27,6 +27,9 @@ using html::strings;
 using html::text;
 
 constexpr std::size_t kReasonsShown = 8;  // the rest behind a <details>
+// Tables of more rows (a line or a scenario each, on large networks): the rows that matter most
+// shown, the rest behind a <details>, so that the page stays readable at hundreds of lines.
+constexpr std::size_t kTableRowsShown = 30;
 
 std::string esc(const std::string& s) { return escapeXml(s); }
 // 4 significant digits, and round-off (|x| < 1e-9) shown as 0.
@@ -47,6 +50,27 @@ std::string joined(const std::vector<std::string>& items, const std::string& emp
 }
 std::string setText(const std::vector<std::string>& items) { return "{" + joined(items, "") + "}"; }
 std::string range(double lo, double hi) { return "[" + num(lo) + ", " + num(hi) + "]"; }
+
+// `header` (its <tr>) and `rows` (one <tr> each) as a table. Above kTableRowsShown rows, the
+// kTableRowsShown of largest `score` are shown (in their order) and the others follow in a
+// collapsed <details> with the same header; `what` names the rows ("lines", "scenarios").
+std::string collapsedTable(const std::string& header, const std::vector<std::string>& rows,
+                           const std::vector<double>& score, const std::string& what) {
+  std::string out = "<table>\n" + header;
+  if (rows.size() <= kTableRowsShown) {
+    for (const std::string& r : rows) out += r;
+    return out + "</table>\n";
+  }
+  std::vector<std::size_t> order(rows.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return score[a] > score[b]; });
+  std::vector<char> shown(rows.size(), 0);
+  for (std::size_t k = 0; k < kTableRowsShown; ++k) shown[order[k]] = 1;
+  std::string rest;
+  for (std::size_t i = 0; i < rows.size(); ++i) (shown[i] ? out : rest) += rows[i];
+  return out + "</table>\n<details class=\"more-rows\"><summary>" + std::to_string(rows.size() - kTableRowsShown) +
+         " more " + what + "</summary>\n<table>\n" + header + rest + "</table>\n</details>\n";
+}
 
 std::string verdictExplanation(const std::string& status) {
   switch (parseEnum<Verdict>(status).value_or(Verdict::Invalid)) {
@@ -175,22 +199,25 @@ std::string boundsTable(const Json& design) {
   if (!bounds.is_array() || bounds.empty()) return "<p class=\"note\">No bounds in this report.</p>\n";
   const bool four = member(bounds[0], "ub_sourcing").is_number() || member(bounds[0], "ub_sourcing").is_string();
   const std::string method = text(design, "method");
-  std::string out = "<h3>Bounds on line flows (" +
-                    esc(boundMethodTitle(method)) +
-                    ") for key lines " + esc(setText(strings(member(design, "key_lines")))) + "</h3>\n<table>\n<tr>"
-                    "<th>line</th><th>from</th><th>to</th><th>key</th>";
-  if (four) out += "<th>ub sourcing</th><th>ub sinking</th><th>lb sourcing</th><th>lb sinking</th>";
-  out += "<th>lb (p.u.)</th><th>ub (p.u.)</th><th>pmax (p.u.)</th><th>within ±pmax</th></tr>\n";
+  std::string out = "<h3>Bounds on line flows (" + esc(boundMethodTitle(method)) + ") for key lines " +
+                    esc(setText(strings(member(design, "key_lines")))) + "</h3>\n";
+  std::string header = "<tr><th>line</th><th>from</th><th>to</th><th>key</th>";
+  if (four) header += "<th>ub sourcing</th><th>ub sinking</th><th>lb sourcing</th><th>lb sinking</th>";
+  header += "<th>lb (p.u.)</th><th>ub (p.u.)</th><th>pmax (p.u.)</th><th>within ±pmax</th></tr>\n";
+  std::vector<std::string> rows;
+  std::vector<double> score;  // key lines and lines beyond pmax first, then by bound over pmax
   for (const Json& b : bounds) {
-    out += "<tr>" + td(esc(text(b, "id"))) + td(esc(text(b, "from"))) + td(esc(text(b, "to"))) +
-           td(flag(b, "key") ? "<b>key</b>" : "");
+    std::string row = "<tr>" + td(esc(text(b, "id"))) + td(esc(text(b, "from"))) + td(esc(text(b, "to"))) +
+                      td(flag(b, "key") ? "<b>key</b>" : "");
     if (four)
-      out += tdNum(number(b, "ub_sourcing")) + tdNum(number(b, "ub_sinking")) + tdNum(number(b, "lb_sourcing")) +
+      row += tdNum(number(b, "ub_sourcing")) + tdNum(number(b, "ub_sinking")) + tdNum(number(b, "lb_sourcing")) +
              tdNum(number(b, "lb_sinking"));
-    out += tdNum(number(b, "lb")) + tdNum(number(b, "ub")) + tdNum(number(b, "pmax")) + okCell(flag(b, "ok")) +
-           "</tr>\n";
+    row += tdNum(number(b, "lb")) + tdNum(number(b, "ub")) + tdNum(number(b, "pmax")) + okCell(flag(b, "ok")) + "</tr>\n";
+    rows.push_back(std::move(row));
+    const double reach = std::max(std::fabs(number(b, "lb")), std::fabs(number(b, "ub"))) / number(b, "pmax");
+    score.push_back((flag(b, "key") || !flag(b, "ok") ? 1e300 : 0.0) + (std::isfinite(reach) ? reach : 1e300));
   }
-  out += "</table>\n";
+  out += collapsedTable(header, rows, score, "lines");
   if (!text(design, "bounds_message").empty()) out += "<p class=\"note\">" + esc(text(design, "bounds_message")) + "</p>\n";
   return out;
 }
@@ -280,9 +307,18 @@ std::string scenarioTable(const Json& report, const std::vector<html::PlottedSce
   out += "<p class=\"sub\">" + std::to_string(scenarios.size()) +
          " scenarios (the file's, per-line stress extremes and random samples of the range; generated ones last " +
          num(number(report, "generated_duration")) + " s" + extendedNote(report) +
-         "). Plotted in full above: " + std::to_string(plotted.size()) + " (linked).</p>\n<table>\n<tr><th>#</th><th>scenario</th><th>origin</th><th>CED synchronized</th>"
-         "<th>CED max |P|/pmax</th><th>CED within rating</th><th>droop synchronized</th><th>droop phase slip</th>"
-         "<th>Thm 3.1 λ*</th><th>equilibrium excluded</th></tr>\n";
+         "). Plotted in full above: " + std::to_string(plotted.size()) + " (linked)." +
+         (scenarios.size() > kTableRowsShown ? " Shown: the " + std::to_string(kTableRowsShown) +
+                                                   " most loaded under CED (plain droop without a configuration); the "
+                                                   "others below."
+                                             : std::string()) +
+         "</p>\n";
+  const std::string header =
+      "<tr><th>#</th><th>scenario</th><th>origin</th><th>CED synchronized</th>"
+      "<th>CED max |P|/pmax</th><th>CED within rating</th><th>droop synchronized</th><th>droop phase slip</th>"
+      "<th>Thm 3.1 λ*</th><th>equilibrium excluded</th></tr>\n";
+  std::vector<std::string> rows;
+  std::vector<double> score;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Json& s = scenarios[i];
     const Json& ced = member(s, "ced");
@@ -295,7 +331,7 @@ std::string scenarioTable(const Json& report, const std::vector<html::PlottedSce
     for (const Json& c : member(ced, "ced")) within = within && flag(c, "within_rating", true);
     const Json& slip = member(droop, "phase_slip");
     const Json& t31 = member(s, "theorem_3_1");
-    out += "<tr><td class=\"num\">" + std::to_string(i + 1) + "</td>" +
+    rows.push_back("<tr><td class=\"num\">" + std::to_string(i + 1) + "</td>" +
            td(is_plotted ? "<a href=\"#scenario-" + std::to_string(i) + "\">" + name + "</a>" : name) +
            td(esc(text(s, "origin"))) +
            (ced.is_null() ? td("not run") + td("") + td("")
@@ -306,9 +342,13 @@ std::string scenarioTable(const Json& report, const std::vector<html::PlottedSce
            td(flag(slip, "detected") ? "t = " + formatNumber(number(slip, "time"), 2) + " s, " +
                                            esc(joined(strings(member(slip, "lines"))))
                                      : "") +
-           tdNum(number(t31, "loadability")) + td(flag(t31, "equilibrium_excluded") ? "yes" : "no") + "</tr>\n";
+           tdNum(number(t31, "loadability")) + td(flag(t31, "equilibrium_excluded") ? "yes" : "no") + "</tr>\n");
+    const bool failed = !ced.is_null() && (!flag(ced, "synchronized") || loading.ratio > 1.001);
+    score.push_back((is_plotted || failed ? 1e300 : 0.0) +
+                    (ced.is_null() ? html::worstLoading(droop).ratio : loading.ratio));
   }
-  return out + "</table>\n</section>\n";
+  out += collapsedTable(header, rows, score, "scenarios");
+  return out + "</section>\n";
 }
 
 // Every line's worst loading under both controls (issue 11: line limits are why CED exists).
@@ -316,18 +356,28 @@ std::string lineLoadingTable(const Json& report) {
   const Json& rows = member(report, "line_loading");
   if (!rows.is_array() || rows.empty()) return {};
   std::string out = "<section id=\"line-loading\">\n<h2>Line loading: CED and plain droop</h2>\n<p class=\"sub\">Per "
-                    "line, the largest max |P|/pmax over every verified scenario, and the scenario attaining it.</p>\n"
-                    "<table>\n<tr><th>line</th><th>CED max |P|/pmax</th><th>CED scenario</th>"
-                    "<th>plain droop max |P|/pmax</th><th>plain droop scenario</th></tr>\n";
+                    "line, the largest max |P|/pmax over every verified scenario, and the scenario attaining it." +
+                    std::string(rows.size() > kTableRowsShown ? " Shown: the " + std::to_string(kTableRowsShown) +
+                                                                    " most loaded lines (either control); the others below."
+                                                              : "") +
+                    "</p>\n";
+  const std::string header = "<tr><th>line</th><th>CED max |P|/pmax</th><th>CED scenario</th>"
+                             "<th>plain droop max |P|/pmax</th><th>plain droop scenario</th></tr>\n";
   const auto cell = [](double ratio) {
     return "<td class=\"num" + std::string(ratio > 1.001 ? " bad" : "") + "\">" + num(ratio) + "</td>";
   };
-  for (const Json& r : rows)
-    out += "<tr>" + td(esc(text(r, "line"))) +
-           (member(r, "ced_max_loading").is_null() ? td("not run") : cell(number(r, "ced_max_loading"))) +
-           td(esc(text(r, "ced_scenario"))) +
-           cell(number(r, "droop_max_loading")) + td(esc(text(r, "droop_scenario"))) + "</tr>\n";
-  return out + "</table>\n</section>\n";
+  std::vector<std::string> html_rows;
+  std::vector<double> score;
+  for (const Json& r : rows) {
+    html_rows.push_back("<tr>" + td(esc(text(r, "line"))) +
+                        (member(r, "ced_max_loading").is_null() ? td("not run") : cell(number(r, "ced_max_loading"))) +
+                        td(esc(text(r, "ced_scenario"))) + cell(number(r, "droop_max_loading")) +
+                        td(esc(text(r, "droop_scenario"))) + "</tr>\n");
+    const double ced = member(r, "ced_max_loading").is_null() ? 0.0 : number(r, "ced_max_loading");
+    score.push_back(std::max(std::isfinite(ced) ? ced : 0.0, number(r, "droop_max_loading")));
+  }
+  out += collapsedTable(header, html_rows, score, "lines");
+  return out + "</section>\n";
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 #include "cedplan/report/line_chart.hpp"
 #include "cedplan/simulation/verification.hpp"
@@ -30,7 +29,7 @@ bool cedFailed(const Json& scenario) {
   if (parseEnum<SimulationStatus>(text(ced, "status")) != SimulationStatus::Ok || !flag(ced, "synchronized")) return true;
   for (const Json& l : member(ced, "lines"))
     if (flag(l, "violated")) return true;
-  return false;
+  return !member(ced, "violated_lines").empty();  // a run's summary (run --detail summary)
 }
 
 bool cedOutsideRating(const Json& scenario) {
@@ -160,8 +159,15 @@ std::string runFacts(const Json& run, bool ced) {
 
 }  // namespace
 
+bool isSummary(const Json& scenario) { return text(scenario, "detail") == "summary"; }
+
 LineLoading worstLoading(const Json& run) {
   LineLoading worst;
+  if (const Json& w = member(run, "worst_line"); w.is_object() && !run.contains("lines")) {  // a run's summary
+    const double ratio = number(w, "max_abs_flow") / number(w, "pmax");
+    if (std::isfinite(ratio)) worst = {ratio, text(w, "id")};
+    return worst;
+  }
   for (const Json& l : member(run, "lines")) {
     const double ratio = number(l, "max_abs_flow") / number(l, "pmax");
     if (std::isfinite(ratio) && ratio > worst.ratio) worst = {ratio, text(l, "id")};
@@ -184,29 +190,33 @@ std::vector<PlottedScenario> chooseScenarios(const Json& report, std::size_t lim
       if (p.index == i) return;
     chosen.push_back({i, why});
   };
-  // Indices ordered by a score, largest first (ties: report order).
+  // Indices of the scenarios kept in full (a summary has no per-line results or series to plot)
+  // ordered by a score, largest first (ties: report order).
   const auto byScore = [&](auto score) {
-    std::vector<std::size_t> order(n);
-    std::iota(order.begin(), order.end(), 0);
+    std::vector<std::size_t> order;
+    for (std::size_t i = 0; i < n; ++i)
+      if (!isSummary(scenarios[i])) order.push_back(i);
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return score(a) > score(b); });
     return order;
   };
   const auto cedLoading = [&](std::size_t i) { return worstLoading(member(scenarios[i], "ced")).ratio; };
-  for (std::size_t i = 0; i < n; ++i)
+  const std::vector<std::size_t> in_order = byScore([](std::size_t) { return 0.0; });
+  const std::vector<std::size_t> by_loading = byScore(cedLoading);
+  for (const std::size_t i : in_order)
     if (parseEnum<ScenarioOrigin>(text(scenarios[i], "origin")) == ScenarioOrigin::File) add(i, "from the network file");
   std::size_t failures = 0;
-  for (const std::size_t i : byScore(cedLoading))
+  for (const std::size_t i : by_loading)
     if (cedFailed(scenarios[i]) && failures++ < 3) add(i, "fails under CED");
   std::size_t worst = 0;
-  for (const std::size_t i : byScore(cedLoading))
+  for (const std::size_t i : by_loading)
     if (!cedFailed(scenarios[i]) && worst++ < 2) add(i, "largest |P|/pmax under CED");
-  for (const std::size_t i : byScore(cedLoading))
+  for (const std::size_t i : by_loading)
     if (cedOutsideRating(scenarios[i])) {
       add(i, "a CED inverter leaves its rating");
       break;
     }
   std::size_t losses = 0;
-  for (std::size_t i = 0; i < n; ++i)
+  for (const std::size_t i : in_order)
     if (!flag(member(scenarios[i], "droop"), "synchronized", true) && losses++ < 2)
       add(i, "plain droop loses synchronization");
   return chosen;

@@ -16,10 +16,14 @@ struct PlottedScenario {
 };
 
 // The file's scenarios, then CED failures, the worst line loadings under CED, CED inverters
-// leaving their rating and plain droop losses: at most `limit`, in that order, no repeats.
+// leaving their rating and plain droop losses: at most `limit`, in that order, no repeats, and
+// only scenarios kept in full (isSummary false).
 [[nodiscard]] std::vector<PlottedScenario> chooseScenarios(const Json& run_report, std::size_t limit);
 
-// max |P|/pmax over the lines of one run (a scenario's "ced" or "droop" entry), and its line.
+// Whether a scenario entry of a summary report holds its runs' summaries only (report/run_detail.hpp).
+[[nodiscard]] bool isSummary(const Json& scenario);
+
+// max |P|/pmax over the lines of one run (its `worst_line` for a run's summary) (a scenario's "ced" or "droop" entry), and its line.
 struct LineLoading {
   double ratio = 0.0;
   std::string line;

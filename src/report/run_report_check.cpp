@@ -16,9 +16,11 @@ const Json& member(const Json& object, const char* key) {
 
 bool isTrue(const Json& value) { return value.is_boolean() && value.get<bool>(); }
 
-// cedHolds() of simulation/verification.hpp, from the scenario's "ced" document.
+// cedHolds() of simulation/verification.hpp, from the scenario's "ced" document: the run in
+// full (its lines' `violated`) or its summary (`violated_lines`, run --detail summary).
 bool cedHolds(const Json& ced) {
   if (member(ced, "status") != "ok" || !isTrue(member(ced, "synchronized"))) return false;
+  if (!ced.contains("lines")) return member(ced, "violated_lines").is_array() && member(ced, "violated_lines").empty();
   for (const Json& line : member(ced, "lines"))
     if (!member(line, "violated").is_boolean() || isTrue(member(line, "violated"))) return false;
   return member(ced, "lines").is_array();

@@ -8,6 +8,7 @@
 
 #include "cedplan/model/scenario_range.hpp"
 #include "cedplan/report/json_report.hpp"
+#include "cedplan/report/run_detail.hpp"
 #include "cedplan/report/verdict_summary.hpp"
 #include "cedplan/simulation/tolerances.hpp"
 
@@ -88,15 +89,14 @@ void markOutsideRange(json& doc, const Network& network, const std::vector<Outsi
   doc["inputs_outside_range"] = outsideRangeJson(network, inputs);
 }
 
-}  // namespace
-
-json simulationReport(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
-                      const SimulationResult& r, const std::string& control_label, bool series) {
+// What a run did as a whole, up to Δω_COM: the head of both the full document and the summary
+// (which leaves out the phase slip's bus groups).
+json runHead(const Network& network, const Scenario& scenario, const std::vector<OutsideRangeInput>& outside_range,
+             const SimulationResult& r, const std::string& control_label, bool bus_groups) {
   json doc;
   doc["command"] = "simulate";
   doc["network"] = network.name();
   doc["scenario"] = scenario.name;
-  const std::vector<OutsideRangeInput> outside_range = inputsOutsideRange(network, scenario);
   markOutsideRange(doc, network, outside_range);
   doc["control"] = control_label;
   doc["status"] = toString(r.status);
@@ -116,16 +116,26 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
       r.slowest_time_constant ? jsonNumber(*r.slowest_time_constant, "slowest_time_constant") : json(nullptr);
   doc["final_frequency_spread"] = jsonNumber(r.final_frequency_spread, "final_frequency_spread");
   doc["settling_time"] = jsonNumber(r.settling_time, "settling_time");
-  json groups = json::array();
-  for (const auto& g : r.slip.groups) groups.push_back(busIdsJson(network, g));
-  doc["phase_slip"] = {{"detected", r.slip.detected},
-                       {"time", jsonNumber(r.slip.first_time, "phase_slip.time")},
-                       {"lines", lineIdsJson(network, r.slip.lines)},
-                       {"groups", std::move(groups)}};
+  json slip = {{"detected", r.slip.detected},
+               {"time", jsonNumber(r.slip.first_time, "phase_slip.time")},
+               {"lines", lineIdsJson(network, r.slip.lines)}};
+  if (bus_groups) {
+    json groups = json::array();
+    for (const auto& g : r.slip.groups) groups.push_back(busIdsJson(network, g));
+    slip["groups"] = std::move(groups);
+  }
+  doc["phase_slip"] = std::move(slip);
   doc["delta_omega_com"] = {{"predicted", jsonNumber(r.com.predicted, "delta_omega_com.predicted")},
                             {"simulated", jsonNumber(r.com.simulated, "delta_omega_com.simulated")},
                             {"max_deviation", jsonNumber(r.com.max_deviation, "delta_omega_com.max_deviation")}};
+  return doc;
+}
 
+bool violated(const Line& line, const LineResult& result) {
+  return result.max_abs_flow > line.pmax * (1.0 + kFlowViolationTolerance);
+}
+
+json linesJson(const Network& network, const SimulationResult& r) {
   json lines = json::array();
   for (std::size_t l = 0; l < r.lines.size(); ++l) {
     const Line& line = network.line(LineIndex{l});
@@ -134,12 +144,15 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
                      {"max_abs_flow", jsonNumber(lr.max_abs_flow, "max_abs_flow")},
                      {"time_of_max", jsonNumber(lr.time_of_max, "time_of_max")},
                      {"pmax", line.pmax},
-                     {"violated", lr.max_abs_flow > line.pmax * (1.0 + kFlowViolationTolerance)},
+                     {"violated", violated(line, lr)},
                      {"final_flow", jsonNumber(lr.final_flow, "final_flow")}});
   }
-  doc["lines"] = std::move(lines);
+  return lines;
+}
 
-  // Theorem 6.2: a plain droop inverter ends at P_Ref - dw/R; P_F uses the predicted dw_COM.
+// Theorem 6.2: a plain droop inverter ends at P_Ref - dw/R; P_F uses the predicted dw_COM.
+json busesJson(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
+               const SimulationResult& r) {
   const Injections final_inputs = inputsAt(scenario, network.numBuses(), scenario.duration);
   std::vector<bool> is_ced(network.numBuses(), false);
   for (const CedControl& c : control.ced) is_ced[c.bus.value()] = true;
@@ -159,8 +172,12 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
     }
     buses.push_back(std::move(row));
   }
-  doc["buses"] = std::move(buses);
+  return buses;
+}
 
+// The CED inverters' duties in this run: γ peak, P_G seen, and whether the steady P_G stays in its rating.
+json cedJson(const Network& network, const ControlConfiguration& control,
+             const std::vector<OutsideRangeInput>& outside_range, const SimulationResult& r) {
   json ced = json::array();
   for (std::size_t i = 0; i < r.ced.size() && i < control.ced.size(); ++i) {
     const CedResult& c = r.ced[i];
@@ -189,24 +206,84 @@ json simulationReport(const Network& network, const ControlConfiguration& contro
       row["note"] = "under-sized: " + leaves + " (Lemma 6.2 assumes it stays inside)";
     ced.push_back(std::move(row));
   }
-  doc["ced"] = std::move(ced);
-  doc["integrator"] = {{"steps", r.stats.steps},
-                       {"rhs_evals", r.stats.rhs_evals},
-                       {"jacobian_evals", r.stats.jacobian_evals},
-                       {"error_test_failures", r.stats.error_test_failures},
-                       {"nonlinear_failures", r.stats.nonlinear_failures},
-                       {"restarts", r.stats.restarts},
-                       {"jacobian", r.stats.sparse ? "sparse (KLU)" : "dense"}};
+  return ced;
+}
+
+json integratorJson(const SimulationResult& r) {
+  return {{"steps", r.stats.steps},
+          {"rhs_evals", r.stats.rhs_evals},
+          {"jacobian_evals", r.stats.jacobian_evals},
+          {"error_test_failures", r.stats.error_test_failures},
+          {"nonlinear_failures", r.stats.nonlinear_failures},
+          {"restarts", r.stats.restarts},
+          {"jacobian", r.stats.sparse ? "sparse (KLU)" : "dense"}};
+}
+
+// A run of a summary report: the head, the most loaded line, the lines beyond pmax, the CED duties
+// and the integrator's counts; no per-line, per-bus or series arrays.
+json runSummaryJson(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
+                    const std::vector<OutsideRangeInput>& outside_range, const SimulationResult& r,
+                    const std::string& control_label) {
+  json doc = runHead(network, scenario, outside_range, r, control_label, false);
+  std::optional<std::size_t> worst;
+  double worst_loading = 0.0;
+  json violated_lines = json::array();
+  for (std::size_t l = 0; l < r.lines.size(); ++l) {
+    const Line& line = network.line(LineIndex{l});
+    const double loading = r.lines[l].max_abs_flow / line.pmax;
+    if (!worst || loading > worst_loading) {
+      worst = l;
+      worst_loading = loading;
+    }
+    if (violated(line, r.lines[l])) violated_lines.push_back(line.id);
+  }
+  if (worst) {
+    const Line& line = network.line(LineIndex{*worst});
+    const LineResult& lr = r.lines[*worst];
+    doc["worst_line"] = {{"id", line.id},
+                         {"max_abs_flow", jsonNumber(lr.max_abs_flow, "max_abs_flow")},
+                         {"time_of_max", jsonNumber(lr.time_of_max, "time_of_max")},
+                         {"pmax", line.pmax},
+                         {"max_abs_flow_over_pmax", jsonNumber(worst_loading, "max_abs_flow_over_pmax")}};
+  } else {
+    doc["worst_line"] = nullptr;  // the run has no line results (it failed before its first step)
+  }
+  doc["violated_lines"] = std::move(violated_lines);
+  doc["ced"] = cedJson(network, control, outside_range, r);
+  doc["integrator"] = integratorJson(r);
+  return doc;
+}
+
+// Per scenario of a summary report: what the configuration did there.
+const char* scenarioVerdict(const ScenarioVerification& sv) {
+  if (!sv.ced_ran) return "not_run";
+  if (sv.outsideRange()) return "outside_range";
+  return sv.cedHolds() ? "held" : "failed";
+}
+
+}  // namespace
+
+json simulationReport(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
+                      const SimulationResult& r, const std::string& control_label, bool series) {
+  const std::vector<OutsideRangeInput> outside_range = inputsOutsideRange(network, scenario);
+  json doc = runHead(network, scenario, outside_range, r, control_label, true);
+  doc["lines"] = linesJson(network, r);
+  doc["buses"] = busesJson(network, control, scenario, r);
+  doc["ced"] = cedJson(network, control, outside_range, r);
+  doc["integrator"] = integratorJson(r);
   if (series) doc["series"] = seriesJson(network, control, r.series);
   return doc;
 }
 
-json runReport(const Network& network, const DesignOptions& design_options, const MainJob& job, bool series) {
+json runReport(const Network& network, const DesignOptions& design_options, const MainJob& job, bool series,
+               ReportDetail detail) {
   const Verification& v = job.verification;
   const ControlConfiguration& control = job.rating.control;
+  const bool summary = detail == ReportDetail::Summary;
   json doc;
   doc["command"] = "run";
   doc["network"] = network.name();
+  if (summary) doc["detail"] = toString(detail);  // absent: every scenario in full (also older reports)
   if (job.interrupted) {
     doc["interrupted"] = true;
     doc["stopped_by"] = toString(job.stopped_by);
@@ -272,7 +349,10 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   doc["problems"] = std::move(problems);
   doc["topology"] = topologyJson(network);
   json scenarios = json::array();
-  for (const ScenarioVerification& sv : v.scenarios) {
+  const std::vector<std::vector<FullDetailReason>> full_because =
+      summary ? fullDetailReasons(network, job) : std::vector<std::vector<FullDetailReason>>();
+  for (std::size_t i = 0; i < v.scenarios.size(); ++i) {
+    const ScenarioVerification& sv = v.scenarios[i];
     json p = {{"equilibrium_excluded", sv.prediction.equilibrium_excluded},
               {"loadability", jsonNumber(sv.prediction.loadability, "loadability")},
               {"at", sv.prediction.at},
@@ -286,13 +366,29 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     p["droop_outcome_consistent"] = sv.prediction.exact ? (sv.prediction.equilibrium_excluded != sv.droop.synchronized)
                                                         : consistent;
     json entry = {{"name", sv.scenario.name}, {"origin", toString(sv.origin)}};
+    const bool full = !summary || !full_because[i].empty();
+    if (summary) {
+      entry["detail"] = toString(full ? ReportDetail::Full : ReportDetail::Summary);
+      if (full) {
+        json why = json::array();
+        for (const FullDetailReason r : full_because[i]) why.push_back(toString(r));
+        entry["full_because"] = std::move(why);
+      }
+      entry["verdict"] = scenarioVerdict(sv);
+    }
     markOutsideRange(entry, network, sv.outside_range);
     entry["theorem_3_1"] = std::move(p);
     // A droop-only audit (no valid design) has no CED run: null, not an empty run.
-    json ced = sv.ced_ran ? simulationReport(network, control, sv.scenario, sv.ced, "ced", series) : json(nullptr);
-    json droop = simulationReport(network, ControlConfiguration{}, sv.scenario, sv.droop, "droop", series);
-    entry["ced"] = std::move(ced);
-    entry["droop"] = std::move(droop);
+    if (full) {
+      entry["ced"] = sv.ced_ran ? simulationReport(network, control, sv.scenario, sv.ced, "ced", series) : json(nullptr);
+      entry["droop"] = simulationReport(network, ControlConfiguration{}, sv.scenario, sv.droop, "droop", series);
+    } else {
+      const std::vector<OutsideRangeInput> outside_range = inputsOutsideRange(network, sv.scenario);
+      entry["ced"] = sv.ced_ran ? runSummaryJson(network, control, sv.scenario, outside_range, sv.ced, "ced")
+                                : json(nullptr);
+      entry["droop"] =
+          runSummaryJson(network, ControlConfiguration{}, sv.scenario, outside_range, sv.droop, "droop");
+    }
     scenarios.push_back(std::move(entry));
   }
   doc["scenarios"] = std::move(scenarios);

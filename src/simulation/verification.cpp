@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 
 #include "cedplan/analysis/range_points.hpp"
+#include "cedplan/model/worker_pool.hpp"
 #include "cedplan/simulation/droop_dynamics.hpp"
 #include "cedplan/simulation/equilibrium.hpp"
 #include "cedplan/simulation/slowest_mode.hpp"
@@ -73,6 +75,29 @@ std::vector<std::size_t> underRated(const Network& network, const ControlConfigu
     if (pg > bus.pg_max + kRatingTolerance || pg < bus.pg_min - kRatingTolerance) out.push_back(i);
   }
   return out;
+}
+
+// Adds one verified scenario to the counts of Verification (scenarios outside the range only to
+// `outside_range`).
+void count(const Network& network, const VerificationOptions& options, const ScenarioVerification& v,
+           Verification& out) {
+  if (v.outsideRange()) {
+    ++out.outside_range;
+    return;
+  }
+  if (v.ced_ran && !v.cedHolds()) ++out.ced_failures;
+  if (!v.under_rated.empty()) ++out.rating_failures;
+  const bool droop_ran = v.droop.status == SimulationStatus::Ok ||
+                         v.droop.status == SimulationStatus::NoInitialEquilibrium;
+  if (!droop_ran) ++out.droop_failures;
+  const bool droop_inconclusive = v.droop.synchronization == Synchronization::Inconclusive;
+  if (droop_ran && droop_inconclusive) ++out.droop_inconclusive;
+  if (droop_ran && !droop_inconclusive && !v.droop.synchronized) ++out.droop_losses;
+  if (droop_ran && v.droop.synchronized && !violations(network, v.droop, options.flow_tolerance).empty())
+    ++out.droop_overloads;
+  if (v.prediction.exact && droop_ran && !droop_inconclusive &&
+      v.prediction.equilibrium_excluded == v.droop.synchronized)
+    ++out.prediction_mismatches;
 }
 
 Verification verifyScenarios(const Network& network, const ControlConfiguration* control,
@@ -156,7 +181,6 @@ Verification verifyScenarios(const Network& network, const ControlConfiguration*
     if (planned.file != nullptr) return *planned.file;
     const RangePoint& p = *planned.point;
     const double duration = generatedDuration(network, p.inputs, options, fastest_slowest_rate);
-    out.generated_duration = std::max(out.generated_duration, duration);
     return stepScenario(p.name, mid, p.inputs, options.step_time, duration);
   };
   out.problems = points.problems;
@@ -167,23 +191,18 @@ Verification verifyScenarios(const Network& network, const ControlConfiguration*
   simulation.progress = options.progress;
   if (!simulation.slowest_time_constant && fastest_slowest_rate && *fastest_slowest_rate > 0.0)
     simulation.slowest_time_constant = 1.0 / *fastest_slowest_rate;
-  out.planned = scenarios.size();
-  options.progress.advance(ProgressStage::Verification, 0, out.planned);
-  for (const Planned& planned : scenarios) {
-    if (options.progress.stopRequested()) {
-      out.interrupted = true;
-      break;
-    }
+  // One scenario under both controls; nothing when a stop request came first or cut a run short
+  // (a run cut short proves nothing: the scenario is not counted). Reads only shared constants,
+  // so the workers below run it concurrently, each simulation with its own integrator.
+  const auto verifyOne = [&](const Planned& planned) -> std::optional<ScenarioVerification> {
+    if (options.progress.stopRequested()) return std::nullopt;
     Scenario scenario = scenarioOf(planned);
     ScenarioVerification v;
     v.origin = planned.origin;
     v.ced_ran = control != nullptr;
     if (v.ced_ran) v.ced = simulate(network, *control, scenario, simulation);
     v.droop = simulate(network, droop, scenario, simulation);
-    if (v.ced.status == SimulationStatus::Stopped || v.droop.status == SimulationStatus::Stopped) {
-      out.interrupted = true;  // a run cut short proves nothing: the scenario is not counted
-      break;
-    }
+    if (v.ced.status == SimulationStatus::Stopped || v.droop.status == SimulationStatus::Stopped) return std::nullopt;
     v.prediction = predictDroop(network, scenario);
     if (v.ced_ran) {
       v.ced_violations = violations(network, v.ced, options.flow_tolerance);
@@ -191,28 +210,34 @@ Verification verifyScenarios(const Network& network, const ControlConfiguration*
     }
     if (planned.origin == ScenarioOrigin::File) v.outside_range = inputsOutsideRange(network, scenario);
     v.scenario = std::move(scenario);
-    out.extended_runs += (v.ced.extension.extended_to ? 1 : 0) + (v.droop.extension.extended_to ? 1 : 0);
-    if (v.outsideRange()) {
-      ++out.outside_range;
-      out.scenarios.push_back(std::move(v));
-      options.progress.advance(ProgressStage::Verification, out.scenarios.size(), out.planned);
-      continue;
+    return v;
+  };
+  out.planned = scenarios.size();
+  options.progress.advance(ProgressStage::Verification, 0, out.planned);
+  // Workers take scenario indices in increasing order and store each result at its index, so the
+  // result (and every byte of the report) is the same for any number of workers.
+  std::vector<std::optional<ScenarioVerification>> results(scenarios.size());
+  std::mutex progress_mutex;  // done counts reported in increasing order
+  std::size_t done = 0;
+  WorkerPool pool(std::clamp<std::size_t>(options.jobs, 1, std::max<std::size_t>(scenarios.size(), 1)));
+  pool.run(scenarios.size(), [&](std::size_t i, std::size_t) {
+    results[i] = verifyOne(scenarios[i]);
+    if (!results[i]) return;
+    const std::lock_guard lock(progress_mutex);
+    options.progress.advance(ProgressStage::Verification, ++done, out.planned);
+  });
+  // Stopped: the scenarios verified are those before the first one not finished (a prefix, as
+  // sequentially; the ones finished after it are dropped).
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    if (!results[i]) {
+      out.interrupted = true;
+      break;
     }
-    if (v.ced_ran && !v.cedHolds()) ++out.ced_failures;
-    if (!v.under_rated.empty()) ++out.rating_failures;
-    const bool droop_ran = v.droop.status == SimulationStatus::Ok ||
-                           v.droop.status == SimulationStatus::NoInitialEquilibrium;
-    if (!droop_ran) ++out.droop_failures;
-    const bool droop_inconclusive = v.droop.synchronization == Synchronization::Inconclusive;
-    if (droop_ran && droop_inconclusive) ++out.droop_inconclusive;
-    if (droop_ran && !droop_inconclusive && !v.droop.synchronized) ++out.droop_losses;
-    if (droop_ran && v.droop.synchronized && !violations(network, v.droop, options.flow_tolerance).empty())
-      ++out.droop_overloads;
-    if (v.prediction.exact && droop_ran && !droop_inconclusive &&
-        v.prediction.equilibrium_excluded == v.droop.synchronized)
-      ++out.prediction_mismatches;
+    ScenarioVerification& v = *results[i];
+    if (scenarios[i].file == nullptr) out.generated_duration = std::max(out.generated_duration, v.scenario.duration);
+    out.extended_runs += (v.ced.extension.extended_to ? 1 : 0) + (v.droop.extension.extended_to ? 1 : 0);
+    count(network, options, v, out);
     out.scenarios.push_back(std::move(v));
-    options.progress.advance(ProgressStage::Verification, out.scenarios.size(), out.planned);
   }
   out.line_loading = lineLoading(network, out.scenarios);
   return out;

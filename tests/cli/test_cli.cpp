@@ -1,10 +1,12 @@
 // The cedplan binary as a user runs it: outputs, exit codes (SPEC §11) and error messages.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <unistd.h>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -146,6 +148,8 @@ TEST_CASE("usage errors exit 2 with a message naming the problem", "[cli]") {
       {{"search", kRadial, "--time-limit", "-1"}, "--time-limit = -1: must satisfy 0 < time_limit < inf"},
       {{"run", kRadial, "--samples", "1000000"}, "--samples = 1000000: must satisfy 0 <= samples <= 100000"},
       {{"run", kRadial, "--series-samples", "1"}, "--series-samples = 1: must satisfy 2 <= series_samples <= 100000"},
+      {{"run", kRadial, "-j", "0"}, "-j: must be at least 1"},
+      {{"run", kRadial, "--detail", "some"}, "'some' is not one of"},
       {{"generate", "--buses", "100001", "-o", "/nonexistent-cedplan-dir"}, "--buses = 100001: more than --max-buses = 100000"},
       {{"--max-lines", "10", "generate", "--buses", "12", "-o", "/nonexistent-cedplan-dir"}, "11 lines: more than --max-lines = 10"},
       {{"design", kRadial, "--epsilon", "1.5"}, "0 < epsilon < 1"},
@@ -335,4 +339,154 @@ TEST_CASE("bounds on a meshed network without a key line says unbounded_cycle wi
     CHECK(nlohmann::json::parse(other.out)["status"] == "ok");
     CHECK(other.err.empty());
   }
+}
+
+namespace {
+
+// `cedplan run NET ARGS... -o FILE`: the report's bytes (exit 0 or 1: a verdict, not an error).
+std::string runReportBytes(const std::string& network, std::vector<std::string> args, const std::string& name) {
+  const cedplan::testing::ScratchDir dir("run-" + name);
+  args.insert(args.begin(), {"run", network});
+  args.insert(args.end(), {"-o", dir / "report.json"});
+  const CliResult r = runCli(args);
+  INFO(name << ": " << r.err);
+  REQUIRE((r.exit_code == 0 || r.exit_code == 1));
+  return cedplan::testing::readFileBytes(dir / "report.json");
+}
+
+// max |P|/pmax over a full run's lines, and its line id.
+std::pair<double, std::string> worstLine(const json& run) {
+  std::pair<double, std::string> worst{-1.0, ""};
+  for (const json& l : run["lines"]) {
+    const double loading = l["max_abs_flow"].get<double>() / l["pmax"].get<double>();
+    if (loading > worst.first) worst = {loading, l["id"].get<std::string>()};
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST_CASE("run -j 1, 2 and 3 write byte-identical reports on the examples (issue 13 item 2)", "[cli][run][jobs]") {
+  for (const char* example : {"six_bus_radial", "six_bus_meshed", "grid_tied3"}) {
+    const std::string network = sourcePath(std::string("examples/") + example + ".yaml");
+    const std::string one = runReportBytes(network, {"--samples", "4", "-j", "1"}, example);
+    REQUIRE(json::parse(one)["scenarios"].size() > 4);
+    for (const char* jobs : {"2", "3"}) {
+      INFO(example << " -j " << jobs);
+      CHECK(runReportBytes(network, {"--samples", "4", "-j", jobs}, example) == one);
+    }
+  }
+  // The same in full detail, and with the default (one worker per core).
+  const std::string full = runReportBytes(kRadial, {"--samples", "4", "-j", "1", "--detail", "full"}, "full");
+  CHECK(runReportBytes(kRadial, {"--samples", "4", "-j", "3", "--detail", "full"}, "full") == full);
+  CHECK(runReportBytes(kRadial, {"--samples", "4", "--detail", "full"}, "full") == full);
+}
+
+TEST_CASE("run --detail summary keeps every scenario's summary and the deciding scenarios in full (issue 13 item 4)",
+          "[cli][run][detail]") {
+  for (const char* example : {"six_bus_radial", "six_bus_meshed"}) {  // a valid design; plain droop audited alone
+    INFO(example);
+    const std::string network = sourcePath(std::string("examples/") + example + ".yaml");
+    const json summary = json::parse(runReportBytes(network, {"--samples", "6"}, example));
+    const json full = json::parse(runReportBytes(network, {"--samples", "6", "--detail", "full"}, example));
+    CHECK(schemaViolations(summary, "run.schema.json").empty());
+    CHECK(schemaViolations(full, "run.schema.json").empty());
+    CHECK(summary["detail"] == "summary");
+    CHECK_FALSE(full.contains("detail"));
+    // Everything but the scenarios is the same.
+    for (const auto& [key, value] : full.items())
+      if (key != "scenarios") CHECK(summary[key] == value);
+    REQUIRE(summary["scenarios"].size() == full["scenarios"].size());
+    std::size_t in_full = 0;
+    for (std::size_t i = 0; i < full["scenarios"].size(); ++i) {
+      const json& s = summary["scenarios"][i];
+      const json& f = full["scenarios"][i];
+      CHECK(s["name"] == f["name"]);
+      CHECK(s["theorem_3_1"] == f["theorem_3_1"]);
+      CHECK_FALSE(f.contains("detail"));
+      const bool ced_ran = !f["ced"].is_null();
+      if (s["detail"] == "full") {
+        ++in_full;
+        CHECK_FALSE(s["full_because"].empty());
+        CHECK(s["ced"] == f["ced"]);
+        CHECK(s["droop"] == f["droop"]);
+      } else {
+        CHECK_FALSE(s.contains("full_because"));
+        for (const char* control : {"ced", "droop"}) {
+          if (f[control].is_null()) {
+            CHECK(s[control].is_null());
+            continue;
+          }
+          const json& run = s[control];
+          CHECK_FALSE(run.contains("lines"));
+          CHECK_FALSE(run.contains("buses"));
+          CHECK(run["status"] == f[control]["status"]);
+          CHECK(run["synchronized"] == f[control]["synchronized"]);
+          CHECK(run["ced"] == f[control]["ced"]);
+          CHECK(run["worst_line"]["id"] == worstLine(f[control]).second);
+          CHECK(run["worst_line"]["max_abs_flow_over_pmax"].get<double>() ==
+                Approx(worstLine(f[control]).first).epsilon(1e-12));
+          json violated = json::array();
+          for (const json& l : f[control]["lines"])
+            if (l["violated"] == true) violated.push_back(l["id"]);
+          CHECK(run["violated_lines"] == violated);
+        }
+      }
+      // The scenario's verdict is what its full CED run says.
+      bool held = ced_ran && f["ced"]["status"] == "ok" && f["ced"]["synchronized"] == true;
+      if (ced_ran)
+        for (const json& l : f["ced"]["lines"]) held = held && l["violated"] == false;
+      CHECK(s["verdict"] == (!ced_ran ? "not_run" : held ? "held" : "failed"));
+    }
+    CHECK(in_full >= 2);
+    CHECK(in_full < full["scenarios"].size() / 2);
+    // The scenarios the verdict names are among those in full, with the reason.
+    const auto reasonsOf = [&](const json& name) {
+      for (const json& s : summary["scenarios"])
+        if (s["name"] == name) return s.value("full_because", json::array());
+      return json::array();
+    };
+    const auto has = [](const json& reasons, const char* r) {
+      return std::find(reasons.begin(), reasons.end(), json(r)) != reasons.end();
+    };
+    if (!summary["verdict"]["worst_line_loading"].is_null())
+      CHECK(has(reasonsOf(summary["verdict"]["worst_line_loading"]["scenario"]), "worst_ced_loading"));
+    CHECK(has(reasonsOf(summary["verdict"]["worst_droop_line_loading"]["scenario"]), "worst_droop_loading"));
+    CHECK(has(summary["scenarios"][0]["full_because"], "file"));
+  }
+}
+
+TEST_CASE("run: the summary report of a larger network is a fraction of the full one (issue 13 item 4)",
+          "[cli][run][detail]") {
+  const cedplan::testing::ScratchDir dir("run-size");
+  REQUIRE(runCli({"generate", "--buses", "80", "--extra-lines", "4", "--seed", "3", "--prefix", "big", "-o",
+                  dir.path().string()})
+              .exit_code == 0);
+  const std::string network = dir / "big-3.yaml";
+  const std::vector<std::string> args{"--samples", "16", "--no-stress", "--search-budget", "200"};
+  const std::string summary = runReportBytes(network, args, "size");
+  std::vector<std::string> full_args = args;
+  full_args.insert(full_args.end(), {"--detail", "full"});
+  const std::string full = runReportBytes(network, full_args, "size");
+  const json s = json::parse(summary);
+  const json f = json::parse(full);
+  CHECK(schemaViolations(s, "run.schema.json").empty());
+  REQUIRE(s["scenarios"].size() == f["scenarios"].size());
+  REQUIRE(s["scenarios"].size() >= 16);
+  // A summarized scenario's size does not grow with the network's lines and buses: ~1-2 KB here,
+  // where a scenario in full is tens of KB.
+  std::size_t summarized = 0, summarized_bytes = 0, full_bytes = 0, full_count = 0;
+  for (std::size_t i = 0; i < s["scenarios"].size(); ++i) {
+    if (s["scenarios"][i]["detail"] == "summary") {
+      ++summarized;
+      summarized_bytes += s["scenarios"][i].dump(2).size();
+    }
+    ++full_count;
+    full_bytes += f["scenarios"][i].dump(2).size();
+  }
+  REQUIRE(summarized > 0);
+  INFO("summary " << summary.size() << " B, full " << full.size() << " B, " << summarized << " summarized");
+  CHECK(summarized_bytes / summarized < 4000);
+  CHECK(full_bytes / full_count > 10 * (summarized_bytes / summarized));
+  CHECK(summary.size() * 2 < full.size());
 }

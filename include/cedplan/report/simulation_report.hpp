@@ -7,6 +7,7 @@
 #include "cedplan/analysis/design.hpp"
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/bounded_gain.hpp"
+#include "cedplan/report/run_detail.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
 #include "cedplan/simulation/main_job.hpp"
 #include "cedplan/simulation/verification.hpp"
@@ -19,9 +20,15 @@ namespace cedplan {
                                                       const std::string& control_label, bool series);
 
 // The main job's report: verdict, design, configuration with the epsilon chosen and why,
-// duties and ratings, and every scenario under CED and plain droop.
+// duties and ratings, and every scenario under CED and plain droop. `detail` Full: every
+// scenario's runs in full (simulationReport; the document has no `detail` field). Summary: the
+// document says `"detail": "summary"`, every scenario its `verdict` and `detail`, and only the
+// scenarios of fullDetailReasons (report/run_detail.hpp) are in full, with `full_because`; the
+// others' runs are summaries (the run without lines, buses, series and phase-slip groups, with
+// `worst_line` and `violated_lines`). `series`: the full runs keep their time series.
 [[nodiscard]] nlohmann::ordered_json runReport(const Network& network, const DesignOptions& design_options,
-                                               const MainJob& job, bool series);
+                                               const MainJob& job, bool series,
+                                               ReportDetail detail = ReportDetail::Full);
 
 // A few lines for people: the design, what the verification showed, and the verdict.
 // `run --csv`: the line loading table (Verification::line_loading) as RFC 4180 CSV with a header

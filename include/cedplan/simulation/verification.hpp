@@ -33,7 +33,10 @@ struct VerificationOptions {
   std::optional<double> duration;     // generated scenarios' length, s (> step_time); default from each target's slowest mode
   double flow_tolerance = 1e-3;       // relative excess of max |P| over pmax counted as a violation
   Progress progress;                  // scenario k of n (stage Verification); a stop request ends
-                                      // the run after the current scenario, marked interrupted
+                                      // the run after the current scenarios, marked interrupted
+  // Scenarios verified at the same time (worker threads; `run -j`). The result does not depend on
+  // it: scenarios are handed out by index and their results stored by index.
+  std::size_t jobs = 1;
 
   template <class Self, class Visitor>
   static void forEachOption(Self& self, Visitor&& visit) {
@@ -49,6 +52,9 @@ struct VerificationOptions {
     visit(OptionInfo{"step_time", "Generated scenarios step from mid-range at this time, s", OptionRule::positive(),
                      false},
           self.step_time);
+    visit(OptionInfo{"jobs", "Scenarios verified in parallel (results do not depend on it)", OptionRule::atLeast(1),
+                     false},
+          self.jobs);
     visit(OptionInfo{"flow_tolerance", "Relative excess of max |P| over pmax counted as a violation",
                      OptionRule::halfOpen(0.0, 1.0), false},
           self.flow_tolerance);
@@ -120,7 +126,8 @@ struct Verification {
   std::size_t extended_runs = 0;          // runs (CED and droop) that went past their duration (RunExtension)
   std::size_t outside_range = 0;          // file scenarios with inputs outside the range (not judged)
   std::size_t planned = 0;                // scenarios to verify; scenarios.size() unless interrupted
-  bool interrupted = false;               // stopped by options.progress: `scenarios` is a prefix
+  bool interrupted = false;               // stopped by options.progress: `scenarios` is a prefix (the
+                                          // scenarios before the first one not finished)
   bool droop_only = false;                // no configuration was verified (verifyDroopOnly)
 };
 
