@@ -167,7 +167,11 @@ cat <<'EOT'
 Design, rating-aware choice of ε, then every scenario (the file's, two stress points per line,
 `--samples` random points) under the configuration and under plain droop; a summary on stderr and
 one JSON report. Verdict `valid`, `needs_larger_ced_rating` (exit 0) or `invalid` (exit 1)
-(`docs/method.md` §6).
+(`docs/method.md` §6). `-j N` verifies N scenarios at a time (default: one per core; the report
+is byte-identical for any N, like `batch -j`). `--detail summary` (the default) keeps every
+scenario's summary (its verdict, worst line, lines beyond pmax, CED duties) and the per-line and
+per-bus results only of the scenarios that decide the verdict; `--detail full` keeps them for
+every scenario (`docs/verification.md`, "Report detail").
 EOT
 help run
 example "The six-bus network (summary on stderr, report written to a file):" 20 "cedplan run examples/six_bus_radial.yaml -o report.json"

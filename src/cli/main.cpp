@@ -89,8 +89,7 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_option("--csv", run.csv, "Also write the line loading table (CED and plain droop) here as CSV");
   run_cmd->add_option("-j,--jobs", run.jobs, "Scenarios verified in parallel (default: the number of cores)");
   run_cmd->add_option("--detail", run.detail,
-                      "summary: every scenario's summary, per-line/per-bus results only where they decide the "
-                      "verdict; full: for every scenario")
+                      "Per-line and per-bus results in the JSON: summary (only the scenarios deciding the verdict) or full")
       ->transform(enumTransformer<ReportDetail>())
       ->default_str(toString(run.detail));
 

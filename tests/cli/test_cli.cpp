@@ -452,7 +452,8 @@ TEST_CASE("run --detail summary keeps every scenario's summary and the deciding 
     if (!summary["verdict"]["worst_line_loading"].is_null())
       CHECK(has(reasonsOf(summary["verdict"]["worst_line_loading"]["scenario"]), "worst_ced_loading"));
     CHECK(has(reasonsOf(summary["verdict"]["worst_droop_line_loading"]["scenario"]), "worst_droop_loading"));
-    CHECK(has(summary["scenarios"][0]["full_because"], "file"));
+    for (const json& s : summary["scenarios"])
+      if (s["origin"] == "file") CHECK(has(s["full_because"], "file"));
   }
 }
 

@@ -144,8 +144,9 @@ TEST_CASE("run: line_loading per line under CED and plain droop, droop_overloads
           "[cli][run][issue11]") {
   const std::string report = tempPath("loading.json");
   const std::string csv = tempPath("loading.csv");
-  const CliResult r = runCli({"run", sourcePath("examples/six_bus_radial.yaml"), "--samples", "5", "-o", report,
-                              "--csv", csv});
+  // --detail full: every scenario's per-line results, to recompute the table from.
+  const CliResult r = runCli({"run", sourcePath("examples/six_bus_radial.yaml"), "--samples", "5", "--detail", "full",
+                              "-o", report, "--csv", csv});
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
   const json doc = readJson(report);

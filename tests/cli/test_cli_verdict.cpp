@@ -68,19 +68,21 @@ void checkAgreement(const std::string& network, const std::vector<std::string>& 
   CHECK_THAT(r.err, Catch::Contains(cedplan::droopSentence(verdict)));
   CHECK_THAT(r.err, Catch::Contains(cedplan::ratingSentence(verdict)));
   CHECK_THAT(r.err, Catch::Contains("verdict: " + doc["verdict"]["status"].get<std::string>()));
-  // The counts are those of the scenarios themselves.
+  // The counts are those of the scenarios themselves (a run in full: its lines; a run's summary,
+  // run --detail summary: its violated_lines).
+  const auto violates = [](const json& run) {
+    if (!run.contains("lines")) return !run["violated_lines"].empty();
+    bool over = false;
+    for (const json& l : run["lines"]) over = over || l["violated"] == true;
+    return over;
+  };
   std::size_t held = 0, overloads = 0;
   for (const json& s : doc["scenarios"]) {
     if (s["ced"].is_null()) continue;
-    bool ok = s["ced"]["status"] == "ok" && s["ced"]["synchronized"] == true;
-    for (const json& l : s["ced"]["lines"]) ok = ok && l["violated"] == false;
-    held += ok ? 1 : 0;
+    held += s["ced"]["status"] == "ok" && s["ced"]["synchronized"] == true && !violates(s["ced"]) ? 1 : 0;
   }
-  for (const json& s : doc["scenarios"]) {
-    bool over = false;
-    for (const json& l : s["droop"]["lines"]) over = over || l["violated"] == true;
-    overloads += (over && s["droop"]["synchronized"] == true) ? 1 : 0;
-  }
+  for (const json& s : doc["scenarios"])
+    overloads += (violates(s["droop"]) && s["droop"]["synchronized"] == true) ? 1 : 0;
   CHECK(held == verdict.ced_held);
   CHECK(overloads == verdict.droop_overloads);
   // Remedies: every one in the summary and in the HTML, with its why.

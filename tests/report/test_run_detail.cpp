@@ -37,7 +37,8 @@ void fillLineLoading(const Network& network, Verification& v) {
     row.line = LineIndex{l};
     for (std::size_t i = 0; i < v.scenarios.size(); ++i) {
       const double pmax = network.line(LineIndex{l}).pmax;
-      const double ced = v.scenarios[i].ced.lines[l].max_abs_flow / pmax;
+      const std::vector<LineResult>& ced_lines = v.scenarios[i].ced.lines;  // empty: CED not run
+      const double ced = ced_lines.empty() ? 0.0 : ced_lines[l].max_abs_flow / pmax;
       const double droop = v.scenarios[i].droop.lines[l].max_abs_flow / pmax;
       if (!row.ced_scenario || ced > row.ced_max_loading) {
         row.ced_max_loading = ced;
