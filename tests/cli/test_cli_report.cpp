@@ -95,3 +95,90 @@ TEST_CASE("report refuses what is not a run report with exit 2 and says why", "[
   CHECK(missing.err.find("cannot read") != std::string::npos);
   std::filesystem::remove(bounds);
 }
+
+namespace {
+
+// The number of `needle`s in `text` between `from` and the next `to` after it.
+std::size_t countBetween(const std::string& text, const std::string& from, const std::string& to,
+                         const std::string& needle) {
+  const std::size_t begin = text.find(from);
+  if (begin == std::string::npos) return 0;
+  const std::size_t end = text.find(to, begin);
+  std::size_t count = 0;
+  for (std::size_t at = text.find(needle, begin); at != std::string::npos && at < end; at = text.find(needle, at + 1))
+    ++count;
+  return count;
+}
+
+}  // namespace
+
+TEST_CASE("report reads summary and full run reports; a summary's lines beyond pmax are still checked (issue 13)",
+          "[cli][report][detail]") {
+  const cedplan::testing::ScratchDir dir("report-detail");
+  const std::string summary = dir / "summary.json", full = dir / "full.json";
+  REQUIRE(runCli({"run", kGrid, "--samples", "3", "--series", "-o", summary}).exit_code == 0);
+  REQUIRE(runCli({"run", kGrid, "--samples", "3", "--series", "--detail", "full", "-o", full}).exit_code == 0);
+  json doc = json::parse(readFileBytes(summary));
+  REQUIRE(doc["detail"] == "summary");
+  std::string pages[2];
+  for (int k = 0; k < 2; ++k) {
+    const CliResult r = runCli({"report", k == 0 ? summary : full, "-o", dir / "page.html"});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    pages[k] = readFileBytes(dir / "page.html");
+  }
+  // The same verdict box, the same scenario table (every scenario, summary or not), and plots of
+  // scenarios in full only.
+  const auto section = [](const std::string& page, const std::string& id) {
+    const std::size_t at = page.find("<section id=\"" + id + "\"");
+    return at == std::string::npos ? std::string() : page.substr(at, page.find("</section>", at) - at);
+  };
+  CHECK(section(pages[0], "verdict") == section(pages[1], "verdict"));
+  CHECK_FALSE(section(pages[0], "scenarios").empty());
+  CHECK(section(pages[0], "line-loading") == section(pages[1], "line-loading"));
+  for (const json& s : doc["scenarios"]) {
+    CHECK(pages[0].find(s["name"].get<std::string>()) != std::string::npos);
+    if (s["detail"] == "summary") CHECK_FALSE(s["ced"].contains("series"));
+  }
+  CHECK(pages[0].find("<polyline") != std::string::npos);
+  // A summarized scenario edited to exceed a pmax under CED no longer matches the verdict's counts.
+  bool edited = false;
+  for (json& s : doc["scenarios"])
+    if (!edited && s["detail"] == "summary" && s["ced"].is_object()) {
+      s["ced"]["violated_lines"] = json::array({"2-4"});
+      edited = true;
+    }
+  REQUIRE(edited);
+  cedplan::testing::writeFileBytes(dir / "edited.json", doc.dump(2));
+  const CliResult refused = runCli({"report", dir / "edited.json"});
+  CHECK(refused.exit_code == 2);
+  CHECK_THAT(refused.err, Catch::Contains("an inconsistent `cedplan run` report") && Catch::Contains("CED failures"));
+}
+
+TEST_CASE("html of a larger network: long tables show their 30 weightiest rows, the rest collapsed (issue 13 item 4)",
+          "[cli][report][detail]") {
+  const cedplan::testing::ScratchDir dir("report-large");
+  REQUIRE(runCli({"generate", "--buses", "60", "--extra-lines", "3", "--seed", "5", "--prefix", "big", "-o",
+                  dir.path().string()})
+              .exit_code == 0);
+  const CliResult r = runCli({"run", dir / "big-5.yaml", "--samples", "34", "--no-stress", "--search-budget", "200",
+                              "--html", dir / "big.html", "-o", dir / "big.json"});
+  INFO(r.err);
+  REQUIRE((r.exit_code == 0 || r.exit_code == 1));
+  const std::string page = readFileBytes(dir / "big.html");
+  const json doc = json::parse(readFileBytes(dir / "big.json"));
+  REQUIRE(doc["scenarios"].size() > 30);
+  REQUIRE(doc["line_loading"].size() > 30);
+  for (const char* id : {"line-loading", "scenarios"}) {
+    INFO(id);
+    const std::string start = std::string("<section id=\"") + id + "\"";
+    // The header row and 30 rows before the <details>, every row in all.
+    CHECK(countBetween(page, start, "<details class=\"more-rows\">", "<tr>") == 31);
+    const std::size_t rows = std::string(id) == "scenarios" ? doc["scenarios"].size() : doc["line_loading"].size();
+    CHECK(countBetween(page, start, "</section>", "<tr>") == rows + 2);  // a header row in each table
+  }
+  // The most loaded line under plain droop is among the rows shown.
+  const std::string worst = doc["verdict"]["worst_droop_line_loading"]["line"].get<std::string>();
+  const std::size_t shown_end = page.find("<details class=\"more-rows\">", page.find("<section id=\"line-loading\""));
+  CHECK(page.find("<td>" + worst + "</td>", page.find("<section id=\"line-loading\"")) < shown_end);
+}
