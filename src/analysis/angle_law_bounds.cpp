@@ -26,9 +26,11 @@ constexpr double kReuseTolerance = 1e-10;
 constexpr std::size_t kKnownSets = 16;
 // At most this many sweeps (each a valid bound; measured: 3-12 reach the tolerance).
 constexpr std::size_t kMaxSweeps = 40;
-// In the first sweeps every domain moves far, and a line's own basis from the last sweep is far
-// from optimal: these sweeps start each line from the basis the previous line of the sweep
-// ended on for the same sense, with the primal simplex (measured on case118: half the pivots).
+// In the first sweeps from the cohesive region every domain moves far, and a line's own basis
+// from the last sweep is far from optimal: these sweeps start each line from the basis the
+// previous line of the sweep ended on for the same sense, with the primal simplex (measured on
+// case118: half the pivots). A key set started from a remembered fixpoint re-solves from its
+// own bases (the dual simplex) from the first sweep.
 constexpr std::size_t kPrimalSweeps = 2;
 constexpr std::size_t kNoSlot = static_cast<std::size_t>(-1);
 
@@ -57,6 +59,7 @@ FlowRelaxation& AngleLawBoundsEngine::relaxationFor(const KeyLineSet& key) {
   // key set: the states this key set covers are among those a subset covers (monotonicity), so
   // each such domain is valid here and the sweeps start close to the end. A key line's flow is
   // within ±pmax (premise (ii) of the theorem), so its angle is within ±asin(pmax/C) at once.
+  cold_start = std::none_of(known.begin(), known.end(), [&](const Known& k) { return k.key.isSubsetOf(key); });
   for (std::size_t l = 0; l < network.numLines(); ++l) {
     const LineIndex line{l};
     if (!relaxation->hasAngleRow(line)) continue;
@@ -94,7 +97,7 @@ std::optional<double> AngleLawBoundsEngine::bound(LineIndex line, int sense, std
   std::vector<unsigned char>& basis = bases[slot];
   auto start = FlowRelaxation::WarmStart::Dual;
   std::size_t& previous = previous_slot[sense > 0 ? 0 : 1];
-  if (sweeps_ <= kPrimalSweeps) {
+  if (cold_start && sweeps_ <= kPrimalSweeps) {
     start = FlowRelaxation::WarmStart::Primal;
     if (previous != kNoSlot)
       basis = bases[previous];

@@ -66,6 +66,7 @@ struct AngleLawBoundsEngine {
   // The slot solved last for each sense (max, min) in this sweep: the next one of the same sense
   // starts from its basis in the first sweeps.
   std::array<std::size_t, 2> previous_slot{};
+  bool cold_start = true;  // this key set starts from the cohesive region (no remembered subset)
 };
 
 }  // namespace cedplan
