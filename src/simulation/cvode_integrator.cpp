@@ -38,6 +38,7 @@ struct CvodeIntegrator::Impl {
   bool sparse;
   SUNContext context = nullptr;
   N_Vector y = nullptr;
+  N_Vector view = nullptr;  // no data of its own: points at a caller's array (lastStepPolynomial)
   SUNMatrix matrix = nullptr;
   SUNLinearSolver solver = nullptr;
   void* cvode = nullptr;
@@ -62,6 +63,7 @@ struct CvodeIntegrator::Impl {
     if (cvode != nullptr) CVodeFree(&cvode);
     if (solver != nullptr) SUNLinSolFree(solver);
     if (matrix != nullptr) SUNMatDestroy(matrix);
+    if (view != nullptr) N_VDestroy(view);
     if (y != nullptr) N_VDestroy(y);
     if (context != nullptr) SUNContext_Free(&context);
   }
@@ -132,6 +134,8 @@ CvodeIntegrator::CvodeIntegrator(const DroopDynamics& dynamics, double rtol, dou
   const auto n = static_cast<sunindextype>(m.n);
   m.y = N_VNew_Serial(n, m.context);
   m.require(m.y, "N_VNew_Serial");
+  m.view = N_VNewEmpty_Serial(n, m.context);
+  m.require(m.view, "N_VNewEmpty_Serial");
   if (m.sparse) {
     m.matrix = SUNSparseMatrix(n, n, static_cast<sunindextype>(m.jac_values.size()), CSR_MAT, m.context);
     m.require(m.matrix, "SUNSparseMatrix");
@@ -188,13 +192,25 @@ double CvodeIntegrator::step() {
   return t;
 }
 
-void CvodeIntegrator::interpolate(double t, std::span<double> y) const {
+void CvodeIntegrator::lastStepPolynomial(StepPolynomial& out) const {
   const Impl& m = *impl_;
-  N_Vector out = N_VMake_Serial(static_cast<sunindextype>(m.n), y.data(), m.context);
-  m.require(out, "N_VMake_Serial");
-  const int flag = CVodeGetDky(m.cvode, t, 0, out);
-  N_VDestroy(out);
-  m.check(flag, "CVodeGetDky");
+  int order = 0;
+  m.check(CVodeGetLastOrder(m.cvode, &order), "CVodeGetLastOrder");
+  double t_n = 0.0;  // CVODE's own step end (the time returned is t_stop when within round-off of it)
+  m.check(CVodeGetCurrentTime(m.cvode, &t_n), "CVodeGetCurrentTime");
+  out.t_end = t_n;
+  out.order = static_cast<std::size_t>(order);
+  out.size = m.n;
+  out.coefficients.resize((out.order + 1) * m.n);
+  double factorial = 1.0;
+  for (int k = 0; k <= order; ++k) {
+    if (k > 0) factorial *= k;
+    double* const c = out.coefficients.data() + static_cast<std::size_t>(k) * m.n;
+    N_VSetArrayPointer(c, m.view);
+    m.check(CVodeGetDky(m.cvode, t_n, k, m.view), "CVodeGetDky");
+    if (k > 1)
+      for (std::size_t s = 0; s < m.n; ++s) c[s] /= factorial;
+  }
 }
 
 std::span<const double> CvodeIntegrator::state() const {

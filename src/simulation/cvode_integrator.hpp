@@ -11,6 +11,7 @@
 
 #include "cedplan/simulation/droop_dynamics.hpp"
 #include "cedplan/simulation/simulation_result.hpp"
+#include "run_monitor.hpp"
 
 namespace cedplan::detail {
 
@@ -39,8 +40,9 @@ class CvodeIntegrator {
   void extendStop(double t_stop);
   // One internal step (CV_ONE_STEP), never past t_stop; returns the time reached.
   double step();
-  // y(t) from the interpolating polynomial of the last step, t in [t - h_last, t].
-  void interpolate(double t, std::span<double> y) const;
+  // The interpolating polynomial of the last step in Taylor form about its end (StepPolynomial):
+  // c_k = y^(k)(t_n) / k! from CVodeGetDky at t_n, k = 0..q (q CVodeGetLastOrder).
+  void lastStepPolynomial(StepPolynomial& out) const;
 
   [[nodiscard]] std::span<const double> state() const;
   [[nodiscard]] IntegratorStats stats() const;

@@ -91,8 +91,11 @@ double DroopDynamics::lineAngle(LineIndex line, std::span<const double> state) c
 
 // eq. (2); lossy form of SPEC §2 when G > 0.
 LineFlow DroopDynamics::flow(LineIndex line, std::span<const double> state) const {
+  return flowAt(line, lineAngle(line, state));
+}
+
+LineFlow DroopDynamics::flowAt(LineIndex line, double theta) const {
   const LineTerm& term = terms_[line.value()];
-  const double theta = lineAngle(line, state);
   const double transfer = term.capacity * std::sin(theta);
   if (term.loss_coupling == 0.0) return {transfer, -transfer};
   const double loss = term.loss_coupling * std::cos(theta);

@@ -30,9 +30,20 @@ RunMonitor::RunMonitor(const DroopDynamics& dynamics, const ControlConfiguration
     if (dynamics.network().bus(BusIndex{b}).kind == BusKind::Inverter) series_.inverters.push_back(BusIndex{b});
 }
 
-double RunMonitor::peakMeasure(std::size_t line, std::span<const double> y) const {
-  const LineFlow f = dynamics_.flow(LineIndex{line}, y);
-  return std::max(std::abs(f.from_end), std::abs(f.to_end));
+double StepPolynomial::component(std::size_t s, double t) const {
+  if (s == DroopDynamics::kNoState) return 0.0;
+  const double dt = t - t_end;
+  double value = coefficients[order * size + s];
+  for (std::size_t k = order; k-- > 0;) value = value * dt + coefficients[k * size + s];
+  return value;
+}
+
+void StepPolynomial::state(double t, std::span<double> y) const {
+  const double dt = t - t_end;
+  const std::span<const double> c(coefficients);
+  std::copy_n(c.begin() + static_cast<std::ptrdiff_t>(order * size), size, y.begin());
+  for (std::size_t k = order; k-- > 0;)
+    for (std::size_t s = 0; s < size; ++s) y[s] = y[s] * dt + c[k * size + s];
 }
 
 double RunMonitor::spread(std::span<const double> rate) const {
@@ -70,7 +81,7 @@ void RunMonitor::beginSegment(double t, std::span<const double> y) {
     sample(0.0, y);
     next_sample_ = 1;
   }
-  observe(t, y, rate, true, nullptr);
+  observe(t, y, rate, true);
 }
 
 namespace {
@@ -101,7 +112,17 @@ void thinSeries(TimeSeries& s, std::size_t grid_rows) {
 
 void RunMonitor::extendTo(double horizon) { horizon_ = std::max(horizon_, horizon); }
 
-void RunMonitor::step(double t, std::span<const double> y, const Interpolant& interpolant) {
+const StepPolynomial& RunMonitor::stepPolynomial() {
+  if (!polynomial_ready_) {
+    (*polynomial_source_)(polynomial_);
+    polynomial_ready_ = true;
+  }
+  return polynomial_;
+}
+
+void RunMonitor::step(double t, std::span<const double> y, const StepPolynomialSource& polynomial) {
+  polynomial_source_ = &polynomial;
+  polynomial_ready_ = false;
   // Samples inside (previous point, t], taken from the interpolant. Within the duration the last
   // one is at the duration itself; past it (an extension) the budget is kept by thinning.
   while (max_samples_ >= 2) {
@@ -115,22 +136,27 @@ void RunMonitor::step(double t, std::span<const double> y, const Interpolant& in
     const double grid = static_cast<double>(next_sample_) * sample_interval_;
     const double ts = std::abs(grid - duration_) <= 1e-12 * duration_ ? duration_ : grid;
     if (ts > t * (1.0 + 1e-14)) break;
-    interpolant(std::min(ts, t), scratch_y_);
+    stepPolynomial().state(std::min(ts, t), scratch_y_);
     sample(ts, scratch_y_);
     ++next_sample_;
   }
   std::vector<double>& rate = step_rate_;
   dynamics_.derivative(y, rate);
-  observe(t, y, rate, false, &interpolant);
+  observe(t, y, rate, false);
 }
 
-void RunMonitor::refinePeak(std::size_t line, double t0, double t1, const Interpolant& interpolant) {
-  // Golden-section search for the maximum of max(|P|) on [t0, t1], where its slope changes sign.
+void RunMonitor::refinePeak(std::size_t line, double t0, double t1) {
+  // Golden-section search for the maximum of max(|P|) on [t0, t1], where its slope changes sign,
+  // on the step's polynomial of the line angle alone (the difference of its two end states).
+  const StepPolynomial& poly = stepPolynomial();
+  const Line& ends = dynamics_.network().line(LineIndex{line});
+  const std::size_t sf = dynamics_.stateOf(ends.from);
+  const std::size_t st = dynamics_.stateOf(ends.to);
   const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
   double a = t0, b = t1;
   const auto value = [&](double t) {
-    interpolant(t, scratch_y_);
-    return peakMeasure(line, scratch_y_);
+    const LineFlow f = dynamics_.flowAt(LineIndex{line}, poly.component(sf, t) - poly.component(st, t));
+    return std::max(std::abs(f.from_end), std::abs(f.to_end));
   };
   double c = b - ratio * (b - a), d = a + ratio * (b - a);
   double fc = value(c), fd = value(d);
@@ -152,8 +178,7 @@ void RunMonitor::refinePeak(std::size_t line, double t0, double t1, const Interp
   }
 }
 
-void RunMonitor::observe(double t, std::span<const double> y, std::span<const double> rate, bool segment_start,
-                         const Interpolant* interpolant) {
+void RunMonitor::observe(double t, std::span<const double> y, std::span<const double> rate, bool segment_start) {
   const Network& net = dynamics_.network();
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     LineWatch& w = lines_[l];
@@ -172,8 +197,7 @@ void RunMonitor::observe(double t, std::span<const double> y, std::span<const do
       w.max_abs = measure;
       w.time_of_max = t;
     }
-    if (!segment_start && w.trend_valid && w.trend > 0.0 && trend < 0.0 && interpolant != nullptr)
-      refinePeak(l, previous_t_, t, *interpolant);
+    if (!segment_start && w.trend_valid && w.trend > 0.0 && trend < 0.0) refinePeak(l, previous_t_, t);
     w.trend = trend;
     w.trend_valid = true;
 

@@ -11,8 +11,24 @@
 
 namespace cedplan::detail {
 
-// y(t) for t inside the last internal step.
-using Interpolant = std::function<void(double, std::span<double>)>;
+// The interpolating polynomial of the last internal step in Taylor form about its end t_end:
+// y_s(t) = sum_{k=0..order} c_{k,s} (t - t_end)^k with c_k = y^(k)(t_end) / k!, on [t_end - h, t_end].
+// It is the polynomial CVodeGetDky evaluates (CVODE's Nordsieck array z_k = h^k y^(k) / k!,
+// divided by h^k), so one state costs O(order) where a whole-state interpolation costs O(n).
+struct StepPolynomial {
+  double t_end = 0.0;
+  std::size_t order = 0;
+  std::size_t size = 0;              // states
+  std::vector<double> coefficients;  // c_{k,s} at [k * size + s], k = 0..order
+
+  // y_s(t); s may be DroopDynamics::kNoState (an infinite bus: 0).
+  [[nodiscard]] double component(std::size_t s, double t) const;
+  void state(double t, std::span<double> y) const;
+};
+
+// Fills the polynomial of the step just taken: O(order x n), so the monitor asks for it only in
+// the steps that need it (a sample, or a flow peak inside the step), at most once each.
+using StepPolynomialSource = std::function<void(StepPolynomial&)>;
 
 class RunMonitor {
  public:
@@ -21,8 +37,8 @@ class RunMonitor {
 
   // A segment of constant inputs (already set in the dynamics) starts at t from y.
   void beginSegment(double t, std::span<const double> y);
-  // An internal step ended at t with state y; `interpolant` covers [previous t, t].
-  void step(double t, std::span<const double> y, const Interpolant& interpolant);
+  // An internal step ended at t with state y; `polynomial` gives its interpolant on [previous t, t].
+  void step(double t, std::span<const double> y, const StepPolynomialSource& polynomial);
   // Final values at the last observed state, the spread band, and everything accumulated (the
   // synchronization verdict is the simulator's, once any extension is over).
   void finish(SimulationResult& result) const;
@@ -51,10 +67,10 @@ class RunMonitor {
   };
 
   // Observes one point (t, y); `rate` must be derivative(y).
-  void observe(double t, std::span<const double> y, std::span<const double> rate, bool segment_start,
-               const Interpolant* interpolant);
-  void refinePeak(std::size_t line, double t0, double t1, const Interpolant& interpolant);
-  [[nodiscard]] double peakMeasure(std::size_t line, std::span<const double> y) const;
+  void observe(double t, std::span<const double> y, std::span<const double> rate, bool segment_start);
+  // The step's polynomial, filled from step()'s source on first use in the step.
+  [[nodiscard]] const StepPolynomial& stepPolynomial();
+  void refinePeak(std::size_t line, double t0, double t1);
   [[nodiscard]] double spread(std::span<const double> rate) const;
   [[nodiscard]] double predictedCom() const;
   [[nodiscard]] double simulatedCom(std::span<const double> rate) const;
@@ -82,6 +98,10 @@ class RunMonitor {
   // Last observed point.
   double last_t_ = 0.0;
   std::vector<double> last_y_, last_rate_;
+  // The current step's polynomial and where it comes from (set by step()).
+  const StepPolynomialSource* polynomial_source_ = nullptr;
+  bool polynomial_ready_ = false;
+  StepPolynomial polynomial_;
   // Scratch.
   std::vector<double> scratch_y_, scratch_rate_, step_rate_;
 };

@@ -113,7 +113,9 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
   std::vector<double> y = std::move(initial_state);
   try {
     detail::CvodeIntegrator integrator(dynamics, options.rtol, options.atol, options.max_steps);
-    const detail::Interpolant interpolant = [&](double t, std::span<double> out) { integrator.interpolate(t, out); };
+    const detail::StepPolynomialSource polynomial = [&](detail::StepPolynomial& out) {
+      integrator.lastStepPolynomial(out);
+    };
     double t = 0.0;
     long steps = 0;
     std::optional<double> stopped_at;
@@ -130,7 +132,7 @@ SimulationResult run(const Network& network, const ControlConfiguration& control
           return;
         }
         t = integrator.step();
-        monitor.step(t, integrator.state(), interpolant);
+        monitor.step(t, integrator.state(), polynomial);
         if (until_slip && monitor.slipDetected()) return;
       }
     };

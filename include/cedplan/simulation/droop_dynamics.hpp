@@ -51,6 +51,8 @@ class DroopDynamics {
   [[nodiscard]] double lineAngle(LineIndex line, std::span<const double> state) const;
   // eq. (2), or its lossy form when the line has a conductance.
   [[nodiscard]] LineFlow flow(LineIndex line, std::span<const double> state) const;
+  // The same at line angle theta = delta_from - delta_to.
+  [[nodiscard]] LineFlow flowAt(LineIndex line, double theta) const;
   // d/d theta of both ends' flows, theta = delta_from - delta_to.
   [[nodiscard]] LineFlow flowSlope(LineIndex line, std::span<const double> state) const;
   // The bounded gain gamma of CED entry `ced` (index into the configuration) in `state`.
