@@ -8,6 +8,10 @@
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
 
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <Eigen/OrderingMethods>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -29,6 +33,105 @@ std::string flagName(int flag) {
   std::free(name);
   return out;
 }
+
+// Plain droop on lossless lines: diag(D) (I - gamma J) = diag(D) + gamma L_W(theta) is symmetric,
+// and positive definite while every weight C cos(theta) is positive (the principal region,
+// Def. 3.8) or gamma is small enough. The Newton systems are then solved by a sparse Cholesky
+// factorization (AMD ordering, analysed once; half the work of an LU); a setup whose matrix is not
+// positive definite falls back to KLU's LU for that setup.
+class CholeskySolver {
+ public:
+  // Takes ownership of `lu`, the fallback.
+  CholeskySolver(const DroopDynamics& dynamics, SUNLinearSolver lu) : lu_(lu) {
+    for (std::size_t s = 0; s < dynamics.numStates(); ++s) damping_.push_back(dynamics.dampingOf(s));
+  }
+  ~CholeskySolver() { SUNLinSolFree(lu_); }
+  CholeskySolver(const CholeskySolver&) = delete;
+  CholeskySolver& operator=(const CholeskySolver&) = delete;
+
+  // A SUNLinearSolver whose content is a new CholeskySolver (freed with it); null if out of memory.
+  static SUNLinearSolver create(const DroopDynamics& dynamics, SUNLinearSolver lu, SUNContext context) {
+    SUNLinearSolver s = SUNLinSolNewEmpty(context);
+    if (s == nullptr) {
+      SUNLinSolFree(lu);
+      return nullptr;
+    }
+    s->content = new CholeskySolver(dynamics, lu);
+    s->ops->gettype = [](SUNLinearSolver) { return SUNLINEARSOLVER_DIRECT; };
+    s->ops->getid = [](SUNLinearSolver) { return SUNLINEARSOLVER_CUSTOM; };
+    s->ops->initialize = [](SUNLinearSolver ls) { return self(ls).initialize(); };
+    s->ops->setup = [](SUNLinearSolver ls, SUNMatrix a) { return self(ls).setup(a); };
+    s->ops->solve = [](SUNLinearSolver ls, SUNMatrix a, N_Vector x, N_Vector b, realtype tol) {
+      return self(ls).solve(a, x, b, tol);
+    };
+    s->ops->lastflag = [](SUNLinearSolver ls) { return static_cast<sunindextype>(self(ls).last_flag_); };
+    s->ops->free = [](SUNLinearSolver ls) {
+      if (ls == nullptr) return SUNLS_SUCCESS;
+      delete &self(ls);
+      ls->content = nullptr;
+      SUNLinSolFreeEmpty(ls);
+      return SUNLS_SUCCESS;
+    };
+    return s;
+  }
+
+ private:
+  using Matrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+  static CholeskySolver& self(SUNLinearSolver ls) { return *static_cast<CholeskySolver*>(ls->content); }
+
+  int initialize() { return last_flag_ = SUNLinSolInitialize(lu_); }
+
+  // The CSR rows of A scaled by D, read as a column-major matrix: its transpose, the same
+  // symmetric matrix; the Cholesky factorization reads its lower triangle.
+  int setup(SUNMatrix a) {
+    const auto n = static_cast<std::size_t>(SUNSparseMatrix_Rows(a));
+    const sunindextype* rows = SUNSparseMatrix_IndexPointers(a);
+    const sunindextype* columns = SUNSparseMatrix_IndexValues(a);
+    const realtype* values = SUNSparseMatrix_Data(a);
+    const auto nnz = static_cast<std::size_t>(rows[n]);
+    const bool same_pattern = outer_.size() == n + 1 && inner_.size() == nnz &&
+                              std::equal(inner_.begin(), inner_.end(), columns) &&
+                              std::equal(outer_.begin(), outer_.end(), rows);
+    if (!same_pattern) {
+      outer_.assign(rows, rows + n + 1);
+      inner_.assign(columns, columns + nnz);
+      scaled_.assign(nnz, 0.0);
+      analysed_ = false;
+    }
+    for (std::size_t r = 0; r < n; ++r)
+      for (auto k = static_cast<std::size_t>(rows[r]); k < static_cast<std::size_t>(rows[r + 1]); ++k)
+        scaled_[k] = damping_[r] * values[k];
+    const Eigen::Map<const Matrix> m(static_cast<int>(n), static_cast<int>(n), static_cast<int>(nnz), outer_.data(),
+                                     inner_.data(), scaled_.data());
+    if (!analysed_) {
+      cholesky_.analyzePattern(m);
+      analysed_ = true;
+    }
+    cholesky_.factorize(m);
+    use_lu_ = cholesky_.info() != Eigen::Success;
+    return last_flag_ = use_lu_ ? SUNLinSolSetup(lu_, a) : SUNLS_SUCCESS;
+  }
+
+  // A x = b as (D A) x = D b.
+  int solve(SUNMatrix a, N_Vector x, N_Vector b, realtype tol) {
+    if (use_lu_) return last_flag_ = SUNLinSolSolve(lu_, a, x, b, tol);
+    const auto n = static_cast<Eigen::Index>(damping_.size());
+    const Eigen::Map<const Eigen::VectorXd> d(damping_.data(), n);
+    const Eigen::Map<const Eigen::VectorXd> rhs(N_VGetArrayPointer(b), n);
+    Eigen::Map<Eigen::VectorXd> out(N_VGetArrayPointer(x), n);
+    out = cholesky_.solve(d.cwiseProduct(rhs));
+    return last_flag_ = cholesky_.info() == Eigen::Success ? SUNLS_SUCCESS : SUNLS_PACKAGE_FAIL_UNREC;
+  }
+
+  SUNLinearSolver lu_;
+  std::vector<double> damping_;
+  std::vector<int> outer_, inner_;
+  std::vector<double> scaled_;
+  Eigen::SimplicialLLT<Matrix, Eigen::Lower, Eigen::AMDOrdering<int>> cholesky_;
+  bool analysed_ = false;
+  bool use_lu_ = false;
+  int last_flag_ = SUNLS_SUCCESS;
+};
 
 }  // namespace
 
@@ -141,6 +244,10 @@ CvodeIntegrator::CvodeIntegrator(const DroopDynamics& dynamics, double rtol, dou
     m.require(m.matrix, "SUNSparseMatrix");
     m.solver = SUNLinSol_KLU(m.y, m.matrix, m.context);
     m.require(m.solver, "SUNLinSol_KLU");
+    if (dynamics.symmetricWhenScaled()) {
+      m.solver = CholeskySolver::create(dynamics, m.solver, m.context);
+      m.require(m.solver, "SUNLinSolNewEmpty");
+    }
   } else {
     m.matrix = SUNDenseMatrix(n, n, m.context);
     m.require(m.matrix, "SUNDenseMatrix");

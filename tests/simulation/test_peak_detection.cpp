@@ -127,8 +127,8 @@ struct Case {
   Scenario scenario;
 };
 
-// A random mesh (lossy when g_over_b > 0) with a step between two random operating points.
-Case randomCase(std::uint64_t seed, const GeneratorOptions& shape, double g_over_b) {
+// A random mesh (lossy when g_over_b > 0) with a step between two random operating points (scaled).
+Case randomCase(std::uint64_t seed, const GeneratorOptions& shape, double g_over_b, double scale = 0.5) {
   const Network base = randomNetwork(shape, seed);
   std::vector<Line> lines = base.lines();
   for (Line& l : lines) l.conductance = g_over_b * l.susceptance;
@@ -136,8 +136,8 @@ Case randomCase(std::uint64_t seed, const GeneratorOptions& shape, double g_over
   std::mt19937_64 rng(seed);
   const auto scaled = [&] {
     Injections in = randomInjections(net, rng);
-    for (double& p : in.pref) p *= 0.5;
-    for (double& p : in.pload) p *= 0.5;
+    for (double& p : in.pref) p *= scale;
+    for (double& p : in.pload) p *= scale;
     return in;
   };
   const Injections before = scaled();
@@ -160,6 +160,13 @@ std::vector<Case> cases() {
   mesh.with_infinite_bus = true;
   mesh.network_bus_fraction = 0.2;  // passive buses: time constants of ms
   out.push_back(randomCase(5, mesh, 0.0));
+  // Above kSparseJacobianStates: sparse Cholesky (lossless plain droop) and KLU (lossy).
+  GeneratorOptions large;
+  large.num_buses = 80;
+  large.extra_lines = 25;
+  large.network_bus_fraction = 0.0;
+  out.push_back(randomCase(6, large, 0.0, 0.2));
+  out.push_back(randomCase(7, large, 0.1, 0.2));
   return out;
 }
 

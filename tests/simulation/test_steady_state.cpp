@@ -88,7 +88,7 @@ TEST_CASE("Simulated steady state equals the Newton equilibrium: random mesh, lo
   checkSteadyState(withConductance(net, 0.1), {}, stepScenario(before, 1.0, after, 60.0));
 }
 
-TEST_CASE("Sparse (KLU) path: a 90-bus mesh reaches its Newton equilibrium", "[steady]") {
+TEST_CASE("Sparse path (Cholesky, lossless plain droop): a 90-bus mesh reaches its Newton equilibrium", "[steady]") {
   const Network net = randomNetwork({90, 30, 0.2, true}, 22);
   REQUIRE(net.numBuses() - 1 > 60);  // above kSparseJacobianStates
   std::mt19937_64 rng(8);

@@ -63,6 +63,9 @@ class DroopDynamics {
 
   // Values of d rate / d state in the order of jacobianPattern().column.
   [[nodiscard]] const JacobianPattern& jacobianPattern() const { return pattern_; }
+  // diag(D) x the Jacobian is symmetric (a weighted Laplacian, weights C cos(theta)): every line
+  // lossless and no CED entry, i.e. plain droop on the model of eq. (7).
+  [[nodiscard]] bool symmetricWhenScaled() const { return control_.ced.empty() && network_.isLossless(); }
   void jacobianValues(std::span<const double> state, std::span<double> values) const;
 
   // Power the bus's source delivers, from the power balance at the bus (p.u.):
