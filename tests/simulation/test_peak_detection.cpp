@@ -160,7 +160,10 @@ std::vector<Case> cases() {
   mesh.with_infinite_bus = true;
   mesh.network_bus_fraction = 0.2;  // passive buses: time constants of ms
   out.push_back(randomCase(5, mesh, 0.0));
-  // Above kSparseJacobianStates: sparse Cholesky (lossless plain droop) and KLU (lossy).
+  // Above kSparseJacobianStates: sparse Cholesky (lossless plain droop) and KLU (lossy). Not in
+  // the sanitized build, whose uninlined Eigen and RK4 loops would take minutes here (its memory
+  // check of both paths is test_sparse_solver.cpp).
+  if (CEDPLAN_SANITIZED_BUILD) return out;
   GeneratorOptions large;
   large.num_buses = 80;
   large.extra_lines = 25;
