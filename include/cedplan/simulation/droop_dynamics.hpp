@@ -51,6 +51,8 @@ class DroopDynamics {
   [[nodiscard]] double lineAngle(LineIndex line, std::span<const double> state) const;
   // eq. (2), or its lossy form when the line has a conductance.
   [[nodiscard]] LineFlow flow(LineIndex line, std::span<const double> state) const;
+  // The same at line angle theta = delta_from - delta_to.
+  [[nodiscard]] LineFlow flowAt(LineIndex line, double theta) const;
   // d/d theta of both ends' flows, theta = delta_from - delta_to.
   [[nodiscard]] LineFlow flowSlope(LineIndex line, std::span<const double> state) const;
   // The bounded gain gamma of CED entry `ced` (index into the configuration) in `state`.
@@ -61,6 +63,9 @@ class DroopDynamics {
 
   // Values of d rate / d state in the order of jacobianPattern().column.
   [[nodiscard]] const JacobianPattern& jacobianPattern() const { return pattern_; }
+  // diag(D) x the Jacobian is symmetric (a weighted Laplacian, weights C cos(theta)): every line
+  // lossless and no CED entry, i.e. plain droop on the model of eq. (7).
+  [[nodiscard]] bool symmetricWhenScaled() const { return control_.ced.empty() && network_.isLossless(); }
   void jacobianValues(std::span<const double> state, std::span<double> values) const;
 
   // Power the bus's source delivers, from the power balance at the bus (p.u.):
