@@ -253,7 +253,8 @@ TEST_CASE("why a search stopped is typed in the JSON: work_budget on a 300-bus r
   const CliResult generated = runCli({"generate", "--buses", "300", "--count", "1", "--seed", "3", "-o", dir.path().string()});
   REQUIRE(generated.exit_code == 0);
   const std::string net = (dir.path() / "generated-3.yaml").string();
-  const CliResult cut = runCli({"search", net, "--mode", "minimal", "--deployable", "--search-budget", "5"});
+  // Not --deployable: there the network's passive buses prove at once that no deployable set exists.
+  const CliResult cut = runCli({"search", net, "--mode", "minimal", "--search-budget", "5"});
   REQUIRE(cut.exit_code == 0);
   const json search = parsedOutput(cut);
   CHECK(search["stopped_by"] == "work_budget");
