@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "analysis/lp_bounds.hpp"
 
@@ -46,23 +48,36 @@ AngleDomain domainOf(double lb, double ub, double capacity) {
 
 }  // namespace
 
-FlowRelaxation& AngleLawBoundsEngine::relaxationFor(const KeyLineSet& key) {
-  if (!relaxation) {
+AngleLawBoundsEngine::AngleLawBoundsEngine(const Network& network, bool capacity_rows, std::size_t threads)
+    : network(network), capacity_rows(capacity_rows), threads(threads) {}
+
+// The models of both blocks for this key set, with its starting domains, and the lines of each
+// block: the cycle lines split in two halves in line order (neighbours in line order warm-start
+// each other), each bridge with the block its index falls in.
+void AngleLawBoundsEngine::prepare(const KeyLineSet& key) {
+  const std::size_t num_lines = network.numLines();
+  if (!blocks[0].relaxation) {
     FlowRelaxationOptions options;
     options.capacity_rows = capacity_rows;
     options.angle_law = true;
-    relaxation = std::make_unique<FlowRelaxation>(network, key, options);
+    for (Block& block : blocks) block.relaxation = std::make_unique<FlowRelaxation>(network, key, options);
+    const FlowRelaxation& lp = *blocks[0].relaxation;
+    std::vector<std::size_t> cyclic;
+    for (std::size_t l = 0; l < num_lines; ++l)
+      if (lp.hasAngleRow(LineIndex{l})) cyclic.push_back(l);
+    const std::size_t split = cyclic.empty() ? num_lines : cyclic[cyclic.size() / 2];
+    for (std::size_t l = 0; l < num_lines; ++l) blocks[l < split ? 0 : 1].lines.push_back(l);
   } else {
-    relaxation->setKeyLines(key);
+    for (Block& block : blocks) block.relaxation->setKeyLines(key);
   }
   // Start from the cohesive region, narrowed by the fixpoint of every remembered subset of the
   // key set: the states this key set covers are among those a subset covers (monotonicity), so
   // each such domain is valid here and the sweeps start close to the end. A key line's flow is
   // within ±pmax (premise (ii) of the theorem), so its angle is within ±asin(pmax/C) at once.
   cold_start = std::none_of(known.begin(), known.end(), [&](const Known& k) { return k.key.isSubsetOf(key); });
-  for (std::size_t l = 0; l < network.numLines(); ++l) {
+  for (std::size_t l = 0; l < num_lines; ++l) {
     const LineIndex line{l};
-    if (!relaxation->hasAngleRow(line)) continue;
+    if (!blocks[0].relaxation->hasAngleRow(line)) continue;
     AngleDomain start;
     if (key.contains(line)) {
       const double limit = asinClamped(network.line(line).pmax / network.capacity(line) + kDomainPad);
@@ -73,14 +88,13 @@ FlowRelaxation& AngleLawBoundsEngine::relaxationFor(const KeyLineSet& key) {
       start.lower = std::max(start.lower, k.domains[l].lower);
       start.upper = std::min(start.upper, k.domains[l].upper);
     }
-    relaxation->setAngleDomain(line, start);
+    for (Block& block : blocks) block.relaxation->setAngleDomain(line, start);
   }
-  return *relaxation;
 }
 
 void AngleLawBoundsEngine::remember(const KeyLineSet& key) {
   std::vector<AngleDomain> domains(network.numLines());
-  for (std::size_t l = 0; l < network.numLines(); ++l) domains[l] = relaxation->angleDomain(LineIndex{l});
+  for (std::size_t l = 0; l < network.numLines(); ++l) domains[l] = blocks[0].relaxation->angleDomain(LineIndex{l});
   const auto same = std::find_if(known.begin(), known.end(), [&](const Known& k) { return k.key == key; });
   if (same != known.end()) known.erase(same);
   if (known.size() >= kKnownSets) known.erase(known.begin() + (key.empty() ? 0 : 1));  // keep the key-free one
@@ -88,15 +102,16 @@ void AngleLawBoundsEngine::remember(const KeyLineSet& key) {
   std::stable_partition(known.begin(), known.end(), [](const Known& k) { return k.key.empty(); });
 }
 
-// One side of a line's bound. When the last solution of this objective still satisfies the
-// (only tightened) model, it is still optimal: its value is reused without a solve.
-std::optional<double> AngleLawBoundsEngine::bound(LineIndex line, int sense, std::string& why) {
+// One side of a line's bound, in its block's model. When the last solution of this objective
+// still satisfies the (only tightened) model, it is still optimal: its value is reused.
+std::optional<double> AngleLawBoundsEngine::bound(Block& block, LineIndex line, int sense) {
+  FlowRelaxation& lp = *block.relaxation;
   const std::size_t slot = 2 * line.value() + (sense > 0 ? 0 : 1);
   Solved& last = solved[slot];
-  if (last.valid && relaxation->admits(last.state, kReuseTolerance)) return last.value;
+  if (last.valid && lp.admits(last.state, kReuseTolerance)) return last.value;
   std::vector<unsigned char>& basis = bases[slot];
   auto start = FlowRelaxation::WarmStart::Dual;
-  std::size_t& previous = previous_slot[sense > 0 ? 0 : 1];
+  std::size_t& previous = block.previous_slot[sense > 0 ? 0 : 1];
   if (cold_start && sweeps_ <= kPrimalSweeps) {
     start = FlowRelaxation::WarmStart::Primal;
     if (previous != kNoSlot)
@@ -105,59 +120,101 @@ std::optional<double> AngleLawBoundsEngine::bound(LineIndex line, int sense, std
       basis.clear();  // from the model's current basis
   }
   previous = slot;
-  const std::optional<double> value = detail::solveBoundFrom(*relaxation, network, line, sense, why, basis, start);
+  const std::optional<double> value = detail::solveBoundFrom(lp, network, line, sense, block.why, basis, start);
   last.valid = value.has_value() && std::isfinite(*value);
   if (last.valid) {
     last.value = *value;
-    last.state = relaxation->angleLawState();
+    last.state = lp.angleLawState();
   }
   return value;
 }
 
-// docs/lp-method.md §4: the angle-domain fixpoint, Gauss-Seidel over the lines of cycles.
+// One block's part of a sweep: Gauss-Seidel over its lines in its own model. Only this block
+// touches its lines' slots, bounds and domains, so the blocks may run at the same time.
+AngleLawBoundsEngine::BlockSweep AngleLawBoundsEngine::sweepBlock(Block& block, bool until_satisficing,
+                                                                  const Progress& stop) {
+  FlowRelaxation& lp = *block.relaxation;
+  BlockSweep out;
+  for (const std::size_t l : block.lines) {
+    const LineIndex line{l};
+    const bool cyclic = lp.hasAngleRow(line);
+    // A bridge's bound does not feed the fixpoint: bounds() takes it once at the end, and the
+    // satisficing test only until it is within (the model only shrinks).
+    if (!cyclic && (!until_satisficing || within[l] != 0)) continue;
+    if (stop.stopRequested()) return {Outcome::Stopped, false, false};
+    const std::optional<double> ub = bound(block, line, +1);
+    if (!ub) return {Outcome::Infeasible, false, false};
+    const std::optional<double> lb = bound(block, line, -1);
+    if (!lb) return {Outcome::Infeasible, false, false};
+    upper[l] = std::min(upper[l], *ub);
+    lower[l] = std::max(lower[l], *lb);
+    const double pmax = network.line(line).pmax;
+    if (atMostLimit(upper[l], pmax) && atMostLimit(-lower[l], pmax)) within[l] = 1;
+    out.all_within = out.all_within && within[l] != 0;
+    if (!cyclic) continue;
+    const AngleDomain old = lp.angleDomain(line);
+    const AngleDomain found = domainOf(lower[l], upper[l], network.capacity(line));
+    const AngleDomain next{std::max(old.lower, found.lower), std::min(old.upper, found.upper)};
+    if (next.lower > old.lower || next.upper < old.upper) lp.setAngleDomain(line, next);
+    out.shrunk = out.shrunk || next.lower > old.lower + kShrinkTolerance || next.upper < old.upper - kShrinkTolerance;
+  }
+  return out;
+}
+
+// docs/lp-method.md §5: the angle-domain fixpoint, block Jacobi over two blocks of Gauss-Seidel.
 AngleLawBoundsEngine::Outcome AngleLawBoundsEngine::tighten(const KeyLineSet& key, bool until_satisficing,
                                                             const Progress& stop, std::string& why) {
-  FlowRelaxation& lp = relaxationFor(key);
+  prepare(key);
   const std::size_t num_lines = network.numLines();
   upper.assign(num_lines, kInf);
   lower.assign(num_lines, -kInf);
-  std::vector<bool> within(num_lines, false);
+  within.assign(num_lines, 0);
   solved.assign(2 * num_lines, Solved{});  // a new key set: no solution carries over
   bases.resize(2 * num_lines);
-  previous_slot = {kNoSlot, kNoSlot};
-  for (std::size_t l = 0; l < num_lines; ++l) within[l] = key.contains(LineIndex{l});  // |f| <= pmax is a row
+  for (Block& block : blocks) block.previous_slot = {kNoSlot, kNoSlot};
+  for (std::size_t l = 0; l < num_lines; ++l) within[l] = key.contains(LineIndex{l}) ? 1 : 0;  // |f| <= pmax is a row
+  const bool parallel = threads > 1 && !blocks[0].lines.empty() && !blocks[1].lines.empty();
   sweeps_ = 0;
   while (sweeps_ < kMaxSweeps) {
     ++sweeps_;
-    bool shrunk = false, all_within = true;
-    for (std::size_t l = 0; l < num_lines; ++l) {
-      const LineIndex line{l};
-      const bool cyclic = lp.hasAngleRow(line);
-      // A bridge's bound does not feed the fixpoint: bounds() takes it once at the end, and the
-      // satisficing test only until it is within (the model only shrinks).
-      if (!cyclic && (!until_satisficing || within[l])) continue;
-      if (stop.stopRequested()) return Outcome::Stopped;
-      const std::optional<double> ub = bound(line, +1, why);
-      if (!ub) return Outcome::Infeasible;
-      const std::optional<double> lb = bound(line, -1, why);
-      if (!lb) return Outcome::Infeasible;
-      upper[l] = std::min(upper[l], *ub);
-      lower[l] = std::max(lower[l], *lb);
-      const double pmax = network.line(line).pmax;
-      within[l] = within[l] || (atMostLimit(upper[l], pmax) && atMostLimit(-lower[l], pmax));
-      all_within = all_within && within[l];
-      if (!cyclic) continue;
-      const AngleDomain old = lp.angleDomain(line);
-      const AngleDomain found = domainOf(lower[l], upper[l], network.capacity(line));
-      const AngleDomain next{std::max(old.lower, found.lower), std::min(old.upper, found.upper)};
-      if (next.lower > old.lower || next.upper < old.upper) lp.setAngleDomain(line, next);
-      shrunk = shrunk || next.lower > old.lower + kShrinkTolerance || next.upper < old.upper - kShrinkTolerance;
+    std::array<BlockSweep, kBlocks> swept;
+    if (parallel) {
+      std::exception_ptr error;
+      {
+        std::jthread second([&] {
+          try {
+            swept[1] = sweepBlock(blocks[1], until_satisficing, stop);
+          } catch (...) {
+            error = std::current_exception();
+          }
+        });
+        swept[0] = sweepBlock(blocks[0], until_satisficing, stop);
+      }
+      if (error) std::rethrow_exception(error);
+    } else {
+      for (std::size_t b = 0; b < kBlocks; ++b) swept[b] = sweepBlock(blocks[b], until_satisficing, stop);
     }
-    if (until_satisficing && all_within) {
+    for (std::size_t b = 0; b < kBlocks; ++b)
+      if (swept[b].outcome == Outcome::Infeasible) {
+        why = blocks[b].why;
+        return Outcome::Infeasible;
+      }
+    if (swept[0].outcome == Outcome::Stopped || swept[1].outcome == Outcome::Stopped) return Outcome::Stopped;
+    // Each block's new domains to the other block's model.
+    for (std::size_t b = 0; b < kBlocks; ++b)
+      for (const std::size_t l : blocks[b].lines) {
+        const LineIndex line{l};
+        if (!blocks[b].relaxation->hasAngleRow(line)) continue;
+        const AngleDomain d = blocks[b].relaxation->angleDomain(line);
+        FlowRelaxation& other = *blocks[1 - b].relaxation;
+        const AngleDomain o = other.angleDomain(line);
+        if (o.lower != d.lower || o.upper != d.upper) other.setAngleDomain(line, d);
+      }
+    if (until_satisficing && swept[0].all_within && swept[1].all_within) {
       remember(key);
       return Outcome::Satisficing;
     }
-    if (!shrunk) break;
+    if (!swept[0].shrunk && !swept[1].shrunk) break;
   }
   remember(key);
   return Outcome::Converged;
@@ -181,7 +238,7 @@ FlowBounds AngleLawBoundsEngine::bounds(const KeyLineSet& key, const Progress& s
   const Outcome outcome = tighten(key, false, stop, why);
   if (outcome == Outcome::Infeasible) return infeasible();
   if (outcome == Outcome::Stopped) return stopped(0);
-  FlowRelaxation& lp = *relaxation;
+  FlowRelaxation& lp = *blocks[0].relaxation;
   if (network.numLines() == 0 && !detail::feasible(lp)) {
     why = "no balanced operating point exists";
     return infeasible();
@@ -226,7 +283,7 @@ bool AngleLawBoundsEngine::isSatisficing(const KeyLineSet& key) {
   if (outcome == Outcome::Satisficing) return true;
   if (outcome == Outcome::Infeasible) return false;
   // Converged with a line beyond its pmax (or no line at all: then a point must exist).
-  if (network.numLines() == 0) return detail::feasible(*relaxation);
+  if (network.numLines() == 0) return detail::feasible(*blocks[0].relaxation);
   const std::size_t num_lines = network.numLines();
   for (std::size_t l = 0; l < num_lines; ++l) {
     const LineIndex line{l};

@@ -1,14 +1,17 @@
 #pragma once
-#include <array>
-// Private engine of BoundMethod::Kvl (docs/lp-method.md §4): the flow relaxation of `lp` plus
+// Private engine of BoundMethod::Kvl (docs/lp-method.md §5): the flow relaxation of `lp` plus
 // the angle law — bus angles, θ = δ_from − δ_to on every line of a cycle, (θ, f/C) in the
-// tangent hull of the sine arc over the line's angle domain — with the domains tightened to a
+// slabs of the sine arc over the line's angle domain — with the domains tightened to a
 // fixpoint from the cohesive region: each line's flow bound gives its next angle domain
-// [asin(lb/C), asin(ub/C)], Gauss-Seidel over the lines, until no domain shrinks.
+// [asin(lb/C), asin(ub/C)], until no domain shrinks.
 //
 // Every iterate bounds every cohesive state of the range (by induction from |θ| ≤ π/2), so a
-// sweep cut short (a stop, the sweep limit) is valid, only looser. One CLP model per network,
-// warm-started across lines, sweeps and key line sets.
+// sweep cut short (a stop, the sweep limit) is valid, only looser.
+//
+// The lines are split into two fixed blocks (halves of the cycle lines in line order), each with
+// its own CLP model: Gauss-Seidel within a block, the domains exchanged after every sweep (block
+// Jacobi). The blocks run on two threads or one after the other; the results are the same.
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -23,7 +26,8 @@
 namespace cedplan {
 
 struct AngleLawBoundsEngine {
-  AngleLawBoundsEngine(const Network& network, bool capacity_rows) : network(network), capacity_rows(capacity_rows) {}
+  // threads: 2 runs the two blocks of a sweep in parallel, 1 one after the other.
+  AngleLawBoundsEngine(const Network& network, bool capacity_rows, std::size_t threads);
 
   // Bounds of every line at the fixpoint (angle_domains filled); Infeasible when the relaxation
   // is empty, Stopped when `stop` asked before the last sweep's lines were bounded.
@@ -35,10 +39,27 @@ struct AngleLawBoundsEngine {
 
  private:
   enum class Outcome { Converged, Satisficing, Infeasible, Stopped };
+  static constexpr std::size_t kBlocks = 2;
+
+  // One block: its model, the lines it bounds, and the slot it solved last for each sense.
+  struct Block {
+    std::unique_ptr<FlowRelaxation> relaxation;
+    std::vector<std::size_t> lines;
+    std::array<std::size_t, 2> previous_slot{};
+    std::string why;  // the failing solve's message
+  };
+  // What one block's part of a sweep found.
+  struct BlockSweep {
+    Outcome outcome = Outcome::Converged;
+    bool shrunk = false;
+    bool all_within = true;
+  };
+
   // Sweeps to the fixpoint; with `until_satisficing` returns as soon as a sweep certifies the set.
   Outcome tighten(const KeyLineSet& key, bool until_satisficing, const Progress& stop, std::string& why);
-  [[nodiscard]] FlowRelaxation& relaxationFor(const KeyLineSet& key);
-  [[nodiscard]] std::optional<double> bound(LineIndex line, int sense, std::string& why);
+  BlockSweep sweepBlock(Block& block, bool until_satisficing, const Progress& stop);
+  void prepare(const KeyLineSet& key);
+  [[nodiscard]] std::optional<double> bound(Block& block, LineIndex line, int sense);
 
   struct Solved {
     bool valid = false;
@@ -47,7 +68,7 @@ struct AngleLawBoundsEngine {
   };
   std::vector<Solved> solved;  // per line and sense, within the current key set
 
-  // Fixpoint domains of recent key sets: a later superset starts from them (relaxationFor).
+  // Fixpoint domains of recent key sets: a later superset starts from them (prepare).
   struct Known {
     KeyLineSet key;
     std::vector<AngleDomain> domains;  // per line
@@ -57,15 +78,14 @@ struct AngleLawBoundsEngine {
 
   const Network& network;
   bool capacity_rows;
-  std::unique_ptr<FlowRelaxation> relaxation;
+  std::size_t threads;
+  std::array<Block, kBlocks> blocks;
   std::vector<double> upper, lower;  // per line: the last bounds found in this key set's sweeps
+  std::vector<char> within;          // per line: its bounds within pmax (or a key line)
   std::size_t sweeps_ = 0;           // sweeps of the last tighten()
   // Per line and sense (2l: max, 2l+1: min), the CLP basis its last solve ended on: the next
   // sweep (and the next key set) re-solves from there with the dual simplex.
   std::vector<std::vector<unsigned char>> bases;
-  // The slot solved last for each sense (max, min) in this sweep: the next one of the same sense
-  // starts from its basis in the first sweeps.
-  std::array<std::size_t, 2> previous_slot{};
   bool cold_start = true;  // this key set starts from the cohesive region (no remembered subset)
 };
 

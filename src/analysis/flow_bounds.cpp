@@ -25,7 +25,7 @@ bool withinLimit(double upper, double lower, double pmax) {
 FlowBoundEvaluator::FlowBoundEvaluator(const Network& network, BoundOptions options, Progress stop)
     : network_(&network), options_(options), stop_(stop), buffers_(std::make_unique<HalfEdgeBuffers>()) {
   if (options_.method == BoundMethod::Lp) lp_ = std::make_unique<LpBoundsEngine>(network, options_.capacity_rows);
-  if (options_.method == BoundMethod::Kvl) kvl_ = std::make_unique<AngleLawBoundsEngine>(network, options_.capacity_rows);
+  if (options_.method == BoundMethod::Kvl) kvl_ = std::make_unique<AngleLawBoundsEngine>(network, options_.capacity_rows, options_.threads);
 }
 FlowBoundEvaluator::~FlowBoundEvaluator() = default;
 FlowBoundEvaluator::FlowBoundEvaluator(FlowBoundEvaluator&&) noexcept = default;

@@ -47,9 +47,12 @@ SetTester::SetTester(const Network& network, const SearchOptions& options, Worke
       cycles_(mustHitCycles(options.bounds.method)),
       pool_(pool),
       progress_(options.progress) {
-  const BoundOptions relaxed{relaxationOf(options.bounds.method), options.bounds.capacity_rows};
+  BoundOptions target = options.bounds;
+  if (pool.size() > 1) target.threads = 1;  // the workers already fill the cores
+  BoundOptions relaxed{relaxationOf(options.bounds.method), options.bounds.capacity_rows};
+  relaxed.threads = target.threads;
   for (std::size_t w = 0; w < pool.size(); ++w) {
-    target_.emplace_back(network, options.bounds);
+    target_.emplace_back(network, target);
     if (relaxed.method != options.bounds.method) relaxed_.emplace_back(network, relaxed);
   }
 }

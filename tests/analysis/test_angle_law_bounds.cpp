@@ -252,8 +252,10 @@ TEST_CASE("kvl: never looser than lp and monotone in the key set, on random mesh
     CHECK((!kvl.satisficing || tighter.satisficing));
     for (std::size_t l = 0; l < net.numLines(); ++l) {
       const double c = net.capacity(LineIndex{l});
-      CHECK(tighter.lines[l].ub <= kvl.lines[l].ub + 1e-6 * c);
-      CHECK(tighter.lines[l].lb >= kvl.lines[l].lb - 1e-6 * c);
+      // The sweeps stop when no domain end moves by 1e-5 rad, so two fixpoints may differ by
+      // about that share of C (measured: below 1e-6 C with one block, 1e-6 C with two).
+      CHECK(tighter.lines[l].ub <= kvl.lines[l].ub + 1e-5 * c);
+      CHECK(tighter.lines[l].lb >= kvl.lines[l].lb - 1e-5 * c);
     }
     CHECK(FlowBoundEvaluator(net, method(BoundMethod::Kvl)).isSatisficing(key) == kvl.satisficing);
   }
@@ -306,3 +308,30 @@ TEST_CASE("kvl: every cohesive equilibrium of the range lies inside the bounds, 
   CHECK(extremes > 200);
 }
 
+
+TEST_CASE("kvl: one thread and two give the same bounds, bit for bit, and the same satisficing verdicts",
+          "[analysis][kvl]") {
+  std::mt19937_64 rng(23);
+  std::size_t compared = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const Network net = randomMesh(seed);
+    const KeyLineSet key = randomKeys(net, rng, 0.2);
+    BoundOptions one = method(BoundMethod::Kvl), two = method(BoundMethod::Kvl);
+    one.threads = 1;
+    two.threads = 2;
+    FlowBoundEvaluator sequential(net, one), parallel(net, two);
+    const FlowBounds a = sequential.bounds(key), b = parallel.bounds(key);
+    REQUIRE(a.status == b.status);
+    if (a.status != BoundsStatus::Ok) continue;
+    CHECK(a.sweeps == b.sweeps);
+    for (std::size_t l = 0; l < net.numLines(); ++l) {
+      CHECK(a.lines[l].ub == b.lines[l].ub);
+      CHECK(a.lines[l].lb == b.lines[l].lb);
+      CHECK(a.angle_domains[l].lower == b.angle_domains[l].lower);
+      CHECK(a.angle_domains[l].upper == b.angle_domains[l].upper);
+    }
+    CHECK(sequential.isSatisficing(key) == parallel.isSatisficing(key));
+    ++compared;
+  }
+  CHECK(compared >= 15);
+}

@@ -60,6 +60,9 @@ struct FlowBounds {
 struct BoundOptions {
   BoundMethod method = BoundMethod::Faithful;
   bool capacity_rows = true;
+  // kvl: the fixpoint's two blocks on two threads (2) or one after the other (1); the results
+  // are the same. Searches that test key sets on several workers set 1.
+  std::size_t threads = 2;
 
   BoundOptions() = default;
   BoundOptions(BoundMethod m, bool rows = true) : method(m), capacity_rows(rows) {}  // NOLINT: implicit on purpose
