@@ -1,7 +1,10 @@
 // Equilibria and the slowest mode at scale (issue 13 item 1): the generated meshes of
 // bench/issue13-networks.sh (1,000 / 3,000 / 10,000 buses, in $CEDPLAN_BENCH_DIR, default
 // /tmp/issue13), each at the steady state after the load step of its scenario 'load-step':
-//   findEquilibrium          damped Newton, sparse LU (Eigen SparseLU, COLAMD) per iteration
+//   findEquilibrium          damped Newton, sparse Cholesky (Eigen SimplicialLLT, AMD) per
+//                            iteration (the meshes are lossless plain droop)
+//   findEquilibriumLU        the same with the sparse LU (Eigen SparseLU, COLAMD) of every
+//                            network's path, for comparison
 //   fastestSlowestDecayRate  Theorem 3.2 at zero angles: shift-invert Lanczos, one sparse LU
 //   slowestDecayRate         the same at the steady state (an equilibrium first)
 #include <benchmark/benchmark.h>
@@ -31,18 +34,21 @@ Injections afterStep(const Network& net) {
   return inputsAt(s, net.numBuses(), s.duration);
 }
 
-void BM_FindEquilibrium(benchmark::State& state) {
+void findEquilibriumBy(benchmark::State& state, NewtonFactorization factorization) {
   const Network& net = mesh(state.range(0));
   const Injections x = afterStep(net);
   int iterations = 0;
   for (auto _ : state) {
-    const Equilibrium eq = findEquilibrium(net, {}, x);
+    const Equilibrium eq = findEquilibrium(net, {}, x, factorization);
     if (!eq.converged()) state.SkipWithError(eq.message.c_str());
     iterations = eq.iterations;
     benchmark::DoNotOptimize(eq);
   }
   state.counters["newton_iterations"] = iterations;
 }
+
+void BM_FindEquilibrium(benchmark::State& state) { findEquilibriumBy(state, NewtonFactorization::Automatic); }
+void BM_FindEquilibriumLU(benchmark::State& state) { findEquilibriumBy(state, NewtonFactorization::SparseLU); }
 
 void BM_FastestSlowestDecayRate(benchmark::State& state) {
   const Network& net = mesh(state.range(0));
@@ -70,6 +76,7 @@ void BM_SlowestDecayRate(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_FindEquilibrium)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FindEquilibriumLU)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FastestSlowestDecayRate)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SlowestDecayRate)->Arg(1000)->Arg(3000)->Arg(10000)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
