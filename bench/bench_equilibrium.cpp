@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <map>
 #include <string>
+#include <variant>
 
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/simulation/equilibrium.hpp"
@@ -26,7 +27,11 @@ const Network& mesh(long buses) {
   if (const auto it = loaded.find(buses); it != loaded.end()) return it->second;
   const char* dir = std::getenv("CEDPLAN_BENCH_DIR");
   const std::string path = std::string(dir != nullptr ? dir : "/tmp/issue13") + "/mesh" + std::to_string(buses) + "-1.yaml";
-  return loaded.emplace(buses, loadNetwork(path)).first->second;
+  // The 3,000-bus file's scenario has two P_Ref 2 % above their pg_max (cedplan's
+  // --allow-outside-range, as in docs/performance.md's simulate command).
+  LoadResult r = readNetworkFile(path, {}, OutsideRange::Allow);
+  if (!r.ok()) return loaded.emplace(buses, loadNetwork(path)).first->second;  // throws its diagnostics
+  return loaded.emplace(buses, std::get<Network>(std::move(r.value))).first->second;
 }
 
 Injections afterStep(const Network& net) {
