@@ -1,12 +1,15 @@
 #pragma once
 // Helpers shared by the simulation tests: scenarios from input vectors, CED configurations of
 // the SPEC examples.
+#include <random>
 #include <string>
+#include <vector>
 
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/scenario.hpp"
 #include "cedplan/model/bounded_gain.hpp"
 #include "cedplan/simulation/simulator.hpp"
+#include "support/generators.hpp"
 
 namespace cedplan::testing {
 
@@ -42,6 +45,21 @@ inline Scenario constantScenario(const Injections& inputs, double duration) {
 inline CedControl cedAt(const Network& network, const char* bus, const char* line, double gamma_max,
                         double epsilon) {
   return {*network.findBus(bus), *network.findLine(line), gamma_max, epsilon};
+}
+
+// randomInjections scaled by `scale` (small enough for an equilibrium to exist, mostly).
+inline Injections scaledRandom(const Network& net, std::mt19937_64& rng, double scale) {
+  Injections in = randomInjections(net, rng);
+  for (double& v : in.pref) v *= scale;
+  for (double& v : in.pload) v *= scale;
+  return in;
+}
+
+// `net` with every line's conductance g_over_b times its susceptance.
+inline Network withConductance(const Network& net, double g_over_b) {
+  std::vector<Line> lines = net.lines();
+  for (Line& l : lines) l.conductance = g_over_b * l.susceptance;
+  return Network(net.name(), net.buses(), lines);
 }
 
 // Tight tolerances for the oracle comparisons.

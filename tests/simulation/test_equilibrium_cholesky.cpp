@@ -13,6 +13,7 @@
 
 #include "cedplan/simulation/droop_dynamics.hpp"
 #include "cedplan/simulation/equilibrium.hpp"
+#include "simulation_fixtures.hpp"
 #include "support/generators.hpp"
 
 using namespace cedplan;
@@ -20,18 +21,7 @@ using namespace cedplan::testing;
 
 namespace {
 
-Injections scaledRandom(const Network& net, std::mt19937_64& rng, double scale) {
-  Injections in = randomInjections(net, rng);
-  for (double& p : in.pref) p *= scale;
-  for (double& p : in.pload) p *= scale;
-  return in;
-}
 
-Network withConductance(const Network& net, double g_over_b) {
-  std::vector<Line> lines = net.lines();
-  for (Line& l : lines) l.conductance = g_over_b * l.susceptance;
-  return Network(net.name(), net.buses(), lines);
-}
 
 using Dense = std::vector<std::vector<double>>;
 

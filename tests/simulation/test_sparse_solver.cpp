@@ -18,11 +18,6 @@ using namespace cedplan::testing;
 
 namespace {
 
-Network withConductance(const Network& net, double g_over_b) {
-  std::vector<Line> lines = net.lines();
-  for (Line& l : lines) l.conductance = g_over_b * l.susceptance;
-  return Network(net.name(), net.buses(), lines);
-}
 
 // After a slip the angles spin and their final values are chaotic: only what is decided up to the
 // slip (its time and lines) and the flow maxima are compared then.
@@ -50,12 +45,6 @@ void checkSameRun(const Network& lossless, const Scenario& scenario) {
     CHECK(a.buses[k].final_delta_omega == Approx(b.buses[k].final_delta_omega).margin(1e-6));
 }
 
-Injections scaledRandom(const Network& net, std::mt19937_64& rng, double scale) {
-  Injections in = randomInjections(net, rng);
-  for (double& p : in.pref) p *= scale;
-  for (double& p : in.pload) p *= scale;
-  return in;
-}
 
 }  // namespace
 

@@ -46,18 +46,7 @@ void checkSteadyState(const Network& net, const ControlConfiguration& control, c
   }
 }
 
-Injections scaledRandom(const Network& net, std::mt19937_64& rng, double scale) {
-  Injections in = randomInjections(net, rng);
-  for (double& v : in.pref) v *= scale;
-  for (double& v : in.pload) v *= scale;
-  return in;
-}
 
-Network withConductance(const Network& net, double g_over_b) {
-  std::vector<Line> lines = net.lines();
-  for (Line& l : lines) l.conductance = g_over_b * l.susceptance;
-  return Network(net.name(), net.buses(), lines);
-}
 
 }  // namespace
 
