@@ -64,6 +64,27 @@ void descendInto(SetTester& tester, const LineBits& start, Incumbent& incumbent,
     if (d.proven || tester.targetIsRelaxation()) incumbent.offer(d.set);
 }
 
+// Rounds of the bottom-up start: each keys every line the last round's bounds left over pmax.
+constexpr std::size_t kAscentRounds = 8;
+
+// A satisficing set bottom-up, for a first upper bound that costs a few tests where satisficing
+// sets are small (a top-down descent from E costs |E| tests): from the empty set, key the lines
+// over pmax (within the universe) until Q passes, then check P. nullopt if a round adds nothing
+// or the rounds run out.
+template <class Settle>
+std::optional<LineBits> ascend(SetTester& tester, const LineBits& universe, Deadline& deadline, const Settle& settle) {
+  LineBits set(tester.numLines());
+  for (std::size_t round = 0; round < kAscentRounds && !deadline.passed(); ++round) {
+    const LineBits failing = tester.failingLines(set, 0);
+    settle();  // one test, on this thread: the budget counts it deterministically
+    if (failing.none()) return tester.target(set, 0) ? std::optional<LineBits>(set) : std::nullopt;
+    const LineBits added = failing.without(universe.complement());
+    if (added.none()) return std::nullopt;
+    set |= added;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 SearchResult searchMinimal(const Network& network, const SearchOptions& options) {
@@ -85,15 +106,19 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
     result.summary.tested = tester.tested();
     return result;
   }
-  const LineBits forced = forcedLines(tester, deadline);
-  for (const std::size_t l : forced.indices()) out.size.forced.push_back(LineIndex{l});
   // Every deployable set lies within the placeable lines; a forced line outside them, or the
   // placeable lines failing Q, proves that no deployable set is satisficing.
   const LineBits universe = options.deployable ? placeableLines(network) : everything;
   const LineBits never = universe.complement();
-  if (forced.intersects(never) || !tester.relaxed(universe, 0)) {
+  const bool universe_fails = options.deployable && !tester.relaxed(universe, 0);
+  // The bottom-up start before the forced lines (L tests): a time limit then still leaves a set.
+  const std::optional<LineBits> climbed = universe_fails ? std::nullopt : ascend(tester, universe, deadline, settle);
+  settle();
+  const LineBits forced = universe_fails ? LineBits(num_lines) : forcedLines(tester, deadline);
+  for (const std::size_t l : forced.indices()) out.size.forced.push_back(LineIndex{l});
+  if (universe_fails || forced.intersects(never)) {
     out.size.proven = true;
-    result.summary.placeable_fail = !forced.intersects(never);
+    result.summary.placeable_fail = universe_fails;
     for (const std::size_t l : forced.indices())
       if (never.test(l)) result.summary.needed_undeployable.push_back(LineIndex{l});
     result.summary.tested = tester.tested();
@@ -101,13 +126,16 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   }
 
   Incumbent incumbent;
-  const bool universe_passes = tester.target(universe, 0);
+  // Descents start from the bottom-up set when there is one (fewer lines to try removing).
+  const LineBits start = climbed ? *climbed : universe;
+  const bool start_passes = climbed || tester.target(universe, 0);
   settle();
-  if (universe_passes) {
+  if (start_passes) {
+    incumbent.offer(start);
     const auto orders = descentOrders(network);
     std::vector<Descent> found(orders.size());
     pool.run(orders.size(), [&](std::size_t i, std::size_t worker) {
-      found[i] = descend(tester, Test::Target, universe, orders[i], worker, deadline);
+      found[i] = descend(tester, Test::Target, start, orders[i], worker, deadline);
     });
     for (const Descent& d : found) incumbent.offer(d.set);
   } else {

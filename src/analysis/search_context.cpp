@@ -73,6 +73,22 @@ bool SetTester::relaxed(const LineBits& set, std::size_t worker) {
   return count() && evaluator.isSatisficing(set.toKeySet());
 }
 
+LineBits SetTester::failingLines(const LineBits& set, std::size_t worker) {
+  FlowBoundEvaluator& evaluator = relaxed_.empty() ? target_[worker] : relaxed_[worker];
+  count();
+  const FlowBounds bounds = evaluator.bounds(set.toKeySet());
+  LineBits out(network_.numLines());
+  if (bounds.status == BoundsStatus::UnboundedCycle) {
+    for (const LineIndex l : bounds.cycle)
+      if (!set.test(l.value())) out.set(l.value());
+    return out;
+  }
+  if (bounds.status != BoundsStatus::Ok) return out;
+  for (std::size_t l = 0; l < bounds.lines.size(); ++l)
+    if (!bounds.lines[l].ok && !set.test(l)) out.set(l);
+  return out;
+}
+
 std::vector<char> SetTester::targetBatch(const std::vector<LineBits>& sets) {
   std::vector<char> out(sets.size(), 0);
   pool_.run(sets.size(), [&](std::size_t i, std::size_t w) { out[i] = target(sets[i], w) ? 1 : 0; });

@@ -95,6 +95,9 @@ class SetTester {
   // P and Q on one set, run by `worker` with that worker's evaluators.
   [[nodiscard]] bool target(const LineBits& set, std::size_t worker);
   [[nodiscard]] bool relaxed(const LineBits& set, std::size_t worker);
+  // The lines outside `set` whose bounds exceed pmax under Q with `set` keyed (one test), for a
+  // bottom-up start; empty when Q passes or gives no per-line answer (an empty relaxation).
+  [[nodiscard]] LineBits failingLines(const LineBits& set, std::size_t worker);
   // Batches over the pool; result i is the verdict on sets[i].
   [[nodiscard]] std::vector<char> targetBatch(const std::vector<LineBits>& sets);
   [[nodiscard]] std::vector<char> relaxedBatch(const std::vector<LineBits>& sets);

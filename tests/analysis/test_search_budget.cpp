@@ -36,7 +36,8 @@ TEST_CASE("a work budget that cuts the search gives byte-identical JSON for 1 an
   // `cedplan generate --buses 30 --extra-lines 3 --seed 1`: the batch default's typical input;
   // its deployable minimal search (what `design` runs) needs more than 3000 units of work.
   const Network batch_net = generateNetwork({30, 3}, 1);
-  // `cedplan generate --buses 60 --extra-lines 25 --seed 515`: irreducible needs > 150 tests.
+  // `cedplan generate --buses 60 --extra-lines 25 --seed 515`: irreducible needs > 150 tests,
+  // minimal (which starts bottom-up) more than 40.
   const Network mesh = generateNetwork({60, 25}, 515);
   struct Case {
     const Network* net;
@@ -46,7 +47,7 @@ TEST_CASE("a work budget that cuts the search gives byte-identical JSON for 1 an
   };
   for (const Case& c : {Case{&batch_net, SearchMode::Minimal, true, 150}, Case{&batch_net, SearchMode::Minimal, true, 3000},
                         Case{&batch_net, SearchMode::Irreducible, true, 50}, Case{&mesh, SearchMode::Irreducible, false, 150},
-                        Case{&mesh, SearchMode::Minimal, false, 150}}) {
+                        Case{&mesh, SearchMode::Minimal, false, 40}}) {
     for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened, BoundMethod::Lp}) {
       INFO(c.net->name() << ' ' << toString(method) << ' ' << toString(c.mode) << " budget " << c.budget);
       const auto options = [&](std::size_t threads) {
