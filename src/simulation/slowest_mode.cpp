@@ -3,11 +3,14 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCore>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -33,6 +36,9 @@ constexpr int kMaxLanczosSteps = 200;
 constexpr int kMaxRadiusSteps = 60;
 // The common rotation D^1/2 1 is deflated when the matrix maps it to this fraction of the radius.
 constexpr double kNullVectorFraction = 1e-10;
+// An LDL^T pivot smaller than this fraction of the shift means cancellation: the symmetric
+// factorization (no pivoting) is then not trusted and the LU with partial pivoting is used.
+constexpr double kSmallPivotFraction = 1e-3;
 
 using Operator = std::function<void(const Eigen::VectorXd& in, Eigen::VectorXd& out)>;
 
@@ -138,6 +144,26 @@ Eigen::SparseMatrix<double> symmetricRates(const DroopDynamics& dynamics, std::s
   return rates;
 }
 
+// x = (S - tau I)^-1 b. S - tau I is symmetric with all but the zero rates' eigenvalues
+// positive, so LDL^T (AMD ordering) without pivoting is stable as long as no pivot cancels:
+// the principal submatrices are grounded Laplacians, positive definite, and only the last
+// pivots carry the -tau of the null space, of size >= tau. A pivot far below tau falls back to
+// the LU with partial pivoting. The factorization is shared by the returned operator.
+std::optional<Operator> shiftedInverse(const Eigen::SparseMatrix<double>& shifted, double shift) {
+  using Ldlt = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::AMDOrdering<int>>;
+  auto ldlt = std::make_shared<Ldlt>(shifted);
+  if (ldlt->info() == Eigen::Success) {
+    const Eigen::VectorXd pivots = ldlt->vectorD();
+    if (pivots.allFinite() && pivots.cwiseAbs().minCoeff() >= kSmallPivotFraction * shift)
+      return Operator([ldlt](const Eigen::VectorXd& in, Eigen::VectorXd& out) { out = ldlt->solve(in); });
+  }
+  using Lu = Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>>;
+  auto lu = std::make_shared<Lu>();
+  lu->compute(shifted);
+  if (lu->info() != Eigen::Success) return std::nullopt;
+  return Operator([lu](const Eigen::VectorXd& in, Eigen::VectorXd& out) { out = lu->solve(in); });
+}
+
 std::vector<double> stateOf(const DroopDynamics& dynamics, const std::vector<double>& bus_angles) {
   std::vector<double> state(dynamics.numStates());
   for (std::size_t s = 0; s < state.size(); ++s) state[s] = bus_angles[dynamics.busOf(s).value()];
@@ -170,12 +196,10 @@ std::optional<double> slowestRate(const DroopDynamics& dynamics, std::span<const
   const double shift = kZeroRateFraction * spectral_radius;
   Eigen::SparseMatrix<double> shifted = rates;
   for (Eigen::Index s = 0; s < n; ++s) shifted.coeffRef(s, s) -= shift;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu;
-  lu.compute(shifted);
-  if (lu.info() != Eigen::Success) return std::nullopt;  // a rate exactly at the threshold
-  const Operator solve = [&](const Eigen::VectorXd& in, Eigen::VectorXd& out) { out = lu.solve(in); };
+  const std::optional<Operator> solve = shiftedInverse(shifted, shift);
+  if (!solve) return std::nullopt;  // a rate exactly at the threshold
   const RitzEstimate inverse =
-      extremeEigenvalue(solve, n, deflated, RitzTarget::LargestPositive, kRitzTolerance, kMaxLanczosSteps);
+      extremeEigenvalue(*solve, n, deflated, RitzTarget::LargestPositive, kRitzTolerance, kMaxLanczosSteps);
   if (!inverse.value) return std::nullopt;  // no rate above the threshold
   return shift + 1.0 / *inverse.value;
 }
