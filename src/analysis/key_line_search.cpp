@@ -238,6 +238,10 @@ std::vector<KeyLineSet> SearchResult::candidates() const {
   return sets;
 }
 
+KeyLineSet forcedKeyLines(const Network& network, const SearchOptions& options) {
+  return search::forcedKeyLinesOf(network, options);
+}
+
 SearchResult searchKeyLineSets(const Network& network, const SearchOptions& options) {
   switch (options.mode) {
     case SearchMode::Irreducible: return search::searchIrreducible(network, options);

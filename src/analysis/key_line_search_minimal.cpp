@@ -87,6 +87,13 @@ std::optional<LineBits> ascend(SetTester& tester, const LineBits& universe, Dead
 
 }  // namespace
 
+KeyLineSet forcedKeyLinesOf(const Network& network, const SearchOptions& options) {
+  Deadline deadline(wallClockLimit(options), options.search_budget, options.progress);
+  WorkerPool pool(options.threads);
+  SetTester tester(network, options, pool);
+  return forcedLines(tester, deadline).toKeySet();
+}
+
 SearchResult searchMinimal(const Network& network, const SearchOptions& options) {
   const std::size_t num_lines = network.numLines();
   const double limit = wallClockLimit(options);
@@ -109,21 +116,29 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   // Every deployable set lies within the placeable lines; a forced line outside them, or the
   // placeable lines failing Q, proves that no deployable set is satisficing.
   const LineBits universe = options.deployable ? placeableLines(network) : everything;
-  const LineBits never = universe.complement();
+  LineBits never = universe.complement();
   const bool universe_fails = options.deployable && !tester.relaxed(universe, 0);
   // The bottom-up start before the forced lines (L tests): a time limit then still leaves a set.
   const std::optional<LineBits> climbed = universe_fails ? std::nullopt : ascend(tester, universe, deadline, settle);
   settle();
   const LineBits forced = universe_fails ? LineBits(num_lines) : forcedLines(tester, deadline);
   for (const std::size_t l : forced.indices()) out.size.forced.push_back(LineIndex{l});
-  if (universe_fails || forced.intersects(never)) {
+  // Every satisficing set contains the forced lines: a line no superset of them deploys (its
+  // ends crowded by forced lines, Definition 6.6) is outside every deployable satisficing set.
+  const LineBits crowded =
+      options.deployable && !universe_fails ? undeployableBeside(network, forced, universe) : LineBits(num_lines);
+  if (universe_fails || forced.intersects(never) || forced.intersects(crowded)) {
     out.size.proven = true;
     result.summary.placeable_fail = universe_fails;
-    for (const std::size_t l : forced.indices())
+    for (const std::size_t l : forced.indices()) {
       if (never.test(l)) result.summary.needed_undeployable.push_back(LineIndex{l});
+      if (crowded.test(l)) result.summary.needed_crowded.push_back(LineIndex{l});
+    }
     result.summary.tested = tester.tested();
     return result;
   }
+
+  never |= crowded;
 
   Incumbent incumbent;
   // Descents start from the bottom-up set when there is one (fewer lines to try removing).

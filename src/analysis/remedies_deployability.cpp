@@ -97,6 +97,42 @@ std::vector<Remedy> addedInverters(const Network& network, const Settled& s) {
   return out;
 }
 
+// The network-bus ends of the forced lines (each needs an added inverter) and the forced lines
+// that no key set containing them all deploys even with an inverter at every network bus.
+struct ForcedNeeds {
+  std::vector<BusIndex> buses;
+  std::vector<LineIndex> crowded;
+};
+
+ForcedNeeds forcedNeeds(const Network& network, const DesignOptions& options, const std::vector<BusIndex>& passive,
+                        double gain) {
+  ForcedNeeds needs;
+  const KeyLineSet forced = forcedKeyLines(network, options.search);
+  std::vector<BusChange> every;
+  for (const BusIndex b : passive) every.push_back({b, network.bus(b).pg_min, network.bus(b).pg_max, gain});
+  const Network all_inverters = withBusChanges(network, every);
+  for (const LineIndex l : forced.lines()) {
+    for (const BusIndex b : {network.line(l).from, network.line(l).to})
+      if (network.bus(b).kind == BusKind::Network && std::find(needs.buses.begin(), needs.buses.end(), b) == needs.buses.end())
+        needs.buses.push_back(b);
+    if (deployOptions(all_inverters, forced, l, PlacementPolicy::Auto).empty()) needs.crowded.push_back(l);
+  }
+  std::sort(needs.buses.begin(), needs.buses.end());
+  return needs;
+}
+
+std::string lineList(const Network& network, const std::vector<LineIndex>& lines) {
+  std::string out = lines.size() == 1 ? "line " : "lines ";
+  for (std::size_t i = 0; i < lines.size(); ++i) out += (i == 0 ? "" : ", ") + network.line(lines[i]).id;
+  return out;
+}
+
+std::string busList(const Network& network, const std::vector<BusIndex>& buses) {
+  std::string out;
+  for (std::size_t i = 0; i < buses.size(); ++i) out += (i == 0 ? "" : ", ") + network.bus(buses[i]).id;
+  return out;
+}
+
 // The next k-subset of {0..n-1} in lexicographic order; false after the last.
 bool nextSubset(std::vector<std::size_t>& pick, std::size_t n) {
   const std::size_t k = pick.size();
@@ -122,18 +158,40 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
   const double gain = typicalDroopGain(network);
   const auto stopped = [&] { return remedy_options.progress.stopRequested() || options.search.progress.stopRequested(); };
   const std::size_t largest = std::min(remedy_options.max_added_inverters, passive.size());
-  for (std::size_t k = 1; k <= largest; ++k) {
+  // Every satisficing set contains the forced lines (with the present ratings the bounds are
+  // unchanged), so each of their network-bus ends needs an added inverter; a forced line whose
+  // ends both carry other forced lines is deployed by no key set whatever is added.
+  const ForcedNeeds needs = forcedNeeds(network, options, passive, gain);
+  if (!needs.crowded.empty()) {
+    out.note = "no added inverter makes a satisficing key set deployable: every satisficing set contains " +
+               lineList(network, needs.crowded) +
+               ", whose ends both carry other lines every satisficing set contains (a CED inverter enforces "
+               "exactly one line, Definition 6.6)";
+    return out;
+  }
+  if (needs.buses.size() > largest) {
+    out.note = "every satisficing set needs added inverters at " + std::to_string(needs.buses.size()) +
+               " network buses (" + busList(network, needs.buses) + ", the network-bus ends of its forced lines), more than " +
+               std::to_string(remedy_options.max_added_inverters) + " (max_added_inverters)";
+    return out;
+  }
+  std::vector<BusIndex> others;  // the passive buses that are not needed
+  for (const BusIndex b : passive)
+    if (std::find(needs.buses.begin(), needs.buses.end(), b) == needs.buses.end()) others.push_back(b);
+  for (std::size_t k = std::max<std::size_t>(1, needs.buses.size()); k <= largest; ++k) {
     std::optional<Settled> best;
-    std::vector<std::size_t> pick(k);
-    for (std::size_t i = 0; i < k; ++i) pick[i] = i;
+    std::vector<std::size_t> pick(k - needs.buses.size());
+    if (pick.size() > others.size()) break;
+    for (std::size_t i = 0; i < pick.size(); ++i) pick[i] = i;
     do {
       if (out.bus_sets_tried >= remedy_options.max_bus_sets || stopped()) {
         out.complete = false;
         break;
       }
       ++out.bus_sets_tried;
-      std::vector<BusIndex> buses;
-      for (const std::size_t i : pick) buses.push_back(passive[i]);
+      std::vector<BusIndex> buses = needs.buses;
+      for (const std::size_t i : pick) buses.push_back(others[i]);
+      std::sort(buses.begin(), buses.end());
       // With their present ratings the flow bounds, and so the satisficing sets, are unchanged:
       // only deployability is new. Wider ratings can only lose satisficing sets (the bounds are
       // monotone in the box), so a set that deploys nothing here cannot be made to.
@@ -146,7 +204,7 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
       std::optional<Settled> settled = settleAddedRatings(network, options, buses, remedy_options, out.designs);
       if (settled && (!best || settled->added_range < best->added_range - remedy_options.rating_step))
         best = std::move(settled);
-    } while (nextSubset(pick, passive.size()));
+    } while (nextSubset(pick, others.size()));
     if (best) {
       out.remedies = addedInverters(network, *best);
       return out;

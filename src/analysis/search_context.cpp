@@ -40,6 +40,17 @@ LineBits placeableLines(const Network& network) {
   return out;
 }
 
+LineBits undeployableBeside(const Network& network, const LineBits& base, const LineBits& candidates) {
+  LineBits out(network.numLines());
+  const KeyLineSet base_set = base.toKeySet();
+  for (const std::size_t l : candidates.indices()) {
+    KeyLineSet with = base_set;
+    with.insert(LineIndex{l});
+    if (deployOptions(network, with, LineIndex{l}, PlacementPolicy::Auto).empty()) out.set(l);
+  }
+  return out;
+}
+
 SetTester::SetTester(const Network& network, const SearchOptions& options, WorkerPool& pool)
     : network_(network),
       deployable_(options.deployable),

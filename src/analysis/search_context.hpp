@@ -80,6 +80,10 @@ class Deadline {
 // only raises key degrees (canBeCed needs degree 1), so a line not placeable alone is placeable
 // in no set: every deployable key set lies within these lines.
 [[nodiscard]] LineBits placeableLines(const Network& network);
+// The lines among `candidates` that no key set containing `base` deploys: those without a
+// deployment in base + {l}. Key degrees only grow with the set (canBeCed needs degree 1), so
+// every superset fails them too. With base = the forced lines: lines no satisficing set deploys.
+[[nodiscard]] LineBits undeployableBeside(const Network& network, const LineBits& base, const LineBits& candidates);
 
 class SetTester {
  public:

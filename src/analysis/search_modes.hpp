@@ -5,6 +5,7 @@
 namespace cedplan::search {
 
 [[nodiscard]] SearchResult searchMinimal(const Network& network, const SearchOptions& options);
+[[nodiscard]] KeyLineSet forcedKeyLinesOf(const Network& network, const SearchOptions& options);
 [[nodiscard]] SearchResult searchIrreducible(const Network& network, const SearchOptions& options);
 
 }  // namespace cedplan::search

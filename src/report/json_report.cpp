@@ -106,7 +106,10 @@ json searchReport(const Network& network, const SearchOptions& options, const Se
     doc["upper_bound"] = optionalSize(result.upperBound());
     doc["gap"] = optionalSize(result.gap());
     doc["forced"] = lineIdsJson(network, size->forced);
-    if (options.deployable) doc["needed_undeployable"] = lineIdsJson(network, result.summary.needed_undeployable);
+    if (options.deployable) {
+      doc["needed_undeployable"] = lineIdsJson(network, result.summary.needed_undeployable);
+      doc["needed_crowded"] = lineIdsJson(network, result.summary.needed_crowded);
+    }
     json proofs = json::array();
     for (const IrreducibilityProof& p : result.proofs()) {
       json removals = json::array();

@@ -70,6 +70,11 @@ std::string minimalNote(const SearchOptions& options, const SearchResult& result
     note += "; the faithful test is not monotone: pruning and forced lines come from the tightened test, which "
             "every faithful-satisficing set passes";
   if (result.summary.everything_fails) return note + "; E itself fails, so no key line set is satisficing";
+  if (!result.summary.needed_crowded.empty())
+    return note + "; no deployable key line set is satisficing: every satisficing set contains " +
+           std::to_string(result.summary.needed_crowded.size()) +
+           " line(s) whose ends both carry other lines every satisficing set contains (needed_crowded); a CED "
+           "inverter enforces exactly one line, so no key set can deploy them and no added inverter helps";
   if (!result.summary.needed_undeployable.empty())
     return note + "; no deployable key line set is satisficing: every satisficing set contains " +
            std::to_string(result.summary.needed_undeployable.size()) +

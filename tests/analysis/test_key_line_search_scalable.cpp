@@ -201,7 +201,7 @@ TEST_CASE("faithful-satisficing sets pass tightened (the relaxation the search p
 }
 
 TEST_CASE("deployable minimal equals brute force over deployable satisficing sets", "[search][scalable][property]") {
-  std::size_t compared = 0, shortcuts = 0;
+  std::size_t compared = 0, shortcuts = 0, crowded = 0;
   for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened}) {
     for (const Network& net : smallNetworks(40, 12, 1700)) {
       INFO(toString(method) << " " << net.name());
@@ -229,7 +229,26 @@ TEST_CASE("deployable minimal equals brute force over deployable satisficing set
         }
         CHECK_FALSE(satisfices(net, placeable, BoundMethod::Tightened));
       }
-      const bool short_proof = !result.summary.needed_undeployable.empty() || result.summary.placeable_fail;
+      // Or each named line is in every satisficing set, and each of its ends is no inverter or
+      // carries another line that every satisficing set contains (so no key set deploys it).
+      for (const LineIndex l : result.summary.needed_crowded) {
+        const Line& line = net.line(l);
+        for (const KeyLineSet& set : brute.satisficing) CHECK(set.contains(l));
+        for (const BusIndex end : {line.from, line.to}) {
+          if (net.bus(end).kind != BusKind::Inverter) continue;
+          bool carries_forced = false;
+          for (std::size_t m = 0; m < net.numLines() && !carries_forced; ++m) {
+            const Line& other = net.line(LineIndex{m});
+            if (m == l.value() || (other.from != end && other.to != end)) continue;
+            carries_forced = std::all_of(brute.satisficing.begin(), brute.satisficing.end(),
+                                         [&](const KeyLineSet& set) { return set.contains(LineIndex{m}); });
+          }
+          CHECK(carries_forced);
+        }
+      }
+      crowded += result.summary.needed_crowded.empty() ? 0 : 1;
+      const bool short_proof = !result.summary.needed_undeployable.empty() || result.summary.placeable_fail ||
+                               !result.summary.needed_crowded.empty();
       shortcuts += short_proof ? 1 : 0;
       const auto smallest = smallestSize(ok);
       if (!smallest) {
@@ -245,6 +264,7 @@ TEST_CASE("deployable minimal equals brute force over deployable satisficing set
   }
   CHECK(compared >= 10);
   CHECK(shortcuts >= 3);
+  WARN(crowded << " proofs by crowded forced lines");
 }
 
 TEST_CASE("six-bus radial: minimal and irreducible are {3-4} for every method", "[search][scalable][golden]") {

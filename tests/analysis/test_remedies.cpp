@@ -146,9 +146,9 @@ TEST_CASE("remedies: a key line between two passive buses needs an inverter at b
   CHECK(search.complete);
   // Only 2-3 can be overloaded, so every satisficing set keys it (keying a line whose flow never
   // exceeds its pmax changes no bound), and Definition 6.6 needs an inverter at both its ends:
-  // one added inverter (2 sets tried) cannot do, {2, 3} can.
+  // no set without both 2 and 3 can do, so {2, 3} is the only one tried.
   REQUIRE(search.remedies.size() == 2);
-  CHECK(search.bus_sets_tried == 3);
+  CHECK(search.bus_sets_tried == 1);
   const Remedy* at2 = findRemedy(search.remedies, RemedyKind::AddCedInverter, busId(net, "2"));
   const Remedy* at3 = findRemedy(search.remedies, RemedyKind::AddCedInverter, busId(net, "3"));
   REQUIRE(at2 != nullptr);
@@ -441,6 +441,35 @@ TEST_CASE("remedies: designRemedies gives the passive path two alternatives, eac
   }
 }
 
+// A path 1 - 2 - 3 - 4 of inverters with a passive leaf 5 on bus 4: inverter 1 generates [0, 2],
+// 2 and 3 generate [0, 2] and load up to 2, 4 loads up to 2; the leaf carries nothing. Each path
+// line can carry 2 > pmax 1 with nothing keyed (1-2: P_Ref1 = 2 to a load at 2), and keying its
+// neighbours leaves it at least 1 + 2 (2-3: P12 = 1 plus bus 2's 2 to a load at 3).
+Network crowdedPath() {
+  return Network("crowded path",
+                 {inverterBus("1", 0.0, 2.0, 0.0), inverterBus("2", 0.0, 2.0, 2.0), inverterBus("3", 0.0, 2.0, 2.0),
+                  inverterBus("4", 0.0, 0.0, 2.0), networkBus("5", 0.0)},
+                 {lineOf(1, 2, 4.0, 1.0), lineOf(2, 3, 4.0, 1.0), lineOf(3, 4, 4.0, 1.0), lineOf(4, 5, 4.0, 3.0)});
+}
+
+TEST_CASE("remedies: no added inverter helps a forced line whose ends both carry other forced lines", "[remedies]") {
+  const Network net = crowdedPath();
+  const Design design = designConfiguration(net, DesignOptions{});
+  REQUIRE_FALSE(design.valid);
+  REQUIRE(design.selection == KeySelectionOutcome::NoneDeployable);
+  // By hand: every satisficing set keys all three path lines (see crowdedPath);
+  // a CED inverter enforces one line, and buses 2 and 3 each carry two of them: 2-3 has no CED
+  // end in any satisficing set, whichever network bus gets an inverter.
+  const RemedySearch search = addInverterRemedies(net, DesignOptions{});
+  INFO(search.note);
+  CHECK(search.complete);
+  CHECK(search.remedies.empty());
+  CHECK(search.bus_sets_tried == 0);
+  CHECK(search.note.find("line 2-3,") != std::string::npos);
+  // The same network with an inverter at 5 (the only passive bus) still has no valid design.
+  CHECK_FALSE(designConfiguration(converted(net, {busId(net, "5")}), DesignOptions{}).valid);
+}
+
 TEST_CASE("remedies: a stop request ends the bus set search incomplete, with nothing claimed", "[remedies]") {
   const Network net = passivePath();
   RemedyOptions options;
@@ -510,12 +539,20 @@ TEST_CASE("remedies: with a given key set (--key), the inverters are added where
 
 TEST_CASE("remedies: past max_bus_sets the passive ends of the shown key set are tried, marked not proven smallest",
           "[remedies]") {
-  const Network net = passivePath();
+  // passivePath with a third passive bus 5 (a leaf on 4 that carries nothing): the sets that
+  // contain 2 and 3 (the ends of the forced line 2-3) are {2, 3}, {2, 3, 5}; max_bus_sets 0 stops
+  // before the first.
+  Network path = passivePath();
+  std::vector<Bus> buses = path.buses();
+  buses.push_back(networkBus("5", 0.0));
+  std::vector<Line> lines = path.lines();
+  lines.push_back(lineOf(4, 5, 4.0, 3.0));
+  const Network net("passive path with a leaf", buses, lines);
   RemedyOptions options;
-  options.max_bus_sets = 1;  // only {2} is tried
+  options.max_bus_sets = 0;
   const RemedySearch search = addInverterRemedies(net, DesignOptions{}, options);
   CHECK_FALSE(search.complete);
-  CHECK(search.bus_sets_tried == 1);
+  CHECK(search.bus_sets_tried == 0);
   INFO(search.note);
   REQUIRE(search.remedies.size() == 2);  // 2 and 3, the ends of the shown key line 2-3
   CHECK(search.remedies[0].bus == busId(net, "2"));

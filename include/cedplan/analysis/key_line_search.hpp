@@ -112,6 +112,11 @@ struct SearchSummary {
   // --deployable, minimal mode: the lines no key set can deploy (a network-bus end, Definition
   // 6.6) that every satisficing set needs; non-empty means no deployable set is satisficing.
   std::vector<LineIndex> needed_undeployable;
+  // --deployable, minimal mode: forced lines whose ends both carry other forced lines (or are
+  // otherwise refused as CED ends), so that no key set containing the forced lines deploys them
+  // (a CED inverter enforces exactly one line); non-empty means no deployable set is satisficing,
+  // and no inverter added at a network bus changes that.
+  std::vector<LineIndex> needed_crowded;
   bool placeable_fail = false;  // --deployable: keying every placeable line is not satisficing either
 
   [[nodiscard]] bool complete() const { return stopped_by == SearchStop::None; }
@@ -179,5 +184,10 @@ struct SearchResult {
 // Dispatch by options.mode. Mode all: Procedure 5.2, top-down search from E over one-smaller
 // subsets (Lemma 5.2). Irreducible / minimal: see src/analysis/key_line_search_*.cpp.
 [[nodiscard]] SearchResult searchKeyLineSets(const Network& network, const SearchOptions& options);
+
+// The lines every satisficing key set contains (E minus the line fails the monotone test; L
+// tests), as the scalable searches report them in SizeBounds::forced. Within options' limits:
+// a line whose test was skipped is not claimed, so the result is always a subset.
+[[nodiscard]] KeyLineSet forcedKeyLines(const Network& network, const SearchOptions& options);
 
 }  // namespace cedplan
