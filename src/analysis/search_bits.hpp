@@ -51,6 +51,22 @@ class LineBits {
       n += static_cast<std::size_t>(std::popcount(words_[i] & ~o.words_[i]));
     return n;
   }
+  // (this \ removed) meets o, without materializing the difference.
+  [[nodiscard]] bool intersectsWithout(const LineBits& removed, const LineBits& o) const {
+    for (std::size_t i = 0; i < words_.size(); ++i)
+      if ((words_[i] & ~removed.words_[i] & o.words_[i]) != 0) return true;
+    return false;
+  }
+  // this |= a \ removed.
+  void orWithout(const LineBits& a, const LineBits& removed) {
+    for (std::size_t i = 0; i < words_.size(); ++i) words_[i] |= a.words_[i] & ~removed.words_[i];
+  }
+  // f(l) for every line in the set, in increasing order.
+  template <class F>
+  void forEach(F&& f) const {
+    for (std::size_t i = 0; i < words_.size(); ++i)
+      for (std::uint64_t w = words_[i]; w != 0; w &= w - 1) f(64 * i + static_cast<std::size_t>(std::countr_zero(w)));
+  }
   LineBits& operator|=(const LineBits& o) {
     for (std::size_t i = 0; i < words_.size(); ++i) words_[i] |= o.words_[i];
     return *this;
@@ -63,9 +79,7 @@ class LineBits {
   [[nodiscard]] LineBits complement() const { return all(num_lines_).without(*this); }
   [[nodiscard]] std::vector<std::size_t> indices() const {
     std::vector<std::size_t> out;
-    for (std::size_t i = 0; i < words_.size(); ++i)
-      for (std::uint64_t w = words_[i]; w != 0; w &= w - 1)
-        out.push_back(64 * i + static_cast<std::size_t>(std::countr_zero(w)));
+    forEach([&](std::size_t l) { out.push_back(l); });
     return out;
   }
   [[nodiscard]] KeyLineSet toKeySet() const {

@@ -42,8 +42,7 @@ class BranchAndBound {
     std::stable_sort(order_.begin(), order_.end(),
                      [&](std::size_t a, std::size_t b) { return p_.cores[a].count() < p_.cores[b].count(); });
     std::vector<std::size_t> frequency(num_lines, 0);
-    for (const LineBits& core : p_.cores)
-      for (const std::size_t l : core.indices()) ++frequency[l];
+    for (const LineBits& core : p_.cores) core.forEach([&](std::size_t l) { ++frequency[l]; });
     rank_.resize(num_lines);
     std::vector<std::size_t> lines(num_lines);
     std::iota(lines.begin(), lines.end(), std::size_t{0});
@@ -83,11 +82,13 @@ class BranchAndBound {
       const Line& line = net_.line(LineIndex{l});
       return std::pair{line.from.value(), line.to.value()};
     };
-    for (const std::size_t l : excluded.indices()) {
+    bool excluded_acyclic = true;
+    excluded.forEach([&](std::size_t l) {
       const auto [a, b] = ends(l);
-      if (!uf_.unite(a, b)) return false;
+      if (!uf_.unite(a, b)) excluded_acyclic = false;
       forest_.push_back(l);
-    }
+    });
+    if (!excluded_acyclic) return false;
     for (std::size_t l = 0; l < num_lines; ++l) {
       if (chosen.test(l) || excluded.test(l)) continue;
       const auto [a, b] = ends(l);
@@ -102,15 +103,21 @@ class BranchAndBound {
     if (closing) {
       // The closing line plus the forest path between its ends (breadth-first search).
       const auto [from, to] = ends(*closing);
-      std::vector<std::vector<std::pair<std::size_t, std::size_t>>> adjacent(net_.numBuses());
+      // Buffers kept across nodes: a node costs no allocation once they have grown.
+      auto& adjacent = adjacent_;
+      adjacent.resize(net_.numBuses());
+      for (auto& next : adjacent) next.clear();
       for (const std::size_t l : forest_) {
         const auto [a, b] = ends(l);
         adjacent[a].push_back({l, b});
         adjacent[b].push_back({l, a});
       }
-      std::vector<std::size_t> via(net_.numBuses(), num_lines);
-      std::vector<char> seen(net_.numBuses(), 0);
-      std::vector<std::size_t> queue{from};
+      auto& via = via_;
+      via.assign(net_.numBuses(), num_lines);
+      auto& seen = seen_;
+      seen.assign(net_.numBuses(), 0);
+      auto& queue = queue_;
+      queue.assign(1, from);
       seen[from] = 1;
       for (std::size_t head = 0; head < queue.size() && seen[to] == 0; ++head)
         for (const auto& [l, next] : adjacent[queue[head]])
@@ -148,15 +155,14 @@ class BranchAndBound {
     for (const std::size_t c : order_) {
       const LineBits& core = p_.cores[c];
       if (core.intersects(chosen)) continue;
-      const LineBits free = core.without(excluded);
-      const std::size_t n_free = free.count();
+      const std::size_t n_free = core.countWithout(excluded);  // the core's free lines: core \ X
       if (n_free == 0) return false;
       if (!pick || n_free < pick_free) {
         pick = c;
         pick_free = n_free;
       }
-      if (!free.intersects(used)) {
-        used |= free;
+      if (!core.intersectsWithout(excluded, used)) {
+        used.orWithout(core, excluded);
         ++packing;
       }
     }
@@ -190,6 +196,10 @@ class BranchAndBound {
   std::vector<std::size_t> rank_;
   UnionFind uf_;
   std::vector<std::size_t> forest_;
+  std::vector<std::vector<std::pair<std::size_t, std::size_t>>> adjacent_;
+  std::vector<std::size_t> via_;
+  std::vector<char> seen_;
+  std::vector<std::size_t> queue_;
   LineBits found_;
   std::uint64_t nodes_ = 0;
   bool stopped_ = false;
