@@ -43,11 +43,14 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/report/network_layout.cp
 
 # --- io: embedded JSON Schema ----------------------------------------------------------
 # The binary must validate input from any working directory, so schemas/network.schema.json
-# is compiled into the library: configure_file pastes it as a raw string literal into a
+# (and schemas/configuration.schema.json) is compiled into the library: configure_file pastes it as a raw string literal into a
 # generated .cpp (template src/io/embedded_schema.cpp.in). Editing the schema re-runs CMake.
 set(CEDPLAN_NETWORK_SCHEMA_FILE ${PROJECT_SOURCE_DIR}/schemas/network.schema.json)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CEDPLAN_NETWORK_SCHEMA_FILE})
 file(READ ${CEDPLAN_NETWORK_SCHEMA_FILE} CEDPLAN_NETWORK_SCHEMA_TEXT)
+set(CEDPLAN_CONFIGURATION_SCHEMA_FILE ${PROJECT_SOURCE_DIR}/schemas/configuration.schema.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CEDPLAN_CONFIGURATION_SCHEMA_FILE})
+file(READ ${CEDPLAN_CONFIGURATION_SCHEMA_FILE} CEDPLAN_CONFIGURATION_SCHEMA_TEXT)
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/io/embedded_schema.cpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_schema.cpp @ONLY)
 target_sources(cedplan_io PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_schema.cpp)

@@ -160,7 +160,7 @@ class DutyRelaxation {
   DutyRelaxation(const Network& network, const ControlConfiguration& control)
       : network_(network), control_(control), nb_(network.numBuses()), nl_(network.numLines()) {
     for (const CedControl& c : control.ced)
-      residues_.emplace_back(c, network.line(c.line).pmax, network.capacity(c.line));
+      residues_.emplace_back(c, cedFlowLimit(network, c.line, c.bus), network.capacity(c.line));  // lossy: own-end limit
     // A symmetric pair with equal gains has r_m = g(P_m,k) = -g(P_k,m) = -r_k exactly: one row
     // r_k + r_m = 0 keeps it so (their sum, and so dw, is then what Lemma 6.4 says: unshifted).
     for (std::size_t j = 0; j < control.ced.size(); ++j)

@@ -1,5 +1,7 @@
 #include "cedplan/analysis/tension.hpp"
 
+#include "cedplan/model/bounded_gain.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -38,7 +40,12 @@ TensionBounds tensionBounds(const Network& network, const FlowBounds& bounds, Li
 // Definition 6.7, eq. (157)
 double requiredGammaMax(const Network& network, LineIndex line, BusIndex ced_end, Placement placement,
                         const TensionBounds& tension) {
-  const double pmax = network.line(line).pmax;
+  // A lossy line: the own-end limit that keeps the far end within pmax (cedFlowLimit); under a
+  // symmetric placement the tighter of the two ends'.
+  const BusIndex far_end = network.otherEnd(line, ced_end);
+  const double own_limit = cedFlowLimit(network, line, ced_end);
+  const double pmax = placement == Placement::Asymmetric ? own_limit
+                                                         : std::min(own_limit, cedFlowLimit(network, line, far_end));
   const double inv_k = inverseDamping(network.bus(ced_end));
   const double inv_m = inverseDamping(network.bus(network.otherEnd(line, ced_end)));
   const double worst = std::max(tension.tau_max / pmax, -tension.tau_min / pmax);

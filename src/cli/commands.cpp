@@ -238,9 +238,17 @@ int runSimulate(const GlobalOptions& global, const SimulateCommand& command) {
 
 int runRun(const GlobalOptions& global, const RunCommand& command) {
   refuseReportClashes(command.io, command.html, command.csv);
+  if (command.config) {
+    if (command.io.output) refuseSameFile("-o", *command.io.output, "--config", *command.config);
+    if (command.html) refuseSameFile("--html", *command.html, "--config", *command.config);
+    if (command.csv) refuseSameFile("--csv", *command.csv, "--config", *command.config);
+    if (command.key) throw UsageError("run: --key designs a configuration; --config gives one: not both");
+    if (command.job.epsilon) throw UsageError("run: --epsilon sizes a designed configuration; --config gives one: not both");
+  }
   const Network network = loadInputNetwork(global, command.io.network);
   MainJobOptions options = command.job;
-  options.design = checkedDesignOptions(network, options.design, command.key);
+  if (command.config) options.configuration = loadConfiguration(*command.config, network, global.limits);
+  options.design = command.config ? options.design : checkedDesignOptions(network, options.design, command.key);
   throwOnProblems(optionProblems(options));
   throwOnProblems(verificationOptionProblems(options.verification));
   const bool json_series = options.verification.simulation.series;  // --series: the JSON keeps them

@@ -67,7 +67,7 @@ struct DesignCommand {
 
 struct SimulateCommand {
   NetworkOutput io;
-  std::optional<std::string> config;  // CFG.json from `cedplan design -o`
+  std::optional<std::string> config;  // CFG.json: a configuration file or `cedplan design -o`
   bool droop_only = false;
   std::string scenario;
   SimulationOptions simulation;
@@ -77,6 +77,7 @@ struct RunCommand {
   NetworkOutput io;
   std::optional<std::string> key;
   MainJobOptions job;
+  std::optional<std::string> config;  // --config CFG.json: verify it instead of designing
   std::optional<std::string> html;  // --html REPORT.html (collects the series for it)
   std::optional<std::string> csv;   // --csv LOADING.csv: the line loading table
   std::optional<std::size_t> jobs;  // -j: scenarios verified in parallel (default: the number of cores)

@@ -75,7 +75,8 @@ int dispatch(int argc, char** argv) {
   SimulateCommand simulate;
   auto* simulate_cmd = app.add_subcommand("simulate", "Verification simulation of one scenario (CVODE)");
   addNetworkAndOutput(*simulate_cmd, simulate.io);
-  simulate_cmd->add_option("--config", simulate.config, "Configuration from `cedplan design -o CFG.json`");
+  simulate_cmd->add_option("--config", simulate.config,
+                           "Configuration file {\"control\": [...]} (docs/file-format.md), or `cedplan design -o CFG.json`");
   simulate_cmd->add_flag("--droop-only", simulate.droop_only, "Plain droop everywhere (no CED)");
   simulate_cmd->add_option("--scenario", simulate.scenario, "Scenario of the network file")->required();
   bindOptions(*simulate_cmd, simulate.simulation);
@@ -85,6 +86,8 @@ int dispatch(int argc, char** argv) {
   addNetworkAndOutput(*run_cmd, run.io);
   addKey(*run_cmd, run.key);
   bindOptions(*run_cmd, run.job);
+  run_cmd->add_option("--config", run.config,
+                      "Verify this configuration (docs/file-format.md) instead of designing one; no --key then");
   run_cmd->add_option("--html", run.html, "Also write the HTML report here (collects the time series for its plots)");
   run_cmd->add_option("--csv", run.csv, "Also write the line loading table (CED and plain droop) here as CSV");
   run_cmd->add_option("-j,--jobs", run.jobs, "Scenarios verified in parallel (default: the number of cores)");

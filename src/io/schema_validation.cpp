@@ -53,8 +53,7 @@ const nlohmann::ordered_json& schemaForMessages() {
   return schema;
 }
 
-std::vector<RawSchemaError> runValijson(const LocatedDocument& document) {
-  const valijson::Schema& schema = compiledSchema();
+std::vector<RawSchemaError> runValijson(const valijson::Schema& schema, const LocatedDocument& document) {
   const YamlTreeAdapter target({document.root(), &document.index});
   valijson::Validator validator;
   // A valid document (the usual case) is checked without collecting results: valijson then
@@ -68,22 +67,12 @@ std::vector<RawSchemaError> runValijson(const LocatedDocument& document) {
   return errors;
 }
 
-}  // namespace
-
-SchemaReport validateAgainstSchema(const LocatedDocument& document) {
+// valijson's errors as located problems, worded with `schema_for_messages`.
+SchemaReport rewriteErrors(const LocatedDocument& document, const nlohmann::ordered_json& schema_for_messages,
+                           const std::vector<RawSchemaError>& raw) {
   SchemaReport report;
-  if (document.root() == nullptr) return report;
-  std::vector<RawSchemaError> raw;
-  try {
-    raw = runValijson(document);
-  } catch (const std::exception& e) {
-    report.problems.push_back({{0, 0}, std::string("internal error: the embedded schema failed: ") + e.what(), "",
-                               "a valid schemas/network.schema.json"});
-    report.error_paths.push_back({});
-    return report;
-  }
   if (raw.empty()) return report;
-  const SchemaMessages messages(schemaForMessages(), document, raw);
+  const SchemaMessages messages(schema_for_messages, document, raw);
   std::set<std::pair<DocumentPath, std::string>> seen;
   for (const RawSchemaError& error : raw) {
     for (SchemaProblem& problem : messages.rewrite(error)) {
@@ -93,6 +82,42 @@ SchemaReport validateAgainstSchema(const LocatedDocument& document) {
     }
   }
   return report;
+}
+
+SchemaReport schemaFailure(const std::exception& e, const char* which) {
+  SchemaReport report;
+  report.problems.push_back(
+      {{0, 0}, std::string("internal error: the embedded schema failed: ") + e.what(), "", std::string("a valid ") + which});
+  report.error_paths.push_back({});
+  return report;
+}
+
+}  // namespace
+
+SchemaReport validateAgainstSchema(const LocatedDocument& document) {
+  if (document.root() == nullptr) return {};
+  std::vector<RawSchemaError> raw;
+  try {
+    raw = runValijson(compiledSchema(), document);
+  } catch (const std::exception& e) {
+    return schemaFailure(e, "schemas/network.schema.json");
+  }
+  return rewriteErrors(document, schemaForMessages(), raw);
+}
+
+SchemaReport validateAgainstSchema(const LocatedDocument& document, const nlohmann::ordered_json& schema) {
+  if (document.root() == nullptr) return {};
+  std::vector<RawSchemaError> raw;
+  try {
+    const nlohmann::json schema_json = nlohmann::json::parse(schema.dump());
+    valijson::Schema compiled;
+    valijson::SchemaParser parser;
+    parser.populateSchema(valijson::adapters::NlohmannJsonAdapter(schema_json), compiled);
+    raw = runValijson(compiled, document);
+  } catch (const std::exception& e) {
+    return schemaFailure(e, "schema");
+  }
+  return rewriteErrors(document, schema, raw);
 }
 
 }  // namespace cedplan::io::detail

@@ -3,6 +3,8 @@
 // rewritten into a located, specific message.
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "io/located_document.hpp"
 #include "io/source_position.hpp"
 
@@ -13,6 +15,10 @@ struct SchemaReport {
   std::vector<DocumentPath> error_paths;  // the offending key of each problem
 };
 
+// Against the embedded network schema (compiled once per process).
 [[nodiscard]] SchemaReport validateAgainstSchema(const LocatedDocument& document);
+
+// Against `schema` (compiled for this call: small schemas, e.g. the configuration file's).
+[[nodiscard]] SchemaReport validateAgainstSchema(const LocatedDocument& document, const nlohmann::ordered_json& schema);
 
 }  // namespace cedplan::io::detail

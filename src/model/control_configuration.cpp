@@ -5,12 +5,20 @@
 
 namespace cedplan {
 
+std::vector<LineIndex> enforcedLines(const Network& network, const CedControl& ced) {
+  if (ced.law == CedLaw::SingleLine) return {ced.line};
+  std::vector<LineIndex> lines;
+  for (const Incidence& inc : network.incident(ced.bus)) lines.push_back(inc.line);
+  return lines;
+}
+
 std::vector<std::string> controlProblems(const Network& network, const ControlConfiguration& control) {
   std::vector<std::string> problems;
   std::set<std::size_t> seen;
   for (std::size_t i = 0; i < control.ced.size(); ++i) {
     const CedControl& ced = control.ced[i];
     const std::string where = "ced[" + std::to_string(i) + "]";
+    const bool single = ced.law == CedLaw::SingleLine;
     const bool bus_ok = ced.bus.value() < network.numBuses();
     const bool line_ok = ced.line.value() < network.numLines();
     if (!bus_ok) problems.push_back(where + ".bus = " + std::to_string(ced.bus.value()) +
@@ -27,13 +35,15 @@ std::vector<std::string> controlProblems(const Network& network, const ControlCo
                          ". Violated constraint: the line is incident to bus " + network.bus(ced.bus).id);
     if (bus_ok && !seen.insert(ced.bus.value()).second)
       problems.push_back(where + ".bus = " + network.bus(ced.bus).id +
-                         ". Violated constraint: a CED inverter enforces exactly one line");
-    if (!(ced.gamma_max >= 1.0) || !std::isfinite(ced.gamma_max))
+                         ". Violated constraint: one control law per CED inverter (the bus is listed once)");
+    if (single && (!(ced.gamma_max >= 1.0) || !std::isfinite(ced.gamma_max)))
       problems.push_back(where + ".gamma_max = " + std::to_string(ced.gamma_max) +
                          ". Violated constraint: 1 <= gamma_max < inf");
     if (!(ced.epsilon > 0.0 && ced.epsilon < 1.0))
       problems.push_back(where + ".epsilon = " + std::to_string(ced.epsilon) +
                          ". Violated constraint: 0 < epsilon < 1");
+    if (!single && (!(ced.barrier_c > 0.0) || !std::isfinite(ced.barrier_c)))
+      problems.push_back(where + ".C = " + std::to_string(ced.barrier_c) + ". Violated constraint: 0 < C < inf");
   }
   return problems;
 }

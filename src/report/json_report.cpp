@@ -242,9 +242,28 @@ std::vector<std::string> remedyLines(const json& remedies) {
   return out;
 }
 
+json controlJson(const Network& network, const ControlConfiguration& control) {
+  json out = json::array();
+  for (const CedControl& c : control.ced) {
+    if (c.law == CedLaw::SingleLine)
+      out.push_back({{"bus", network.bus(c.bus).id},
+                     {"law", toString(c.law)},
+                     {"line", network.line(c.line).id},
+                     {"gamma_max", jsonNumber(c.gamma_max, "gamma_max")},
+                     {"epsilon", jsonNumber(c.epsilon, "epsilon")}});
+    else
+      out.push_back({{"bus", network.bus(c.bus).id},
+                     {"law", toString(c.law)},
+                     {"epsilon", jsonNumber(c.epsilon, "epsilon")},
+                     {"C", jsonNumber(c.barrier_c, "C")}});
+  }
+  return out;
+}
+
 json ratedDesignReport(const Network& network, const DesignOptions& options, const RatedDesign& rated,
                        const RemedySearch& remedies) {
   json doc = designReport(network, options, rated.design);
+  if (rated.design.valid) doc["control"] = controlJson(network, rated.control);  // the epsilon chosen by rating
   if (rated.design.valid)
     doc["rating"] = ratingReport(network, rated.duties, rated.rating, rated.alternatives, rated.chosen);
   doc["remedies"] = remediesJson(network, remedies);
@@ -284,6 +303,8 @@ json designReport(const Network& network, const DesignOptions& options, const De
       ced[i]["tau_exact"] = {{"tau_max", jsonNumber(design.ced[i].tension_exact->tau_max, "tau_max")},
                              {"tau_min", jsonNumber(design.ced[i].tension_exact->tau_min, "tau_min")}};
   doc["ced"] = std::move(ced);
+  // The deployable configuration in the format `simulate/run --config` read (absent when invalid).
+  if (design.valid) doc["control"] = controlJson(network, controlFromDesign(design));
   json droop = json::array();
   for (const BusIndex b : design.droop_buses) droop.push_back(network.bus(b).id);
   doc["droop_buses"] = std::move(droop);

@@ -47,7 +47,8 @@ json seriesJson(const Network& network, const ControlConfiguration& control, con
   out["inverters"] = busIdsJson(network, s.inverters);
   out["p_g"] = seriesRows(s.pg, s.inverters.size(), "series.p_g");
   json ced = json::array();
-  for (const CedControl& c : control.ced) ced.push_back(network.bus(c.bus).id + "@" + network.line(c.line).id);
+  for (const CedControl& c : control.ced)
+    ced.push_back(network.bus(c.bus).id + "@" + (c.law == CedLaw::AllIncident ? "all" : network.line(c.line).id));
   out["ced"] = std::move(ced);
   out["gamma"] = seriesRows(s.gamma, control.ced.size(), "series.gamma");
   return out;
@@ -195,6 +196,11 @@ json cedJson(const Network& network, const ControlConfiguration& control,
                 {"pg_max_seen", jsonNumber(c.pg_max_seen, "pg_max_seen")},
                 {"within_rating", supply_short <= 1e-6 && sink_short <= 1e-6},
                 {"transient_within_rating", c.within_rating}};
+    if (control.ced[i].law == CedLaw::AllIncident) {  // no gamma_max: the barrier of eq. (51) is unbounded
+      row.erase("gamma_max");
+      row["law"] = toString(control.ced[i].law);
+      row["C"] = jsonNumber(control.ced[i].barrier_c, "C");
+    }
     const std::string leaves = "its steady output " + std::to_string(final_pg) + " p.u. leaves [" +
                                std::to_string(bus.pg_min) + ", " + std::to_string(bus.pg_max) + "] by " +
                                std::to_string(std::max(supply_short, sink_short)) + " p.u.";
@@ -290,16 +296,25 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
   }
   doc["verdict"] = verdictJson(summarizeVerdict(network, job));
   doc["design"] = designReport(network, design_options, job.design);
+  if (job.configuration_given) {  // run --config: nothing was designed; the given configuration
+    doc["configuration_source"] = "given";
+    doc["design"]["control"] = controlJson(network, job.rating.control);
+  }
   if (job.design.valid)
     doc["design"]["rating"] = ratingReport(network, job.duties, assessRating(network, job.duties), job.alternatives,
                                            job.chosen_alternative);
   json configuration = json::array();
   for (std::size_t i = 0; i < control.ced.size(); ++i) {
     const CedControl& c = control.ced[i];
-    json entry = {{"bus", network.bus(c.bus).id},
-                  {"line", network.line(c.line).id},
-                  {"gamma_max", jsonNumber(c.gamma_max, "gamma_max")},
-                  {"epsilon", jsonNumber(c.epsilon, "epsilon")}};
+    json entry = c.law == CedLaw::SingleLine
+                     ? json{{"bus", network.bus(c.bus).id},
+                            {"line", network.line(c.line).id},
+                            {"gamma_max", jsonNumber(c.gamma_max, "gamma_max")},
+                            {"epsilon", jsonNumber(c.epsilon, "epsilon")}}
+                     : json{{"bus", network.bus(c.bus).id},
+                            {"law", toString(c.law)},
+                            {"epsilon", jsonNumber(c.epsilon, "epsilon")},
+                            {"C", jsonNumber(c.barrier_c, "C")}};
     if (i < job.rating.choices.size()) {
       const CedRatingChoice& choice = job.rating.choices[i];
       entry["epsilon_reason"] = choice.reason;
@@ -423,8 +438,12 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
       << joinLineIds(network, d.key.lines()) << "}\n";
   for (std::size_t i = 0; i < job.rating.control.ced.size() && i < kListedLines; ++i) {
     const CedControl& c = job.rating.control.ced[i];
-    out << "    CED inverter at bus " << network.bus(c.bus).id << " on line " << network.line(c.line).id
-        << ": gamma_max " << c.gamma_max << ", epsilon " << c.epsilon << "\n";
+    if (c.law == CedLaw::AllIncident)
+      out << "    CED inverter at bus " << network.bus(c.bus).id << " on every incident line (eq. 51): epsilon "
+          << c.epsilon << ", C " << c.barrier_c << "\n";
+    else
+      out << "    CED inverter at bus " << network.bus(c.bus).id << " on line " << network.line(c.line).id
+          << ": gamma_max " << c.gamma_max << ", epsilon " << c.epsilon << "\n";
   }
   if (job.rating.control.ced.size() > kListedLines)
     out << "    ... and " << job.rating.control.ced.size() - kListedLines << " more CED inverters (see the JSON)\n";

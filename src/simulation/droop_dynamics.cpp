@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cedplan {
 
@@ -33,9 +34,13 @@ DroopDynamics::DroopDynamics(const Network& network, const ControlConfiguration&
   }
   for (std::size_t i = 0; i < control_.ced.size(); ++i) {
     const CedControl& ced = control_.ced[i];
-    LineTerm& term = terms_[ced.line.value()];
-    (network.line(ced.line).from == ced.bus ? term.ced_from : term.ced_to) = i;
-    ced_pmax_.push_back(network.line(ced.line).pmax);
+    any_barrier_ = any_barrier_ || ced.law == CedLaw::AllIncident;
+    for (const LineIndex l : enforcedLines(network, ced)) {
+      LineTerm& term = terms_[l.value()];
+      const bool at_from = network.line(l).from == ced.bus;
+      (at_from ? term.ced_from : term.ced_to) = i;
+      (at_from ? term.limit_from : term.limit_to) = cedFlowLimit(network, l, ced.bus);
+    }
   }
   buildPattern();
 }
@@ -110,37 +115,73 @@ LineFlow DroopDynamics::flowSlope(LineIndex line, std::span<const double> state)
   return {c + s, -c + s};
 }
 
-double DroopDynamics::enforcedFlow(std::size_t ced, double p) const {
+double DroopDynamics::enforcedFlow(std::size_t ced, double limit, double p) const {
   if (ced == kNoCed) return p;
-  const CedControl& c = control_.ced[ced];
-  return boundedGain(std::abs(p), ced_pmax_[ced], c.gamma_max, c.epsilon) * p;
+  return cedGain(control_.ced[ced], std::abs(p), limit) * p;
 }
 
-double DroopDynamics::enforcedSlope(std::size_t ced, double p) const {
+double DroopDynamics::enforcedSlope(std::size_t ced, double limit, double p) const {
   if (ced == kNoCed) return 1.0;
   const CedControl& c = control_.ced[ced];
   const double abs_p = std::abs(p);
-  return boundedGain(abs_p, ced_pmax_[ced], c.gamma_max, c.epsilon) +
-         boundedGainSlope(abs_p, ced_pmax_[ced], c.gamma_max, c.epsilon) * abs_p;
+  return cedGain(c, abs_p, limit) + cedGainSlope(c, abs_p, limit) * abs_p;
+}
+
+double DroopDynamics::enforcedLimit(std::size_t ced, LineIndex line) const {
+  const LineTerm& term = terms_[line.value()];
+  return network_.line(line).from == control_.ced[ced].bus ? term.limit_from : term.limit_to;
 }
 
 double DroopDynamics::gain(std::size_t ced, std::span<const double> state) const {
   const CedControl& c = control_.ced[ced];
-  const LineFlow f = flow(c.line, state);
-  const double p = network_.line(c.line).from == c.bus ? f.from_end : f.to_end;
-  return boundedGain(std::abs(p), ced_pmax_[ced], c.gamma_max, c.epsilon);
+  double out = 1.0;
+  for (const LineIndex l : enforcedLines(network_, c)) {
+    const LineFlow f = flow(l, state);
+    const double p = network_.line(l).from == c.bus ? f.from_end : f.to_end;
+    out = std::max(out, cedGain(c, std::abs(p), enforcedLimit(ced, l)));
+  }
+  return out;
 }
 
-// eq. (7) with the single-incident-line CED law, eqs. (137)/(139).
+bool DroopDynamics::beyondBarrier(std::span<const double> state) const {
+  if (!any_barrier_) return false;
+  for (std::size_t l = 0; l < terms_.size(); ++l) {
+    const LineTerm& term = terms_[l];
+    const bool from_barrier = term.ced_from != kNoCed && control_.ced[term.ced_from].law == CedLaw::AllIncident;
+    const bool to_barrier = term.ced_to != kNoCed && control_.ced[term.ced_to].law == CedLaw::AllIncident;
+    if (!from_barrier && !to_barrier) continue;
+    const LineFlow f = flow(LineIndex{l}, state);
+    if (from_barrier && !(std::abs(f.from_end) < term.limit_from)) return true;
+    if (to_barrier && !(std::abs(f.to_end) < term.limit_to)) return true;
+  }
+  return false;
+}
+
+// eq. (7) with the single-incident-line CED law, eqs. (137)/(139), and the all-incident-line
+// law of Chapter 4 (eq. (51)): gamma(|P(k,m)|) P(k,m) for every line m the CED bus k enforces.
 void DroopDynamics::derivative(std::span<const double> state, std::span<double> rate) const {
   std::copy(net_injection_.begin(), net_injection_.end(), rate.begin());
+  bool barrier_crossed = false;
   for (std::size_t l = 0; l < terms_.size(); ++l) {
     const LineTerm& term = terms_[l];
     const LineFlow f = flow(LineIndex{l}, state);
-    if (term.from_state != kNoState) rate[term.from_state] -= enforcedFlow(term.ced_from, f.from_end);
-    if (term.to_state != kNoState) rate[term.to_state] -= enforcedFlow(term.ced_to, f.to_end);
+    if (term.from_state != kNoState) {
+      const double out = enforcedFlow(term.ced_from, term.limit_from, f.from_end);
+      barrier_crossed = barrier_crossed || !std::isfinite(out);
+      rate[term.from_state] -= out;
+    }
+    if (term.to_state != kNoState) {
+      const double out = enforcedFlow(term.ced_to, term.limit_to, f.to_end);
+      barrier_crossed = barrier_crossed || !std::isfinite(out);
+      rate[term.to_state] -= out;
+    }
   }
   for (std::size_t s = 0; s < numStates(); ++s) rate[s] *= inverse_damping_[s];
+  // Beyond a barrier gamma is +inf, and two crossed lines at one bus could sum to inf - inf: the
+  // rate of every state that is not finite is +inf (never NaN).
+  if (barrier_crossed)
+    for (double& r : rate)
+      if (!std::isfinite(r)) r = std::numeric_limits<double>::infinity();
 }
 
 void DroopDynamics::jacobianValues(std::span<const double> state, std::span<double> values) const {
@@ -152,12 +193,12 @@ void DroopDynamics::jacobianValues(std::span<const double> state, std::span<doub
     const double dfrom = slope.from_end;
     const double dto = slope.to_end;
     if (term.from_state != kNoState) {
-      const double w = enforcedSlope(term.ced_from, f.from_end) * dfrom * inverse_damping_[term.from_state];
+      const double w = enforcedSlope(term.ced_from, term.limit_from, f.from_end) * dfrom * inverse_damping_[term.from_state];
       values[term.pos_ff] -= w;
       if (term.pos_ft != kNoState) values[term.pos_ft] += w;
     }
     if (term.to_state != kNoState) {
-      const double w = enforcedSlope(term.ced_to, f.to_end) * dto * inverse_damping_[term.to_state];
+      const double w = enforcedSlope(term.ced_to, term.limit_to, f.to_end) * dto * inverse_damping_[term.to_state];
       values[term.pos_tt] += w;
       if (term.pos_tf != kNoState) values[term.pos_tf] -= w;
     }

@@ -85,7 +85,8 @@ void judge(const Network& network, MainJob& job) {
     under_rated = true;
     reason(VerdictReasonKind::CedUnderRated).choice = c;
   }
-  if (job.design.valid && job.duties.status != DutyBoundsStatus::Ok && !job.interrupted) {
+  const bool duties_expected = !job.configuration_given || !job.duties.inverters.empty();
+  if (job.design.valid && duties_expected && job.duties.status != DutyBoundsStatus::Ok && !job.interrupted) {
     reason(VerdictReasonKind::DutyBoundFailed);
     failed = true;
   }
@@ -125,9 +126,63 @@ RatingResult ratingOf(const RatedDesign& rated, bool fixed_epsilon) {
   return rating;
 }
 
+// `run --config`: the given configuration, verified against plain droop like a designed one.
+MainJob runGivenConfiguration(const Network& network, const MainJobOptions& options, const Progress& progress) {
+  MainJob job;
+  job.configuration_given = true;
+  const ControlConfiguration& control = *options.configuration;
+  job.design.valid = true;
+  job.design.key = KeyLineSet(network.numLines());
+  std::vector<bool> ced_bus(network.numBuses(), false);
+  bool single_line_only = true;
+  for (const CedControl& c : control.ced) {
+    ced_bus[c.bus.value()] = true;
+    single_line_only = single_line_only && c.law == CedLaw::SingleLine;
+    for (const LineIndex l : enforcedLines(network, c)) job.design.key.insert(l);
+  }
+  for (std::size_t b = 0; b < network.numBuses(); ++b)
+    if (network.bus(BusIndex{b}).kind == BusKind::Inverter && !ced_bus[b]) job.design.droop_buses.push_back(BusIndex{b});
+  job.rating.control = control;
+  for (const CedControl& c : control.ced) {
+    CedRatingChoice choice;
+    choice.bus = c.bus;
+    choice.line = c.line;
+    choice.epsilon = c.epsilon;
+    choice.gamma_max = c.gamma_max;
+    choice.rating_min = network.bus(c.bus).pg_min;
+    choice.rating_max = network.bus(c.bus).pg_max;
+    choice.reason = single_line_only ? "given by --config" : "given by --config (not bounded: the all-incident law of eq. (51) is rated by the simulations only)";
+    job.rating.choices.push_back(std::move(choice));
+  }
+  VerificationOptions verification_options = options.verification;
+  verification_options.progress = progress;
+  VerificationPoints generated = verificationPoints(network, verification_options);
+  if (single_line_only && !control.ced.empty()) {
+    job.duties = boundInverterDuties(network, control);
+    rateByBound(network, job);
+    for (RangePoint& p : dutyCorners(network, job.duties)) generated.stress.push_back(std::move(p));
+  }
+  if (progress.stopRequested()) {
+    job.interrupted = true;
+    job.verification.planned = network.scenarios().size() + generated.stress.size() + generated.samples.size();
+  } else {
+    job.verification = verifyConfiguration(network, control, verification_options, generated);
+    job.interrupted = job.verification.interrupted;
+  }
+  if (job.interrupted) job.stopped_by = progress.interruptRequested() ? StopCause::Interrupted : StopCause::TimeLimit;
+  judge(network, job);
+  return job;
+}
+
 }  // namespace
 
 MainJob runMainJob(const Network& network, const MainJobOptions& options) {
+  if (options.configuration) {
+    const Progress progress = options.design.search.time_limit
+                                  ? options.progress.withTimeLimit(*options.design.search.time_limit)
+                                  : options.progress;
+    return runGivenConfiguration(network, options, progress);
+  }
   MainJob job;
   // --time-limit bounds the whole job: every stage stops at its deadline (the search at half of it).
   const Progress progress = options.design.search.time_limit

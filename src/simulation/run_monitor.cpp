@@ -287,9 +287,20 @@ void RunMonitor::finish(SimulationResult& result) const {
   result.ced.clear();
   for (std::size_t i = 0; i < control_.ced.size(); ++i) {
     const CedControl& c = control_.ced[i];
-    // gamma is nondecreasing in |P|, so its peak is gamma at the line's peak flow.
-    result.ced.push_back({c.bus, c.line,
-                          boundedGain(lines_[c.line.value()].max_abs, net.line(c.line).pmax, c.gamma_max, c.epsilon),
+    // gamma is nondecreasing in |P|, so its peak is gamma at the line's peak flow (the larger
+    // end's: a bound for the own end); all_incident: the line with the highest peak is named.
+    LineIndex peak_line = c.line;
+    double gamma_peak = 1.0;
+    for (const LineIndex l : enforcedLines(net, c)) {
+      const double g = cedGain(c, lines_[l.value()].max_abs, dynamics_.enforcedLimit(i, l));
+      // A lossy line's far end may exceed the own-end limit of a barrier law (the own end never
+      // does while the run is finite): not a gain the inverter applied, left out.
+      if (g > gamma_peak && std::isfinite(g)) {
+        gamma_peak = g;
+        peak_line = l;
+      }
+    }
+    result.ced.push_back({c.bus, peak_line, gamma_peak,
                           pg_min_[i], pg_max_[i],
                           pg_min_[i] >= net.bus(c.bus).pg_min - tol::kRatingSlack &&
                               pg_max_[i] <= net.bus(c.bus).pg_max + tol::kRatingSlack});

@@ -44,6 +44,10 @@ inline constexpr const char* kUnboundedCycleHint =
 [[nodiscard]] nlohmann::ordered_json cutsReport(const Network& network, const CutCheck& check);
 [[nodiscard]] nlohmann::ordered_json designReport(const Network& network, const DesignOptions& options,
                                           const Design& design);
+// A configuration as the `control` list of schemas/configuration.schema.json (what `design -o`
+// writes and `simulate/run --config` read): {bus, law: single_line, line, gamma_max, epsilon}
+// or {bus, law: all_incident, epsilon, C}.
+[[nodiscard]] nlohmann::ordered_json controlJson(const Network& network, const ControlConfiguration& control);
 
 // Pretty-printed with a final newline; numbers round-trip (shortest representation).
 // One inverter's worst-case duty (analysis/duty_bounds.hpp) against its rating.

@@ -55,11 +55,20 @@ class DroopDynamics {
   [[nodiscard]] LineFlow flowAt(LineIndex line, double theta) const;
   // d/d theta of both ends' flows, theta = delta_from - delta_to.
   [[nodiscard]] LineFlow flowSlope(LineIndex line, std::span<const double> state) const;
-  // The bounded gain gamma of CED entry `ced` (index into the configuration) in `state`.
+  // The gain gamma of CED entry `ced` (index into the configuration) in `state`: on its line
+  // (single_line), or the largest over its incident lines (all_incident).
   [[nodiscard]] double gain(std::size_t ced, std::span<const double> state) const;
+  // The limit on |P| at its own end that entry `ced` enforces on `line` (cedFlowLimit).
+  [[nodiscard]] double enforcedLimit(std::size_t ced, LineIndex line) const;
 
-  // Frequency offsets Delta omega_k = d delta_k / dt of every state.
+  // Frequency offsets Delta omega_k = d delta_k / dt of every state. A state at or beyond the
+  // barrier of an all-incident-line CED inverter (|P| >= its limit, outside eq. (51)'s domain)
+  // has rate +inf at that inverter's bus, never NaN: the integrator's right-hand side reports it
+  // as a recoverable error (CVODE retries with a smaller step) and, if it persists, as a
+  // non-finite state.
   void derivative(std::span<const double> state, std::span<double> rate) const;
+  // True when some all-incident-line CED inverter's line is at or beyond its barrier in `state`.
+  [[nodiscard]] bool beyondBarrier(std::span<const double> state) const;
 
   // Values of d rate / d state in the order of jacobianPattern().column.
   [[nodiscard]] const JacobianPattern& jacobianPattern() const { return pattern_; }
@@ -84,6 +93,8 @@ class DroopDynamics {
     double to_shunt = 0.0;         // G V_to^2
     std::size_t ced_from = kNoCed;  // CED entry at the from end on this line, if any
     std::size_t ced_to = kNoCed;
+    double limit_from = 0.0;         // the |P| limit that entry enforces at its end (cedFlowLimit)
+    double limit_to = 0.0;
     // Positions in the CSR values of (from,from), (from,to), (to,to), (to,from).
     std::size_t pos_ff = kNoState, pos_ft = kNoState, pos_tt = kNoState, pos_tf = kNoState;
   };
@@ -92,9 +103,10 @@ class DroopDynamics {
   [[nodiscard]] double stateAngle(std::size_t s, std::span<const double> state) const {
     return s == kNoState ? 0.0 : state[s];
   }
-  // gamma(|P|) P at a CED end, else P; and its derivative d/dP.
-  [[nodiscard]] double enforcedFlow(std::size_t ced, double p) const;
-  [[nodiscard]] double enforcedSlope(std::size_t ced, double p) const;
+  // gamma(|P|) P at a CED end enforcing `limit`, else P; and its derivative d/dP
+  // (gamma + dgamma/d|P| |P|).
+  [[nodiscard]] double enforcedFlow(std::size_t ced, double limit, double p) const;
+  [[nodiscard]] double enforcedSlope(std::size_t ced, double limit, double p) const;
   void buildPattern();
 
   const Network& network_;
@@ -105,7 +117,7 @@ class DroopDynamics {
   std::vector<double> inverse_damping_;  // 1 / D_k per state
   std::vector<double> net_injection_;    // P_Ref - P0_L per state
   std::vector<LineTerm> terms_;
-  std::vector<double> ced_pmax_;         // pmax of each CED entry's line
+  bool any_barrier_ = false;             // some entry has the all-incident law
   JacobianPattern pattern_;
   Injections inputs_;
 };

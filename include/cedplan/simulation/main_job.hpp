@@ -26,6 +26,10 @@ struct MainJobOptions {
   // design.search.time_limit, when given, bounds the whole job the same way (the search gets
   // half of it, kSearchShareOfTimeLimit).
   Progress progress;
+  // `run --config`: verify this configuration instead of designing one (no key line search, no
+  // gain sizing, no remedies); its single-line inverters are rated by the worst-case duty bound,
+  // an all-incident-line inverter (eq. (51)) by the simulations only.
+  std::optional<ControlConfiguration> configuration;
 
   template <class Self, class Visitor>
   static void forEachOption(Self& self, Visitor&& visit) {
@@ -92,6 +96,9 @@ struct MainJob {
   std::vector<VerdictReason> reasons;  // why the verdict is not Valid, in the order found
   bool interrupted = false;            // stopped early; verification.scenarios is a prefix
   StopCause stopped_by = StopCause::None;  // why, when interrupted: a stop request or the --time-limit
+  // MainJobOptions::configuration was verified: `design` only records its key lines (valid, no
+  // CED designs, no checks) and rating.control is the given configuration.
+  bool configuration_given = false;
 };
 
 [[nodiscard]] MainJob runMainJob(const Network& network, const MainJobOptions& options);
