@@ -195,9 +195,9 @@ TEST_CASE("Simulations 4.3/4.4: droop overloads 3-4 (1.25 > 1.0); all-incident C
     REQUIRE(o.ok);
     CHECK(r.synchronized);
     checkSettled(net, r, o);
-    // Symmetric enforcement: gamma(x) x = 1.25 at both ends, x = 0.97395 (bisection, eq. (51)).
+    // Symmetric enforcement: gamma(x) x = 1.25 at both ends, x = 0.97392 (bisection, eq. (51)).
     const double x = barrierEquilibrium(1.25);
-    CHECK(x == Approx(0.97395).margin(1e-4));
+    CHECK(x == Approx(0.97392).margin(1e-5));
     CHECK(r.lines[tie.value()].final_flow == Approx(x).margin(1e-6));
     // The constraint is enforced on every line of both CED inverters (all five), throughout.
     for (std::size_t l = 0; l < net.numLines(); ++l) {
@@ -243,7 +243,7 @@ TEST_CASE("Simulations 4.5/4.6: droop slips across 3-4 (1.75 > C); all-incident 
     CHECK_FALSE(r.slip.detected);
     checkSettled(net, r, o);
     const double x = barrierEquilibrium(1.75);
-    CHECK(x == Approx(0.98858).margin(1e-4));
+    CHECK(x == Approx(0.98851).margin(1e-5));
     CHECK(r.lines[tie.value()].final_flow == Approx(x).margin(1e-6));
     for (std::size_t l = 0; l < net.numLines(); ++l) {
       CHECK(r.lines[l].max_abs_flow < net.line(LineIndex{l}).pmax);
@@ -256,8 +256,8 @@ TEST_CASE("Simulations 4.5/4.6: droop slips across 3-4 (1.75 > C); all-incident 
 
 TEST_CASE("All-incident CED pressed hard against its barrier integrates in a bounded number of steps", "[chapter4][barrier]") {
   // Line 3-4 asked to carry 10 p.u. (pmax 1.0): gamma(x) x = 10 puts x within 1.1e-3 of the
-  // barrier, where d gamma / d|P| ~ 8e3 (stiff). Without the dgamma/dP terms in the Jacobian
-  // CVODE's Newton iteration stalls here.
+  // barrier, where d gamma / d|P| ~ 8e3 (stiff): the analytic Jacobian's dgamma/dP terms keep
+  // CVODE's Newton iteration converging with long steps (344 steps here).
   const Network net = sixBusRadial();
   const Injections before = inputs(net, 1.5, 1.5);
   Injections after = inputs(net, -8.0, 11.0);  // a source at 3, a sink at 4: 3-4 pressed by 10
