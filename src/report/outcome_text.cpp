@@ -255,6 +255,15 @@ std::vector<std::string> verdictReasons(const Network& network, const MainJob& j
         const Bus& bus = network.bus(c.bus);
         const InverterDuty* d = job.duties.find(c.bus);
         const bool proven = d != nullptr && d->supply.proven && d->sink.proven;
+        const bool all_incident = r.choice < job.rating.control.ced.size() &&
+                                  job.rating.control.ced[r.choice].law == CedLaw::AllIncident;
+        if (all_incident) {  // run --config: rated from the simulations (no duty bound for eq. (51))
+          out.push_back("CED inverter at bus " + bus.id + " (every incident line, eq. (51)) needs at least [" +
+                        fixed4(c.rating_min) + ", " + fixed4(c.rating_max) + "] p.u. instead of [" + fixed4(bus.pg_min) +
+                        ", " + fixed4(bus.pg_max) + "]: its steady P_G in the verified scenarios (sampled, not a "
+                        "worst-case bound)");
+          break;
+        }
         out.push_back("CED inverter at bus " + bus.id + " (line " + network.line(c.line).id + ") " +
                       (proven ? "needs" : "may need") + " a rating of [" + fixed4(c.rating_min) + ", " +
                       fixed4(c.rating_max) + "] p.u. instead of [" + fixed4(bus.pg_min) + ", " + fixed4(bus.pg_max) +

@@ -300,7 +300,7 @@ json runReport(const Network& network, const DesignOptions& design_options, cons
     doc["configuration_source"] = "given";
     doc["design"]["control"] = controlJson(network, job.rating.control);
   }
-  if (job.design.valid)
+  if (job.design.valid && !(job.configuration_given && job.duties.inverters.empty()))
     doc["design"]["rating"] = ratingReport(network, job.duties, assessRating(network, job.duties), job.alternatives,
                                            job.chosen_alternative);
   json configuration = json::array();
@@ -434,7 +434,11 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
   out.precision(4);
   out << "cedplan run: " << network.name() << "\n";
   const Design& d = job.design;
-  out << "  design: " << (d.valid ? "valid" : "no valid configuration") << ", key lines {"
+  if (job.configuration_given)
+    out << "  configuration: given (--config), not designed; enforced lines {" << joinLineIds(network, d.key.lines())
+        << "}\n";
+  else
+    out << "  design: " << (d.valid ? "valid" : "no valid configuration") << ", key lines {"
       << joinLineIds(network, d.key.lines()) << "}\n";
   for (std::size_t i = 0; i < job.rating.control.ced.size() && i < kListedLines; ++i) {
     const CedControl& c = job.rating.control.ced[i];

@@ -79,7 +79,9 @@ VerdictSummary summarizeVerdict(const Network& network, const MainJob& job) {
   s.droop_losses = v.droop_losses;
   s.droop_inconclusive = v.droop_inconclusive;
   s.theorem_3_1_mismatches = v.prediction_mismatches;
-  s.rating_status = job.design.valid ? assessRating(network, job.duties).status : RatingStatus::NotBounded;
+  // run --config with an all-incident-line inverter: no duty bound was computed.
+  const bool bounded = job.design.valid && !(job.configuration_given && job.duties.inverters.empty());
+  s.rating_status = bounded ? assessRating(network, job.duties).status : RatingStatus::NotBounded;
   s.rating_excess = job.rating_excess;
   s.rating_needed = ratingNeeds(network, job.duties);
   if (s.control == VerifiedControl::Ced)

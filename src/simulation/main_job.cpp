@@ -151,7 +151,7 @@ MainJob runGivenConfiguration(const Network& network, const MainJobOptions& opti
     choice.gamma_max = c.gamma_max;
     choice.rating_min = network.bus(c.bus).pg_min;
     choice.rating_max = network.bus(c.bus).pg_max;
-    choice.reason = single_line_only ? "given by --config" : "given by --config (not bounded: the all-incident law of eq. (51) is rated by the simulations only)";
+    choice.reason = single_line_only ? "given by --config" : "given by --config (not bounded: with an all-incident-line inverter, eq. (51), the rating needed is the steady P_G seen in the verified scenarios, not a worst-case bound)";
     job.rating.choices.push_back(std::move(choice));
   }
   VerificationOptions verification_options = options.verification;
@@ -170,6 +170,22 @@ MainJob runGivenConfiguration(const Network& network, const MainJobOptions& opti
     job.interrupted = job.verification.interrupted;
   }
   if (job.interrupted) job.stopped_by = progress.interruptRequested() ? StopCause::Interrupted : StopCause::TimeLimit;
+  if (!single_line_only) {
+    // No duty bound: each inverter's rating from the simulations, its steady P_G over every
+    // scenario inside the range that ran (sampled evidence, not a bound; the reason says so).
+    for (std::size_t i = 0; i < job.rating.choices.size(); ++i) {
+      CedRatingChoice& choice = job.rating.choices[i];
+      for (const ScenarioVerification& sv : job.verification.scenarios) {
+        if (sv.outsideRange() || sv.ced.status != SimulationStatus::Ok || sv.ced.buses.empty()) continue;
+        const double pg = sv.ced.buses[choice.bus.value()].final_pg;
+        choice.rating_min = std::min(choice.rating_min, pg);
+        choice.rating_max = std::max(choice.rating_max, pg);
+        if (std::find(sv.under_rated.begin(), sv.under_rated.end(), i) != sv.under_rated.end()) choice.within_rating = false;
+      }
+    }
+    job.rating.all_within_rating = std::all_of(job.rating.choices.begin(), job.rating.choices.end(),
+                                               [](const CedRatingChoice& c) { return c.within_rating; });
+  }
   judge(network, job);
   return job;
 }

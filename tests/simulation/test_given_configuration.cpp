@@ -38,6 +38,10 @@ TEST_CASE("Main job with a given all-incident configuration: verified by simulat
   CHECK_FALSE(file.droop.synchronized);
   CHECK(file.ced.synchronized);
   CHECK(job.verdict != Verdict::Interrupted);
+  // Rated from the simulations: bus 3 absorbs at least what it does in load-shift-to-bus-4,
+  // 0.25 + x - 2 = -0.7615 with gamma(x) x = 1.75 (x = 0.98851, test_chapter4_all_incident.cpp).
+  CHECK(job.rating.choices[0].rating_min <= -0.7614);
+  CHECK(job.rating.choices[1].rating_max >= 0.7614);
 }
 
 TEST_CASE("Main job with a given single-line configuration: its inverters rated by the duty bound", "[main-job][given]") {
