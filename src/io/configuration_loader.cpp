@@ -56,11 +56,21 @@ std::string keyText(const DocumentPath& path) {
 }
 
 // The text as a located document (JSON is YAML's flow style), for positions; nothing when the
-// text does not read as YAML (then problems are named by key path only).
-std::optional<LocatedDocument> locate(const std::string& text, const InputLimits& limits) {
+// text does not read as YAML, with the reader's problems (e.g. a duplicate key, which JSON
+// parsers accept silently).
+std::optional<LocatedDocument> locate(const std::string& text, const InputLimits& limits,
+                                      std::vector<io::detail::LocatedProblem>& problems) {
   io::detail::YamlTree tree = io::detail::parseYamlTree(text, limits);
+  problems = tree.problems;
   if (tree.root == nullptr || !tree.problems.empty()) return std::nullopt;
   return io::detail::locateDocument(std::move(tree));
+}
+
+std::vector<Diagnostic> diagnostics(const std::string& file, std::vector<io::detail::LocatedProblem> problems) {
+  std::vector<Diagnostic> out;
+  for (io::detail::LocatedProblem& p : problems)
+    out.push_back({file, p.position.line, p.position.column, std::move(p.what), std::move(p.key), std::move(p.expected)});
+  return out;
 }
 
 class Reader {
@@ -251,10 +261,7 @@ class Reader {
 
 std::vector<Diagnostic> schemaProblems(const std::string& file, const LocatedDocument& document) {
   const nlohmann::ordered_json schema = nlohmann::ordered_json::parse(io::detail::configurationSchemaText());
-  std::vector<Diagnostic> out;
-  for (io::detail::LocatedProblem& p : io::detail::validateAgainstSchema(document, schema).problems)
-    out.push_back({file, p.position.line, p.position.column, std::move(p.what), std::move(p.key), std::move(p.expected)});
-  return out;
+  return diagnostics(file, io::detail::validateAgainstSchema(document, schema).problems);
 }
 
 }  // namespace
@@ -279,8 +286,13 @@ ConfigurationLoad readConfigurationFile(const std::filesystem::path& path, const
   // located too, and a hand-written configuration is checked against its schema first.
   const bool report = doc.is_object() && doc.contains("command");
   std::optional<LocatedDocument> located;
-  if (!(report && doc.value("command", "") == "run")) located = locate(text, limits);
-  if (!report && located) {
+  std::vector<io::detail::LocatedProblem> reading;
+  if (!(report && doc.value("command", "") == "run")) located = locate(text, limits, reading);
+  if (!report) {  // hand-written: it must read as a document and pass the schema
+    if (!located) {
+      if (reading.empty()) reading.push_back({{0, 0}, "cannot be checked against the schema", "", "a JSON object"});
+      return {diagnostics(file, std::move(reading))};
+    }
     std::vector<Diagnostic> problems = schemaProblems(file, *located);
     if (!problems.empty()) return {std::move(problems)};
   }

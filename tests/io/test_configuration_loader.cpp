@@ -144,3 +144,17 @@ TEST_CASE("Configuration file: what controlJson writes (design -o's control) rea
   CHECK(back.ced[0].gamma_max == 9.9);
   CHECK(back.ced[1].barrier_c == 0.25);
 }
+
+TEST_CASE("Configuration file: a duplicate key is an error, located (JSON parsers keep the last silently)", "[configuration]") {
+  const Network net = sixBusRadial();
+  const ScratchDir dir("cfg");
+  const std::string path = dir.write("dup.json",
+                                     "{\"control\": [\n"
+                                     "  {\"bus\": \"3\", \"law\": \"all_incident\", \"epsilon\": 0.1, \"C\": 0.1, \"C\": 5}\n"
+                                     "]}\n");
+  const std::vector<Diagnostic> problems = problemsOf(readConfigurationFile(path, net));
+  INFO(formatted(problems));
+  REQUIRE(problems.size() == 1);
+  CHECK(problems[0].line == 2);
+  CHECK(problems[0].what.find("duplicate") != std::string::npos);
+}
