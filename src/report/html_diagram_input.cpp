@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "cedplan/report/svg_writer.hpp"
 
@@ -64,7 +65,12 @@ NetworkDiagramSpec diagramFromReport(const Json& report, const std::string& id, 
   if (configuration.is_array())
     for (const Json& c : configuration)
       for (DiagramBus& bus : spec.buses)
-        if (bus.id == text(c, "bus")) {
+        if (bus.id == text(c, "bus") && text(c, "law") == "all_incident") {
+          bus.ced = true;  // every incident line: no single sigma; the barrier gain is unbounded
+          bus.ced_line = "(every incident line)";
+          bus.sigma = "-";
+          bus.gamma_max = std::numeric_limits<double>::infinity();
+        } else if (bus.id == text(c, "bus")) {
           bus.ced = true;
           bus.ced_line = text(c, "line");
           bus.sigma = otherEnd(spec, bus.ced_line, bus.id);

@@ -94,6 +94,11 @@ std::string cedSummary(const Json& report, const NetworkDiagramSpec& diagram) {
   for (const Json& c : member(report, "configuration")) {
     const std::string bus = text(c, "bus"), line = text(c, "line");
     if (!out.empty()) out += "<br>";
+    if (text(c, "law") == "all_incident") {  // run --config: Chapter 4's law, no line, no gamma_max
+      out += "bus " + esc(bus) + " on every incident line (eq. (51)): ε " + num(number(c, "epsilon")) + ", C " +
+             num(number(c, "C"));
+      continue;
+    }
     out += "bus " + esc(bus) + " on line " + esc(line) + " (σ = " + esc(html::otherEnd(diagram, line, bus)) +
            "): γMax " + num(number(c, "gamma_max")) + ", ε " + num(number(c, "epsilon"));
     for (const Json& d : member(member(report, "design"), "ced"))
@@ -271,6 +276,15 @@ std::string configurationSection(const Json& report, const NetworkDiagramSpec& d
     for (const Json& e : member(design, "ced"))
       if (text(e, "bus") == bus && text(e, "line") == line) d = &e;
     const Json& need = member(c, "rating_needed");
+    if (text(c, "law") == "all_incident") {  // every incident line, barrier gain: no σ, no γMax
+      out += "<tr>" + td(esc(bus)) + td("every incident line (eq. (51), C " + num(number(c, "C")) + ")") + td("") +
+             td("") + td("") + td("") + td("") + td("∞") + tdNum(number(c, "epsilon")) +
+             yesNoCell(flag(c, "within_rating", true), true) +
+             td(need.is_array() && need.size() == 2 ? range(number(need[0]), number(need[1])) : "") + "</tr>\n";
+      if (!text(c, "epsilon_reason").empty())
+        reasons += "<li>bus " + esc(bus) + ": " + esc(text(c, "epsilon_reason")) + "</li>\n";
+      continue;
+    }
     out += "<tr>" + td(esc(bus)) + td(esc(line)) + td(esc(html::otherEnd(diagram, line, bus))) +
            td(d ? esc(text(*d, "placement")) : "") + (d ? tdNum(number(*d, "tau_max")) : td("")) +
            (d ? tdNum(number(*d, "tau_min")) : td("")) + (d ? tdNum(number(*d, "gamma_max_required")) : td("")) +
