@@ -62,20 +62,24 @@ NetworkDiagramSpec diagramFromReport(const Json& report, const std::string& id, 
     }
   }
   const Json& configuration = member(report, "configuration");
-  if (configuration.is_array())
-    for (const Json& c : configuration)
-      for (DiagramBus& bus : spec.buses)
-        if (bus.id == text(c, "bus") && text(c, "law") == "all_incident") {
+  if (configuration.is_array()) {
+    for (const Json& c : configuration) {
+      for (DiagramBus& bus : spec.buses) {
+        if (bus.id != text(c, "bus")) continue;
+        if (text(c, "law") == "all_incident") {
           bus.ced = true;  // every incident line: no single sigma; the barrier gain is unbounded
           bus.ced_line = "(every incident line)";
           bus.sigma = "-";
           bus.gamma_max = std::numeric_limits<double>::infinity();
-        } else if (bus.id == text(c, "bus")) {
+        } else {
           bus.ced = true;
           bus.ced_line = text(c, "line");
           bus.sigma = otherEnd(spec, bus.ced_line, bus.id);
           bus.gamma_max = number(c, "gamma_max");
         }
+      }
+    }
+  }
   return spec;
 }
 
