@@ -150,6 +150,8 @@ class Builder {
       line.susceptance = numberOr(entry, "B", 0.0);
       line.pmax = numberOr(entry, "pmax", 0.0);
       line.conductance = numberOr(entry, "G", 0.0);
+      if (const std::optional<std::string> at = stringOf(memberValue(&entry, "limit_at")))
+        line.limit_at = parseEnum<LimitAt>(*at).value_or(LimitAt::Both);  // other text: a schema error
       lines_.push_back(std::move(line));
       result_.line_source.push_back(i);
     }
@@ -195,6 +197,15 @@ class Builder {
       scenario.duration = numberOr(entry, "duration", 0.0);
       const std::string referrer = "scenario '" + scenario.name + "'";
       scenario.initial = readChange({"scenarios", position, "initial"}, referrer);
+      const DocumentPath state_path{"scenarios", position, "initial", "state"};
+      if (const std::optional<PathIndex::Entry> state = document_.index.find(state_path);
+          state && state->node->kind == YamlNode::Kind::Mapping) {
+        DocumentPath angles = state_path;
+        angles.emplace_back("angles");
+        DocumentPath frequencies = state_path;
+        frequencies.emplace_back("frequencies");
+        scenario.state = InitialState{readInjections(angles, referrer), readInjections(frequencies, referrer)};
+      }
       if (const YamlNode* steps = memberValue(&entry, "steps"); isKind(steps, YamlNode::Kind::Sequence)) {
         for (std::size_t k = 0; k < steps->items.size(); ++k) {
           const YamlNode& step_entry = *steps->items[k];

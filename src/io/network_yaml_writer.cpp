@@ -90,6 +90,7 @@ std::string lineEntry(const Network& network, const Line& line) {
   s += "from: " + idText(from) + ", to: " + idText(to) + ", B: " + number(line.susceptance) +
        ", pmax: " + number(line.pmax);
   if (line.conductance != 0.0) s += ", G: " + number(line.conductance);
+  if (line.limit_at != LimitAt::Both) s += std::string(", limit_at: ") + toString(line.limit_at);
   return s + "}";
 }
 
@@ -105,10 +106,15 @@ void writeScenario(std::string& out, const Network& network, const Scenario& sce
   out += "  - name: " + quoted(scenario.name) + "\n";
   out += "    duration: " + number(scenario.duration) + "\n";
   const InputChange& initial = scenario.initial;
-  if (!initial.pref.empty() || !initial.pload.empty()) {
+  if (!initial.pref.empty() || !initial.pload.empty() || scenario.state) {
     out += "    initial:\n";
     if (!initial.pref.empty()) out += "      pref: " + valueMap(network, initial.pref) + "\n";
     if (!initial.pload.empty()) out += "      pload: " + valueMap(network, initial.pload) + "\n";
+    if (scenario.state) {
+      out += "      state:\n        angles: " + valueMap(network, scenario.state->angles) + "\n";
+      if (!scenario.state->frequencies.empty())
+        out += "        frequencies: " + valueMap(network, scenario.state->frequencies) + "\n";
+    }
   }
   if (scenario.steps.empty()) return;
   out += "    steps:\n";

@@ -24,4 +24,15 @@ Injections inputsAt(const Scenario& scenario, std::size_t num_buses, double t) {
   return inputs;
 }
 
+std::vector<double> givenAngles(const Scenario& scenario, std::size_t num_buses, std::optional<BusIndex> reference) {
+  std::vector<double> angles(num_buses, 0.0);
+  if (!scenario.state) return angles;
+  for (const auto& [bus, value] : scenario.state->angles) angles[bus.value()] = value;
+  if (reference) {
+    const double shift = angles[reference->value()];
+    for (double& a : angles) a -= shift;
+  }
+  return angles;
+}
+
 }  // namespace cedplan

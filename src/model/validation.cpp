@@ -207,6 +207,42 @@ void checkChange(const InputChange& change, std::size_t num_buses, const std::st
   check(change.pload, "pload");
 }
 
+// The given start of a scenario: an angle for every bus but an infinite one (the reference),
+// finite angles and frequencies.
+void checkInitialState(const Network& network, const InitialState& state, std::size_t s, const std::string& name,
+                       ProblemList& problems) {
+  constexpr std::size_t kNamed = 20;
+  std::vector<bool> named(network.numBuses(), false);
+  const auto check = [&](const std::vector<std::pair<BusIndex, double>>& values, const char* field, const char* unit,
+                         bool mark) {
+    for (const auto& [bus, value] : values) {
+      if (bus.value() >= network.numBuses()) {
+        problems.add(scenarioRef(s), std::string("initial.state.") + field,
+                     "the initial state of " + name + " names a bus that does not exist", "the id of a listed bus");
+      } else if (!std::isfinite(value)) {
+        problems.add(scenarioRef(s), std::string("initial.state.") + field,
+                     "the initial state of " + name + " has a value that is not a finite number",
+                     std::string("finite values in ") + unit);
+      } else if (mark) {
+        named[bus.value()] = true;
+      }
+    }
+  };
+  check(state.angles, "angles", "rad", true);
+  check(state.frequencies, "frequencies", "rad/s", false);
+  std::string missing;
+  std::size_t count = 0;
+  for (std::size_t b = 0; b < network.numBuses(); ++b) {
+    if (named[b] || network.buses()[b].kind == BusKind::Infinite) continue;
+    if (++count <= kNamed) missing += (missing.empty() ? "" : ", ") + quoted(network.buses()[b].id);
+  }
+  if (count > kNamed) missing += ", ... (" + std::to_string(count) + " in all)";
+  if (count > 0)
+    problems.add(scenarioRef(s), "initial.state.angles",
+                 "the initial state of " + name + " gives no angle for " + (count == 1 ? "bus " : "buses ") + missing,
+                 "an angle in rad for every bus (only an infinite bus, the reference at 0, may be left out)");
+}
+
 void checkScenarios(const Network& network, ProblemList& problems) {
   std::map<std::string, std::size_t> first_with_name;
   for (std::size_t s = 0; s < network.scenarios().size(); ++s) {
@@ -220,6 +256,7 @@ void checkScenarios(const Network& network, ProblemList& problems) {
       problems.add(scenarioRef(s), "duration", "duration = " + number(scenario.duration) + " s of " + name +
                                                    " is not positive", "duration > 0 in s");
     checkChange(scenario.initial, network.numBuses(), "initial.", s, "the initial inputs of " + name, problems);
+    if (scenario.state) checkInitialState(network, *scenario.state, s, name, problems);
     double previous = 0.0;
     for (std::size_t k = 0; k < scenario.steps.size(); ++k) {
       const ScenarioStep& step = scenario.steps[k];

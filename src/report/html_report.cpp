@@ -151,6 +151,8 @@ std::string verdictBox(const Json& report, const NetworkDiagramSpec& diagram) {
     row("scenarios outside the declared range", "<span class=\"warn\">" + std::to_string(verdict.outside_range) +
                                                     "</span>: " + esc(verdict.outside_range_note));
   row("plain droop", esc(droopSentence(verdict)));
+  if (!verdict.lossy_note.empty())
+    row("lossy lines", "<span class=\"warn\">simulation evidence, not a guarantee</span>: " + esc(verdict.lossy_note));
   row("rating (worst case over the range)", ratingRow(verdict));
   row("Theorem 3.1 vs plain droop", std::to_string(verdict.theorem_3_1_mismatches) + " disagreements");
   out += "</table>\n";

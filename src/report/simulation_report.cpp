@@ -44,6 +44,7 @@ json seriesJson(const Network& network, const ControlConfiguration& control, con
   for (const Line& l : network.lines()) line_ids.push_back(l.id);
   out["lines"] = std::move(line_ids);
   out["p_line"] = seriesRows(s.flow, network.numLines(), "series.p_line");
+  out["p_line_to"] = seriesRows(s.flow_to, network.numLines(), "series.p_line_to");
   out["inverters"] = busIdsJson(network, s.inverters);
   out["p_g"] = seriesRows(s.pg, s.inverters.size(), "series.p_g");
   json ced = json::array();
@@ -102,8 +103,8 @@ json runHead(const Network& network, const Scenario& scenario, const std::vector
   doc["status"] = toString(r.status);
   if (!r.message.empty()) doc["message"] = r.message;
   if (isLossy(network))
-    doc["lossy_note"] = "some lines have a conductance G > 0: the guarantees of Theorems 3.1, 5.1 and 6.1 are for "
-                        "lossless networks and do not formally apply to this run";
+    doc["lossy_note"] = lossyRunNote();
+  doc["start"] = r.given_start ? "given_state" : "steady_state";
   doc["end_time"] = jsonNumber(r.end_time, "end_time");
   doc["nominal_duration"] = jsonNumber(r.extension.nominal_duration, "nominal_duration");
   doc["extended_to"] = r.extension.extended_to ? jsonNumber(*r.extension.extended_to, "extended_to") : json(nullptr);
@@ -118,6 +119,8 @@ json runHead(const Network& network, const Scenario& scenario, const std::vector
   doc["settling_time"] = jsonNumber(r.settling_time, "settling_time");
   json slip = {{"detected", r.slip.detected},
                {"time", jsonNumber(r.slip.first_time, "phase_slip.time")},
+               {"last_time", jsonNumber(r.slip.last_time, "phase_slip.last_time")},
+               {"resynchronized", r.slip.resynchronized},
                {"lines", lineIdsJson(network, r.slip.lines)}};
   if (bus_groups) {
     json groups = json::array();
@@ -144,8 +147,14 @@ json linesJson(const Network& network, const SimulationResult& r) {
                      {"max_abs_flow", jsonNumber(lr.max_abs_flow, "max_abs_flow")},
                      {"time_of_max", jsonNumber(lr.time_of_max, "time_of_max")},
                      {"pmax", line.pmax},
+                     {"limit_at", toString(line.limit_at)},
                      {"violated", violated(line, lr)},
-                     {"final_flow", jsonNumber(lr.final_flow, "final_flow")}});
+                     {"final_flow", jsonNumber(lr.final_flow, "final_flow")},
+                     {"max_abs_flow_from", jsonNumber(lr.max_abs_flow_from, "max_abs_flow_from")},
+                     {"max_abs_flow_to", jsonNumber(lr.max_abs_flow_to, "max_abs_flow_to")},
+                     {"final_flow_from", jsonNumber(lr.final_flow, "final_flow_from")},
+                     {"final_flow_to", jsonNumber(lr.final_flow_to, "final_flow_to")},
+                     {"turns", lr.turns}});
   }
   return lines;
 }
@@ -442,6 +451,7 @@ std::string runSummaryText(const Network& network, const MainJob& job) {
     out << "; Theorem 3.1 (exact only without losses: this network has lines with G > 0) disagreed in "
         << v.prediction_mismatches;
   out << "\n  " << ratingSentence(verdict);
+  if (!verdict.lossy_note.empty()) out << "\n  lossy lines: " << verdict.lossy_note;
   if (v.extended_runs > 0)
     out << "\n  " << v.extended_runs
         << (v.extended_runs == 1 ? " run was still settling at the end of its scenario"

@@ -73,6 +73,7 @@ VerdictSummary summarizeVerdict(const Network& network, const MainJob& job) {
   s.ced_failures = s.control == VerifiedControl::Ced ? v.ced_failures : 0;
   s.outside_range = v.outside_range;
   s.outside_range_note = outsideRangeNote(v);
+  if (!network.isLossless()) s.lossy_note = lossyRunNote();
   s.ced_held = s.control == VerifiedControl::Ced ? s.scenarios - std::min(s.scenarios, s.outside_range + s.ced_failures) : 0;
   s.rating_failures = v.rating_failures;
   s.droop_overloads = v.droop_overloads;
@@ -123,7 +124,15 @@ json verdictJson(const VerdictSummary& s) {
   if (s.scenarios_planned) out["scenarios_planned"] = *s.scenarios_planned;
   out["outside_range"] = s.outside_range;
   if (!s.outside_range_note.empty()) out["outside_range_note"] = s.outside_range_note;
+  if (!s.lossy_note.empty()) out["lossy_note"] = s.lossy_note;
   return out;
+}
+
+std::string lossyRunNote() {
+  return "some lines have a conductance G > 0: the guarantees of Theorems 3.1, 5.1 and 6.1 (and Lemma 6.2's "
+         "invariance) are for the lossless model and do not formally apply; these results are simulation evidence "
+         "on the lossy model, with each line's flow measured at both ends and pmax judged at the end(s) its "
+         "limit_at names (default both)";
 }
 
 VerdictSummary verdictFromJson(const json& j) {
@@ -141,6 +150,7 @@ VerdictSummary verdictFromJson(const json& j) {
   s.rating_failures = count(j, "rating_failures");
   s.droop_losses = count(j, "droop_losses");
   s.droop_inconclusive = count(j, "droop_inconclusive");
+  if (j.contains("lossy_note") && j["lossy_note"].is_string()) s.lossy_note = j["lossy_note"].get<std::string>();
   s.droop_overloads = count(j, "droop_overloads");
   s.theorem_3_1_mismatches = count(j, "theorem_3_1_mismatches");
   s.outside_range = count(j, "outside_range");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 
 #include "cedplan/simulation/tolerances.hpp"
@@ -25,6 +26,7 @@ RunMonitor::RunMonitor(const DroopDynamics& dynamics, const ControlConfiguration
       scratch_rate_(dynamics.numStates()),
       step_rate_(dynamics.numStates()) {
   for (std::size_t s = 0; s < dynamics.numStates(); ++s) total_damping_ += dynamics.dampingOf(s);
+  for (std::size_t l = 0; l < lines_.size(); ++l) lines_[l].lossy = dynamics.network().lines()[l].conductance != 0.0;
   if (max_samples_ >= 2) sample_interval_ = duration / static_cast<double>(max_samples_ - 1);
   for (std::size_t b = 0; b < dynamics.network().numBuses(); ++b)
     if (dynamics.network().bus(BusIndex{b}).kind == BusKind::Inverter) series_.inverters.push_back(BusIndex{b});
@@ -74,7 +76,11 @@ double RunMonitor::simulatedCom(std::span<const double> rate) const {
 }
 
 void RunMonitor::beginSegment(double t, std::span<const double> y) {
-  for (LineWatch& w : lines_) w.trend_valid = false;  // d/dt jumps with the inputs
+  for (LineWatch& w : lines_) {  // d/dt jumps with the inputs
+    w.judged.trend_valid = false;
+    w.from.trend_valid = false;
+    w.to.trend_valid = false;
+  }
   std::vector<double>& rate = step_rate_;
   dynamics_.derivative(y, rate);
   if (t == 0.0 && max_samples_ >= 2 && next_sample_ == 0) {
@@ -103,6 +109,7 @@ void thinSeries(TimeSeries& s, std::size_t grid_rows) {
   };
   thin(s.delta_omega);
   thin(s.flow);
+  thin(s.flow_to);
   thin(s.pg);
   thin(s.gamma);
   thin(s.time);
@@ -145,8 +152,31 @@ void RunMonitor::step(double t, std::span<const double> y, const StepPolynomialS
   observe(t, y, rate, false);
 }
 
-void RunMonitor::refinePeak(std::size_t line, double t0, double t1) {
-  // Golden-section search for the maximum of max(|P|) on [t0, t1], where its slope changes sign,
+namespace {
+
+// The value of a measure from a line's two ends.
+double measured(RunMonitor::Measure measure, LimitAt limit_at, const LineFlow& f) {
+  switch (measure) {
+    case RunMonitor::Measure::From: return std::abs(f.from_end);
+    case RunMonitor::Measure::To: return std::abs(f.to_end);
+    case RunMonitor::Measure::Judged: break;
+  }
+  return judgedFlow(limit_at, std::abs(f.from_end), std::abs(f.to_end));
+}
+
+// d measure / d theta: the slope of the end that gives the measure, signed by its flow.
+double measuredSlope(RunMonitor::Measure measure, LimitAt limit_at, const LineFlow& f, const LineFlow& slope) {
+  bool from = measure == RunMonitor::Measure::From;
+  if (measure == RunMonitor::Measure::Judged)
+    from = limit_at == LimitAt::From || (limit_at == LimitAt::Both && std::abs(f.from_end) >= std::abs(f.to_end));
+  const double p = from ? f.from_end : f.to_end;
+  return (p >= 0.0 ? 1.0 : -1.0) * (from ? slope.from_end : slope.to_end);
+}
+
+}  // namespace
+
+void RunMonitor::refinePeak(std::size_t line, Measure measure, PeakWatch& watch, double t0, double t1) {
+  // Golden-section search for the maximum of the measure on [t0, t1], where its slope changes sign,
   // on the step's polynomial of the line angle alone (the difference of its two end states).
   const StepPolynomial& poly = stepPolynomial();
   const Line& ends = dynamics_.network().line(LineIndex{line});
@@ -155,8 +185,8 @@ void RunMonitor::refinePeak(std::size_t line, double t0, double t1) {
   const double ratio = (std::sqrt(5.0) - 1.0) / 2.0;
   double a = t0, b = t1;
   const auto value = [&](double t) {
-    const LineFlow f = dynamics_.flowAt(LineIndex{line}, poly.component(sf, t) - poly.component(st, t));
-    return std::max(std::abs(f.from_end), std::abs(f.to_end));
+    return measured(measure, ends.limit_at,
+                    dynamics_.flowAt(LineIndex{line}, poly.component(sf, t) - poly.component(st, t)));
   };
   double c = b - ratio * (b - a), d = a + ratio * (b - a);
   double fc = value(c), fd = value(d);
@@ -171,15 +201,30 @@ void RunMonitor::refinePeak(std::size_t line, double t0, double t1) {
   }
   const double t_peak = fc > fd ? c : d;
   const double peak = std::max(fc, fd);
-  LineWatch& w = lines_[line];
-  if (peak > w.max_abs) {
-    w.max_abs = peak;
-    w.time_of_max = t_peak;
+  if (peak > watch.max_abs) {
+    watch.max_abs = peak;
+    watch.time_of_max = t_peak;
   }
+}
+
+void RunMonitor::watchPeak(std::size_t line, Measure measure, PeakWatch& watch, const LineFlow& flow,
+                           const LineFlow& slope, double theta_rate, double t, bool segment_start) {
+  const LimitAt limit_at = dynamics_.network().line(LineIndex{line}).limit_at;
+  const double value = measured(measure, limit_at, flow);
+  const double trend = measuredSlope(measure, limit_at, flow, slope) * theta_rate;
+  if (value > watch.max_abs) {
+    watch.max_abs = value;
+    watch.time_of_max = t;
+  }
+  if (!segment_start && watch.trend_valid && watch.trend > 0.0 && trend < 0.0)
+    refinePeak(line, measure, watch, previous_t_, t);
+  watch.trend = trend;
+  watch.trend_valid = true;
 }
 
 void RunMonitor::observe(double t, std::span<const double> y, std::span<const double> rate, bool segment_start) {
   const Network& net = dynamics_.network();
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
   for (std::size_t l = 0; l < lines_.size(); ++l) {
     LineWatch& w = lines_[l];
     const LineIndex line{l};
@@ -189,30 +234,37 @@ void RunMonitor::observe(double t, std::span<const double> y, std::span<const do
     const std::size_t st = dynamics_.stateOf(net.line(line).to);
     const double theta_rate = (sf == DroopDynamics::kNoState ? 0.0 : rate[sf]) -
                               (st == DroopDynamics::kNoState ? 0.0 : rate[st]);
-    const bool from_larger = std::abs(f.from_end) >= std::abs(f.to_end);
-    const double p = from_larger ? f.from_end : f.to_end;
-    const double trend = (p >= 0.0 ? 1.0 : -1.0) * (from_larger ? slope.from_end : slope.to_end) * theta_rate;
-    const double measure = std::abs(p);
-    if (measure > w.max_abs) {
-      w.max_abs = measure;
-      w.time_of_max = t;
+    watchPeak(l, Measure::Judged, w.judged, f, slope, theta_rate, t, segment_start);
+    if (w.lossy) {
+      watchPeak(l, Measure::From, w.from, f, slope, theta_rate, t, segment_start);
+      watchPeak(l, Measure::To, w.to, f, slope, theta_rate, t, segment_start);
     }
-    if (!segment_start && w.trend_valid && w.trend > 0.0 && trend < 0.0) refinePeak(l, previous_t_, t);
-    w.trend = trend;
-    w.trend_valid = true;
 
-    // Phase slip: crossing +-pi, or a sustained stay outside the principal region.
-    const double theta = std::abs(dynamics_.lineAngle(line, y));
+    // Phase slip: crossing +-pi from the branch it started on, or a sustained stay outside the
+    // principal region after having been inside (tolerances.hpp).
+    const double angle = dynamics_.lineAngle(line, y);
+    const long branch = std::lround(angle / kTwoPi);
+    if (!w.started) {
+      w.started = true;
+      w.start_branch = branch;
+      w.branch = branch;
+    }
+    const double theta = std::abs(angle - kTwoPi * static_cast<double>(w.start_branch));
     if (theta > tol::kPrincipalAngle) {
-      if (w.outside_since < 0.0) w.outside_since = t;
+      if (w.outside_since < 0.0 && w.been_inside) w.outside_since = t;
     } else {
+      w.been_inside = true;
       w.outside_since = -1.0;
     }
-    if (!w.slipped && (theta >= tol::kSlipAngle ||
-                       (w.outside_since >= 0.0 && t - w.outside_since >= tol::kSlipDwellTime))) {
+    const bool crossed = branch != w.branch;
+    w.branch = branch;
+    const bool dwelt = w.outside_since >= 0.0 && t - w.outside_since >= tol::kSlipDwellTime;
+    if (!w.slipped && (theta >= tol::kSlipAngle || dwelt)) {
       w.slipped = true;
       w.slip_time = t;
+      w.last_slip_time = t;
     }
+    if (w.slipped && crossed) w.last_slip_time = t;
   }
 
   for (std::size_t i = 0; i < control_.ced.size(); ++i) {
@@ -248,7 +300,11 @@ void RunMonitor::appendSample(TimeSeries& out, double t, std::span<const double>
     const std::size_t s = dynamics_.stateOf(BusIndex{b});
     out.delta_omega.push_back(s == DroopDynamics::kNoState ? 0.0 : rate[s]);
   }
-  for (std::size_t l = 0; l < net.numLines(); ++l) out.flow.push_back(dynamics_.flow(LineIndex{l}, y).from_end);
+  for (std::size_t l = 0; l < net.numLines(); ++l) {
+    const LineFlow f = dynamics_.flow(LineIndex{l}, y);
+    out.flow.push_back(f.from_end);
+    out.flow_to.push_back(f.to_end);
+  }
   for (const BusIndex bus : out.inverters) out.pg.push_back(dynamics_.generation(bus, y, rate[dynamics_.stateOf(bus)]));
   for (std::size_t i = 0; i < control_.ced.size(); ++i) out.gamma.push_back(dynamics_.gain(i, y));
 }
@@ -269,10 +325,18 @@ void RunMonitor::finish(SimulationResult& result) const {
   result.lines.resize(net.numLines());
   for (std::size_t l = 0; l < net.numLines(); ++l) {
     LineResult& out = result.lines[l];
-    out.max_abs_flow = lines_[l].max_abs;
-    out.time_of_max = lines_[l].time_of_max;
-    out.final_flow = dynamics_.flow(LineIndex{l}, y).from_end;
+    const LineWatch& w = lines_[l];
+    out.max_abs_flow = w.judged.max_abs;
+    out.time_of_max = w.judged.time_of_max;
+    out.max_abs_flow_from = w.lossy ? w.from.max_abs : w.judged.max_abs;
+    out.max_abs_flow_to = w.lossy ? w.to.max_abs : w.judged.max_abs;
+    const LineFlow f = dynamics_.flow(LineIndex{l}, y);
+    out.final_flow = f.from_end;
+    out.final_flow_to = f.to_end;
     out.final_angle = dynamics_.lineAngle(LineIndex{l}, y);
+    out.turns = static_cast<int>(
+        std::lround((out.final_angle - 2.0 * std::numbers::pi * static_cast<double>(w.start_branch)) /
+                    (2.0 * std::numbers::pi)));
     out.slipped = lines_[l].slipped;
     out.slip_time = lines_[l].slip_time;
   }
@@ -287,9 +351,11 @@ void RunMonitor::finish(SimulationResult& result) const {
   result.ced.clear();
   for (std::size_t i = 0; i < control_.ced.size(); ++i) {
     const CedControl& c = control_.ced[i];
-    // gamma is nondecreasing in |P|, so its peak is gamma at the line's peak flow.
-    result.ced.push_back({c.bus, c.line,
-                          boundedGain(lines_[c.line.value()].max_abs, net.line(c.line).pmax, c.gamma_max, c.epsilon),
+    // gamma is nondecreasing in |P|, so its peak is gamma at the peak flow of its own end (eq. 1:
+    // the CED inverter measures P at its bus).
+    const LineResult& own = result.lines[c.line.value()];
+    const double own_peak = net.line(c.line).from == c.bus ? own.max_abs_flow_from : own.max_abs_flow_to;
+    result.ced.push_back({c.bus, c.line, boundedGain(own_peak, net.line(c.line).pmax, c.gamma_max, c.epsilon),
                           pg_min_[i], pg_max_[i],
                           pg_min_[i] >= net.bus(c.bus).pg_min - tol::kRatingSlack &&
                               pg_max_[i] <= net.bus(c.bus).pg_max + tol::kRatingSlack});
@@ -307,6 +373,7 @@ void RunMonitor::finish(SimulationResult& result) const {
     const Line& line = net.line(LineIndex{l});
     if (lines_[l].slipped) {
       if (!result.slip.detected || lines_[l].slip_time < result.slip.first_time) result.slip.first_time = lines_[l].slip_time;
+      result.slip.last_time = std::max(result.slip.last_time, lines_[l].last_slip_time);
       result.slip.detected = true;
       result.slip.lines.push_back(LineIndex{l});
     } else {

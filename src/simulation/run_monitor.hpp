@@ -32,6 +32,10 @@ using StepPolynomialSource = std::function<void(StepPolynomial&)>;
 
 class RunMonitor {
  public:
+  // The measures of a line's flow watched: the one judged against pmax (Line::limit_at) and, on a
+  // lossy line, each end's |P| (on a lossless line both ends equal the judged one).
+  enum class Measure { Judged, From, To };
+
   RunMonitor(const DroopDynamics& dynamics, const ControlConfiguration& control, double duration,
              std::size_t max_samples);
 
@@ -56,21 +60,33 @@ class RunMonitor {
   [[nodiscard]] bool slipDetected() const;
 
  private:
-  struct LineWatch {
+  // The running maximum of one measure of a line's flow, with the peaks inside steps located.
+  struct PeakWatch {
     double max_abs = 0.0;
     double time_of_max = 0.0;
-    double trend = 0.0;          // d max(|P|) / dt at the previous point of this segment
+    double trend = 0.0;          // d measure / dt at the previous point of this segment
     bool trend_valid = false;
+  };
+  struct LineWatch {
+    PeakWatch judged, from, to;
+    bool lossy = false;
+    bool started = false;        // the branch below is set (first observation)
+    long start_branch = 0;       // round(theta / 2 pi) at the start: slips are measured from it
+    long branch = 0;             // round(theta / 2 pi) at the previous point
+    bool been_inside = false;    // inside the principal region (of its start branch) at some point
     double outside_since = -1.0; // start of the current stay outside the principal region
     bool slipped = false;
     double slip_time = 0.0;
+    double last_slip_time = 0.0; // the last crossing of +-pi (or the dwell slip)
   };
 
   // Observes one point (t, y); `rate` must be derivative(y).
   void observe(double t, std::span<const double> y, std::span<const double> rate, bool segment_start);
   // The step's polynomial, filled from step()'s source on first use in the step.
   [[nodiscard]] const StepPolynomial& stepPolynomial();
-  void refinePeak(std::size_t line, double t0, double t1);
+  void refinePeak(std::size_t line, Measure measure, PeakWatch& watch, double t0, double t1);
+  void watchPeak(std::size_t line, Measure measure, PeakWatch& watch, const LineFlow& flow, const LineFlow& slope,
+                 double theta_rate, double t, bool segment_start);
   [[nodiscard]] double spread(std::span<const double> rate) const;
   [[nodiscard]] double predictedCom() const;
   [[nodiscard]] double simulatedCom(std::span<const double> rate) const;

@@ -33,6 +33,11 @@ bool SettlingCheck::lastedLongEnough(double end) const {
   return !r || (end - last_step_) * *r >= tol::kSettleTimeConstants;
 }
 
+bool SettlingCheck::lastedLongEnoughAfter(double start, double end) const {
+  const std::optional<double> r = rate();
+  return !r || (end - std::max(start, last_step_)) * *r >= tol::kSettleTimeConstants;
+}
+
 double SettlingCheck::earliestEnd() const {
   const std::optional<double> r = rate();
   return r ? last_step_ + tol::kSettleTimeConstants / *r : last_step_;

@@ -25,6 +25,8 @@ class SettlingCheck {
   SettlingCheck(const Network& network, double last_step, std::optional<double> given_rate);
 
   [[nodiscard]] bool lastedLongEnough(double end) const;
+  // The same counted from `start` when that is later than the last step (e.g. the last phase slip).
+  [[nodiscard]] bool lastedLongEnoughAfter(double start, double end) const;
   [[nodiscard]] double earliestEnd() const;  // the first end that passes (last_step without a rate)
   [[nodiscard]] std::optional<double> rate() const;
 

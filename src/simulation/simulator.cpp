@@ -51,6 +51,15 @@ std::string scenarioProblems(const Network& network, const Scenario& scenario) {
         return bad(s.change) || !std::isfinite(s.at);
       }))
     return "scenario " + scenario.name + ": an input names a bus out of range or is not finite";
+  if (scenario.state) {
+    const auto out = [&](const std::vector<std::pair<BusIndex, double>>& values) {
+      return std::any_of(values.begin(), values.end(), [&](const auto& entry) {
+        return entry.first.value() >= network.numBuses() || !std::isfinite(entry.second);
+      });
+    };
+    if (out(scenario.state->angles) || out(scenario.state->frequencies))
+      return "scenario " + scenario.name + ": the initial state names a bus out of range or is not finite";
+  }
   return {};
 }
 
@@ -88,7 +97,12 @@ void judgeSynchronization(const detail::SettlingCheck& check, SimulationResult& 
   const bool ran = result.status == SimulationStatus::Ok && !result.slip.detected;
   const bool small = result.final_frequency_spread < result.spread_band;
   const ExtensionOutcome outcome = result.extension.outcome;
-  if (!ran) {
+  const bool resettled = result.status == SimulationStatus::Ok && result.slip.detected && small &&
+                         check.lastedLongEnoughAfter(result.slip.last_time, result.end_time);
+  if (resettled) {
+    result.synchronization = Synchronization::Resynchronized;
+    result.slip.resynchronized = true;
+  } else if (!ran) {
     result.synchronization = Synchronization::Lost;
   } else if (small) {
     result.synchronization = check.lastedLongEnough(result.end_time) ? Synchronization::Synchronized
@@ -99,7 +113,7 @@ void judgeSynchronization(const detail::SettlingCheck& check, SimulationResult& 
                                  : Synchronization::Lost;
   }
   result.synchronized = result.synchronization == Synchronization::Synchronized;
-  if (result.synchronization != Synchronization::Lost)
+  if (result.synchronization != Synchronization::Lost && result.synchronization != Synchronization::Resynchronized)
     if (const std::optional<double> rate = check.rate()) result.slowest_time_constant = 1.0 / *rate;
 }
 
@@ -195,12 +209,48 @@ std::string inputProblems(const Network& network, const ControlConfiguration& co
   return joined(problems);
 }
 
+// The frequencies given with the initial state against those eq. (7) gives at the given angles
+// under the initial inputs (kInitialFrequencyTolerance); empty when they agree.
+std::string frequencyProblems(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
+                              std::span<const double> state) {
+  DroopDynamics dynamics(network, control);
+  dynamics.setInputs(initialInputs(scenario, network.numBuses()));
+  std::vector<double> rate(dynamics.numStates());
+  dynamics.derivative(state, rate);
+  std::ostringstream msg;
+  msg.precision(10);
+  for (const auto& [bus, given] : scenario.state->frequencies) {
+    const std::size_t s = dynamics.stateOf(bus);
+    const double implied = s == DroopDynamics::kNoState ? 0.0 : rate[s];
+    if (std::abs(given - implied) <= tol::kInitialFrequencyTolerance * std::max(1.0, std::abs(implied))) continue;
+    msg << (msg.tellp() > 0 ? "; " : "") << "scenario " << scenario.name << ": initial.state.frequencies."
+        << network.bus(bus).id << " = " << given << " rad/s, but the given angles and initial inputs give "
+        << implied << " rad/s (eq. 7: the model is first order, its frequencies follow from the angles)";
+  }
+  return msg.str();
+}
+
+// From the scenario's initial.state (its angles, the infinite bus the reference at 0).
+SimulationResult simulateFromGiven(const Network& network, const ControlConfiguration& control,
+                                   const Scenario& scenario, const SimulationOptions& options) {
+  const std::vector<double> angles = givenAngles(scenario, network.numBuses(), network.infiniteBus());
+  const DroopDynamics dynamics(network, control);
+  std::vector<double> state(dynamics.numStates());
+  for (std::size_t s = 0; s < state.size(); ++s) state[s] = angles[dynamics.busOf(s).value()];
+  if (const std::string problems = frequencyProblems(network, control, scenario, state); !problems.empty())
+    return invalid(problems);
+  SimulationResult result;
+  result.given_start = true;
+  return run(network, control, scenario, std::move(state), options, std::move(result));
+}
+
 }  // namespace
 
 SimulationResult simulate(const Network& network, const ControlConfiguration& control, const Scenario& scenario,
                           const SimulationOptions& options) {
   if (const std::string problems = inputProblems(network, control, scenario, options); !problems.empty())
     return invalid(problems);
+  if (scenario.state) return simulateFromGiven(network, control, scenario, options);
   // The steady state before any step: a step at t = 0 applies from it, at 0+.
   const Injections initial = initialInputs(scenario, network.numBuses());
   SimulationResult result;
@@ -208,6 +258,7 @@ SimulationResult simulate(const Network& network, const ControlConfiguration& co
   if (!result.initial_equilibrium->converged()) {
     result.status = SimulationStatus::NoInitialEquilibrium;
     result.message = noEquilibriumMessage(network, control, initial, *result.initial_equilibrium);
+    result.extension.nominal_duration = scenario.duration;  // reported even though nothing ran
     return result;
   }
   const DroopDynamics dynamics(network, control);

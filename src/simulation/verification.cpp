@@ -120,7 +120,9 @@ bool ScenarioVerification::cedHolds() const {
 // Theorem 3.1 (SPEC §4) at each piece of the scenario
 DroopPrediction predictDroop(const Network& network, const Scenario& scenario) {
   DroopPrediction prediction;
-  prediction.exact = network.isRadial() && network.isLossless();
+  // A given start (initial.state) may slip on its way to an equilibrium that exists: the cut check
+  // predicts the outcome only from a steady state.
+  prediction.exact = network.isRadial() && network.isLossless() && !scenario.state;
   const ScenarioCutCheck cuts = checkScenarioCuts(network, scenario);
   const PieceCutCheck& worst = cuts.pieces[cuts.worst];
   prediction.equilibrium_excluded = cuts.equilibriumExcluded();

@@ -96,7 +96,7 @@ TEST_CASE("every schema property and enum value is documented in docs/file-forma
   for (const char* known : {"cedplan", "kind", "pmax", "duration", "at", "pload"}) {
     REQUIRE(properties.count(known) == 1);
   }
-  REQUIRE(enums == std::set<std::string>{"inverter", "network", "infinite"});
+  REQUIRE(enums == std::set<std::string>{"inverter", "network", "infinite", "both", "from", "to"});
 
   const std::string doc = readText(sourcePath("docs/file-format.md"));
   for (const std::string& name : properties) {

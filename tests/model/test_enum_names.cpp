@@ -62,7 +62,8 @@ TEST_CASE("every named enum has exactly one name per value, parsed back to it", 
   checkTable(BoundsStatus::Stopped, {"ok", "unbounded_cycle", "infeasible", "stopped"});
   checkTable(StopCause::Interrupted, {"none", "time_limit", "interrupted"});
   checkTable(ScenarioOrigin::Sample, {"file", "stress", "sample"});
-  checkTable(Synchronization::Inconclusive, {"synchronized", "lost", "inconclusive"});
+  checkTable(Synchronization::Inconclusive, {"synchronized", "lost", "resynchronized", "inconclusive"});
+  checkTable(LimitAt::To, {"both", "from", "to"});
   checkTable(ExtensionOutcome::BeyondCap, {"not_needed", "off", "settled", "slipped", "not_converging",
                                            "no_steady_state", "cap_reached", "beyond_cap"});
   checkTable(Verdict::Interrupted, {"valid", "needs_larger_ced_rating", "invalid", "interrupted"});

@@ -63,9 +63,15 @@ struct VerdictSummary {
   std::optional<WorstLoading> worst_ced_loading;    // over the verified scenarios
   std::optional<WorstLoading> worst_droop_loading;
   std::vector<std::string> reasons;
+  // Lines with G > 0: the guarantees are for the lossless model (lossyRunNote); empty when lossless.
+  std::string lossy_note;
 
   bool operator==(const VerdictSummary&) const = default;
 };
+
+// What a run on a network with lossy lines means (docs/limits.md): the theorems are for the
+// lossless model; the simulation is evidence on the lossy one, judged at both ends per limit_at.
+[[nodiscard]] std::string lossyRunNote();
 // Every inverter whose worst-case duty bound leaves its rating, in bus order.
 [[nodiscard]] std::vector<RatingNeed> ratingNeeds(const Network& network, const DutyBounds& duties);
 

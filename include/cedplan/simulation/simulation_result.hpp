@@ -25,10 +25,16 @@ struct EnumNames<SimulationStatus> {
   static constexpr std::array<EnumName<SimulationStatus>, 6> entries{{{SimulationStatus::Ok, "ok"}, {SimulationStatus::InvalidInput, "invalid_input"}, {SimulationStatus::NoInitialEquilibrium, "no_initial_equilibrium"}, {SimulationStatus::IntegratorFailure, "integrator_failure"}, {SimulationStatus::NonFinite, "non_finite"}, {SimulationStatus::Stopped, "stopped"}}};
 };
 
+// Flows are measured at each end (SPEC §2: P(k,m) at bus k); lossless lines carry the same |P|
+// at both. `max_abs_flow` is the one judged against pmax, at the end(s) Line::limit_at names.
 struct LineResult {
-  double max_abs_flow = 0.0;  // max over time of max(|P(from,to)|, |P(to,from)|)
-  double time_of_max = 0.0;
-  double final_flow = 0.0;    // P(from, to) at the end
+  double max_abs_flow = 0.0;       // max over time of judgedFlow(limit_at, |P(from,to)|, |P(to,from)|)
+  double time_of_max = 0.0;        // s, when max_abs_flow was reached
+  double max_abs_flow_from = 0.0;  // max over time of |P(from,to)|
+  double max_abs_flow_to = 0.0;    // max over time of |P(to,from)|
+  double final_flow = 0.0;         // P(from, to) at the end (= final_flow_from, kept for old readers)
+  double final_flow_to = 0.0;      // P(to, from) at the end
+  int turns = 0;                   // net crossings of +-pi from the branch it started on (phase slips)
   double final_angle = 0.0;   // delta_from - delta_to at the end (not wrapped)
   bool slipped = false;       // phase slip on this line (see simulation_tolerance)
   double slip_time = 0.0;     // when the slip was detected
@@ -55,6 +61,8 @@ struct CedResult {
 struct PhaseSlip {
   bool detected = false;
   double first_time = 0.0;
+  double last_time = 0.0;       // the last crossing of +-pi (or dwell) seen on any line
+  bool resynchronized = false;  // after its slips the run settled (Synchronization::Resynchronized)
   std::vector<LineIndex> lines;
   std::vector<std::vector<BusIndex>> groups;
 };
@@ -83,6 +91,7 @@ struct TimeSeries {
   std::vector<double> time;
   std::vector<double> delta_omega;  // width numBuses
   std::vector<double> flow;         // P(from,to), width numLines
+  std::vector<double> flow_to;      // P(to,from), width numLines
   std::vector<double> pg;           // P_G per inverter, width = inverters.size()
   std::vector<double> gamma;        // per CED entry, width = configuration size
   std::vector<BusIndex> inverters;  // column order of `pg`
@@ -93,13 +102,16 @@ enum class Synchronization {
   Synchronized,  // no phase slip, final spread below the band, and the run lasted long enough
   Lost,          // a phase slip, or a final spread above the band that is not converging to a
                  // steady state (or the run failed)
+  Resynchronized,  // a phase slip, after which the run settled (small spread, lasted long enough
+                   // after the last slip): the groups re-locked at another winding; not synchronized
+                   // in the verdict's sense (the line went past its angle limit)
   Inconclusive,  // not settled by the end of its extension (RunExtension): a small spread after
                  // fewer than kSettleTimeConstants of the network's slowest mode since the last
                  // step, or a spread still converging when the extension reached its cap
 };
 template <>
 struct EnumNames<Synchronization> {
-  static constexpr std::array<EnumName<Synchronization>, 3> entries{{{Synchronization::Synchronized, "synchronized"}, {Synchronization::Lost, "lost"}, {Synchronization::Inconclusive, "inconclusive"}}};
+  static constexpr std::array<EnumName<Synchronization>, 4> entries{{{Synchronization::Synchronized, "synchronized"}, {Synchronization::Lost, "lost"}, {Synchronization::Resynchronized, "resynchronized"}, {Synchronization::Inconclusive, "inconclusive"}}};
 };
 
 // Why a run went on past its nominal duration, or did not (docs/verification.md, "Durations and
@@ -149,6 +161,7 @@ struct SimulationResult {
   TimeSeries series;
   IntegratorStats stats;
   std::optional<Equilibrium> initial_equilibrium;  // when the run started from one
+  bool given_start = false;  // started from the scenario's initial.state, not a steady state
 };
 
 }  // namespace cedplan

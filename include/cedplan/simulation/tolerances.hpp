@@ -52,8 +52,17 @@ inline constexpr double kSettleBand = 1e-3;
 
 // Phase slip (loss of synchronization): a line angle that crosses +-pi, or stays outside the
 // principal region for this long (s) — no stable first-order transient lingers there that long.
+// A line that starts outside the principal region (a given initial state, e.g. near an unstable
+// equilibrium) starts the dwell clock only once it has been inside: its first stay is the start.
+// Both are measured from the branch the line starts on (its angle wrapped into (-pi, pi]), so a
+// start near a winding-number-1 equilibrium is not a slip until an angle crosses +-pi from it.
 inline constexpr double kSlipAngle = std::numbers::pi;
 inline constexpr double kSlipDwellTime = 1.0;
+
+// Frequencies given with an initial state (rad/s) must match those the first-order model (eq. 7)
+// gives at the given angles to within kInitialFrequencyTolerance x max(1, |implied|): a value
+// transcribed to 6 digits passes, a frequency the angles cannot have is refused.
+inline constexpr double kInitialFrequencyTolerance = 1e-6;
 
 // Slack (p.u.) when checking a CED inverter's P_G against its [pg_min, pg_max]: above the
 // integration error of P_G at default tolerances, far below any rating decision.
