@@ -231,6 +231,9 @@ int runSimulate(const GlobalOptions& global, const SimulateCommand& command) {
   const ControlConfiguration control =
       command.config ? loadConfiguration(*command.config, network, global.limits) : ControlConfiguration{};
   const SimulationResult result = simulate(network, control, *scenario, command.simulation);
+  // Options and configuration are checked above; what is left is the scenario's initial.state
+  // (frequencies the given angles cannot have): an input error, exit 2.
+  if (result.status == SimulationStatus::InvalidInput) throw UsageError("simulate: " + result.message);
   emit(simulationReport(network, control, *scenario, result, command.config ? "ced" : "droop", command.simulation.series),
        command.io.output);
   return kDone;

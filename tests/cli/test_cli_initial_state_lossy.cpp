@@ -71,6 +71,23 @@ TEST_CASE("validate: an initial state without every bus is a located error", "[c
   CHECK_THAT(r.err, Catch::Contains("scenarios[0].initial.state.angles"));
 }
 
+TEST_CASE("simulate: given frequencies the angles cannot have are refused, exit 2", "[cli][initial_state]") {
+  std::ifstream in(kChapter3);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::string angles = "angles: {1: 0.0, 2: 0.0, 3: 3.0, 4: 0.0, 5: 3.0, 6: 3.0}";
+  const auto at = text.find(angles);
+  REQUIRE(at != std::string::npos);
+  text.insert(at + angles.size(), "\n        frequencies: {5: 0.0}");
+  const std::string file = tempPath("frequencies.yaml");
+  std::ofstream(file) << text;
+  const CliResult r = runCli({"simulate", file, "--droop-only", "--scenario", "sim-3.3"});
+  CHECK(r.exit_code == 2);
+  // eq. (7) at bus 5: (0 - (sin(3 - 3) 2.5 + sin(3 - 0) 1 + sin(3 - 3) 3)) / 1.0 = -sin(3) = -0.14112
+  CHECK_THAT(r.err, Catch::Contains("initial.state.frequencies.5 = 0 rad/s"));
+  CHECK_THAT(r.err, Catch::Contains("-0.1411200081"));
+  std::filesystem::remove(file);
+}
+
 TEST_CASE("simulate on lossy lines: both ends, the series both ends, the lossy note", "[cli][lossy]") {
   const CliResult r =
       runCli({"simulate", kLossy, "--droop-only", "--scenario", "table-6.6", "--series", "--series-samples", "20"});

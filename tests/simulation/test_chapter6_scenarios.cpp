@@ -145,8 +145,16 @@ TEST_CASE("Simulation 6.3: CED at bus 2 with the gamma_max of eq. (157) holds 2-
   CHECK(tie.final_flow_to == Approx(-tie.final_flow).margin(1e-12));
   const ref::Trace tr = referenceRun(net, scenario, {cedLaw(net, kGammaMax, 0.2)});
   compareWithReference(net, r, tr);
-  // Tool and RK4: the tie settles at |P| = 3.22 (gamma(|P|)|P| balances bus 2's 5 p.u. deficit less
-  // its own supply), below pmax = 3.5 (printed by the reference: tr.max_from of 2-4).
+  // After 25 s bus 2 needs gamma(|P|) |P| = 5 from the tie (6 to bus 3 less 1 from bus 1): the
+  // ramp of eq. (138) gives it at |P| where gamma = 5 / |P|, written out here and solved by bisection.
+  double lo = 0.8 * 3.5, hi = 3.5;
+  for (int i = 0; i < 100; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (ref::gamma(mid, 3.5, kGammaMax, 0.2) * mid < 5.0 ? lo : hi) = mid;
+  }
+  CHECK(tie.final_flow == Approx(-lo).margin(1e-6));
+  CHECK(tie.max_abs_flow == Approx(lo).margin(1e-6));
+  // Tool: |P(2-4)| settles at 2.9018 (gamma 1.723, gamma |P| = 5.000), max 2.9018 < pmax 3.5; RK4 and the bisection agree.
 }
 
 TEST_CASE("Simulation 6.4: a gamma_max below eq. (157) does not hold 2-4", "[scenario][chapter6]") {
@@ -230,6 +238,12 @@ TEST_CASE("Lossy tie under CED at bus 2 (own end measured, no loss-aware target)
   // both judges the larger.
   CHECK(tie.max_abs_flow_from <= 3.5);
   CHECK(tie.max_abs_flow == std::max(tie.max_abs_flow_from, tie.max_abs_flow_to));
+  // ... while the grid end, judged too, carries more than pmax: the run reports the tie violated.
+  const Line& line = net.line(lineId(net, "2-4"));
+  CHECK(tie.final_flow_to == Approx(flowAt(1.0, 1.0, line.conductance, line.susceptance, -tie.final_angle)).margin(1e-9));
+  CHECK(tie.max_abs_flow_to > 3.5 * 1.001);
+  CHECK(tie.max_abs_flow == tie.max_abs_flow_to);
+  // Tool: own end |P(2,4)| = 2.9198, grid end P(4,2) = 3.5897 > 3.5 (limit_at both: violated); RK4 the same to 1e-4.
   CHECK(r.ced[0].gamma_peak ==
         Approx(ref::gamma(tie.max_abs_flow_from, 3.5, kGammaMax, 0.2)).epsilon(1e-9));
 }

@@ -136,8 +136,9 @@ TEST_CASE("a run whose final inputs have no steady state is judged lost at its e
 TEST_CASE("a run heading for a phase slip is extended only until the slip, far below the cap",
           "[settling][extension]") {
   // Constant P_a = 1, P_b = -0.5 (a steady state exists, theta* = asin(10/39)), started beyond the
-  // unstable steady state pi - theta*: the angle moves away from it, outside the principal region,
-  // which is a slip once it has stayed there 1 s (simulation_tolerance::kSlipDwellTime).
+  // unstable steady state pi - theta*: the angle moves away from it toward pi. It starts outside the
+  // principal region, so the dwell clock does not run (simulation_tolerance::kSlipDwellTime: only
+  // after having been inside); the slip is its crossing of pi, at 3.69 s.
   const Network pair = twoInverters(10.0, 1.0);
   const double unstable = std::numbers::pi - std::asin(10.0 / 39.0);
   const std::vector<double> start{unstable + 0.05, 0.0};
@@ -149,8 +150,9 @@ TEST_CASE("a run heading for a phase slip is extended only until the slip, far b
   CHECK(r.extension.outcome == ExtensionOutcome::Slipped);
   CHECK(r.extension.chunks == 1);
   CHECK(r.slip.first_time >= simulation_tolerance::kSlipDwellTime);
-  CHECK(r.slip.first_time < 3.0);
+  CHECK(r.slip.first_time < 5.0);
   CHECK(r.end_time == r.slip.first_time);  // the integration stopped at the slip
+  CHECK(std::abs(r.lines[0].final_angle) >= std::numbers::pi);  // ... where the angle reached pi
   CHECK(r.end_time < 0.01 * r.extension.cap);
 }
 
