@@ -135,3 +135,25 @@ TEST_CASE("run on a lossy file: the verdict says the guarantees are for the loss
   std::filesystem::remove(report);
   std::filesystem::remove(html);
 }
+
+TEST_CASE("run honours a given initial state: the file's scenarios start there, schema-valid", "[cli][initial_state]") {
+  const std::string report = tempPath("ch3-run.json");
+  const CliResult r = runCli({"run", kChapter3, "--samples", "2", "-o", report});
+  INFO("stderr: " << r.err);
+  REQUIRE(r.exit_code == 1);  // the meshed network admits no deployable design: plain droop is audited
+  std::ifstream in(report);
+  const json doc = json::parse(in);
+  const std::vector<std::string> violations = schemaViolations(doc, "run.schema.json");
+  for (const std::string& v : violations) UNSCOPED_INFO(v);
+  CHECK(violations.empty());
+  bool seen = false;
+  for (const json& s : doc["scenarios"]) {
+    if (s["name"] != "sim-3.4") continue;
+    seen = true;
+    CHECK(s["droop"]["start"] == "given_state");
+    CHECK(s["droop"]["synchronization"] == "resynchronized");
+    CHECK(s["theorem_3_1"]["exact"] == false);
+  }
+  CHECK(seen);
+  std::filesystem::remove(report);
+}
