@@ -132,13 +132,16 @@ LineChartSpec baseSpec(const std::string& id, const std::string& title, const st
 std::string runFacts(const Json& run, bool ced) {
   const LineLoading loading = worstLoading(run);
   std::string out = "<li>synchronized: <b>" + yesNo(flag(run, "synchronized")) + "</b>";
+  if (text(run, "start") == "given_state") out += " (started from the scenario's given initial state)";
   if (parseEnum<SimulationStatus>(text(run, "status", "ok")) != SimulationStatus::Ok) out += " (simulation " + escapeXml(text(run, "status")) + ")";
   out += "</li><li>max |P|/pmax " + formatNumber(loading.ratio, 3) + " on " + escapeXml(loading.line) + "</li>";
   const Json& slip = member(run, "phase_slip");
   if (flag(slip, "detected")) {
     std::string lines;
     for (const std::string& l : strings(member(slip, "lines"))) lines += (lines.empty() ? "" : ", ") + l;
-    out += "<li>phase slip at t = " + formatNumber(number(slip, "time"), 2) + " s across " + escapeXml(lines) + "</li>";
+    out += "<li>phase slip at t = " + formatNumber(number(slip, "time"), 2) + " s across " + escapeXml(lines) +
+           (flag(slip, "resynchronized") ? "; resynchronized after it (the groups re-locked at another winding)" : "") +
+           "</li>";
   } else if (flag(run, "synchronized")) {
     out += "<li>settles by t = " + formatNumber(number(run, "settling_time"), 2) + " s</li>";
   } else {

@@ -138,7 +138,8 @@ TEST_CASE("run on a lossy file: the verdict says the guarantees are for the loss
 
 TEST_CASE("run honours a given initial state: the file's scenarios start there, schema-valid", "[cli][initial_state]") {
   const std::string report = tempPath("ch3-run.json");
-  const CliResult r = runCli({"run", kChapter3, "--samples", "2", "-o", report});
+  const std::string html = tempPath("ch3-run.html");
+  const CliResult r = runCli({"run", kChapter3, "--samples", "2", "-o", report, "--html", html});
   INFO("stderr: " << r.err);
   REQUIRE(r.exit_code == 1);  // the meshed network admits no deployable design: plain droop is audited
   std::ifstream in(report);
@@ -155,5 +156,10 @@ TEST_CASE("run honours a given initial state: the file's scenarios start there, 
     CHECK(s["theorem_3_1"]["exact"] == false);
   }
   CHECK(seen);
+  std::ifstream page(html);
+  const std::string text((std::istreambuf_iterator<char>(page)), {});
+  CHECK_THAT(text, Catch::Contains("started from the scenario's given initial state"));
+  CHECK_THAT(text, Catch::Contains("resynchronized after it"));
   std::filesystem::remove(report);
+  std::filesystem::remove(html);
 }
