@@ -52,7 +52,9 @@ struct SimulationOptions {
 };
 
 // Simulates `scenario` from the steady state of its initial inputs (initialInputs: a step at
-// t = 0 is a step from it). Preconditions:
+// t = 0 is a step from it), or from its `state` when given (givenAngles; frequencies given there
+// that the angles cannot have under `control` are InvalidInput; SimulationResult::given_start).
+// Preconditions:
 // checkNetwork(network) is empty and the scenario's bus indices are in range. Never throws for
 // such input; every failure is a status with a message.
 [[nodiscard]] SimulationResult simulate(const Network& network, const ControlConfiguration& control,
