@@ -286,9 +286,13 @@ std::string scenarioSection(const Json& scenario, const PlottedScenario& plotted
   // Line flows with ±pmax: one reference pair per line drawn, merged where lines share pmax.
   const Block flows{"lines", "p_line"};
   const std::vector<std::string> lines = pair(flows, key_lines, left_out);
-  LineChartSpec p_ced = baseSpec(id + "-ced-p", "Line flows P, CED" + leftOutNote(left_out), "P (p.u.)", kPowerSpan);
-  LineChartSpec p_droop =
-      baseSpec(id + "-droop-p", "Line flows P, plain droop" + leftOutNote(left_out), "P (p.u.)", kPowerSpan);
+  // Lossy lines carry different flows at their two ends: the plot is of the from end (the JSON
+  // series has both, p_line and p_line_to).
+  const std::string end_note = member(droop, "lossy_note").is_string() ? " (from end; lossy lines)" : "";
+  LineChartSpec p_ced =
+      baseSpec(id + "-ced-p", "Line flows P" + end_note + ", CED" + leftOutNote(left_out), "P (p.u.)", kPowerSpan);
+  LineChartSpec p_droop = baseSpec(id + "-droop-p", "Line flows P" + end_note + ", plain droop" + leftOutNote(left_out),
+                                   "P (p.u.)", kPowerSpan);
   p_ced.series = seriesOf(ced, flows, lines, line_palette, "");
   p_droop.series = seriesOf(droop, flows, lines, line_palette, "");
   std::vector<std::pair<double, std::vector<std::string>>> pmax_groups;

@@ -132,6 +132,7 @@ TEST_CASE("run on a lossy file: the verdict says the guarantees are for the loss
   std::ifstream page(html);
   const std::string text((std::istreambuf_iterator<char>(page)), {});
   CHECK_THAT(text, Catch::Contains("simulation evidence, not a guarantee"));
+  CHECK_THAT(text, Catch::Contains("Line flows P (from end; lossy lines)"));
   std::filesystem::remove(report);
   std::filesystem::remove(html);
 }
