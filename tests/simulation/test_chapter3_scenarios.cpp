@@ -120,7 +120,7 @@ TEST_CASE("Simulation 3.1: a load step the meshed network carries synchronizes a
   for (const BusResult& bus : r.buses) CHECK(bus.final_delta_omega == Approx(com).epsilon(1e-6));
   const ref::Trace tr = referenceRun(net, scenario);
   compareWithReference(net, r, tr);
-  // Tool: dw = -0.07854 rad/s at every bus (= -1/12.73); RK4 the same to 1e-6.
+  // Tool: dw = -0.07967 rad/s at every bus (= -1 / 12.552), spread 3.4e-8 rad/s at 60 s; RK4 the same to 1e-6.
 }
 
 TEST_CASE("Simulation 3.2: inputs Theorem 3.1 excludes: {1,2,4} and {3,5,6} slip apart across 5-4 and 6-4",
@@ -157,6 +157,8 @@ TEST_CASE("Simulation 3.2: inputs Theorem 3.1 excludes: {1,2,4} and {3,5,6} slip
   CHECK(r.slip.first_time >= first - 1e-3);
   CHECK(r.slip.first_time <= first + kSlipTimeLag);
   compareWithReference(net, r, tr);
+  // Tool: 5-4 slips at 8.69 s (RK4 8.64 s: beyond pi/2 for 1 s; crosses pi at 12.43 s), 6-4 at 9.11 s
+  // (RK4 8.87 s); groups {1,2,4} | {3,5,6}; -2 turns on both by 30 s.
 }
 
 TEST_CASE("Simulation 3.3: started away from equilibrium, {3,5,6} separates and resynchronizes a turn on",
@@ -190,6 +192,8 @@ TEST_CASE("Simulation 3.3: started away from equilibrium, {3,5,6} separates and 
   // Resynchronized at the equilibrium of the inputs: zero frequency (sum P_Ref = sum P0_L = 1).
   for (const double w : tr.omega) CHECK(std::abs(w) < 1e-6);
   compareWithReference(net, r, tr);
+  // Tool: 5-4 crosses pi at 0.278 s (RK4 0.271 s), 6-4 at 0.322 s (RK4 0.321 s), +1 turn each;
+  // resynchronized, spread 8.6e-8 rad/s at 60 s.
 }
 
 TEST_CASE("Simulation 3.4: near the winding-number-1 equilibrium it leaves for the stable one, one ring line slipping",
@@ -243,6 +247,7 @@ TEST_CASE("Simulation 3.4: near the winding-number-1 equilibrium it leaves for t
   CHECK(r.slip.first_time >= first - 1e-3);
   CHECK(r.slip.first_time <= first + kSlipTimeLag);
   compareWithReference(net, r, tr);
+  // Tool: 6-4 crosses pi at 8.079 s (RK4 8.065 s), +1 turn; one group; resynchronized at winding 0.
 }
 
 TEST_CASE("Initial state: given frequencies are checked against those the angles imply (eq. 7)", "[scenario][chapter3]") {

@@ -110,6 +110,7 @@ TEST_CASE("Simulation 6.1: plain droop settles after the steps at 5 s and 15 s",
   CHECK(r.lines[lineId(net, "2-4").value()].final_flow == Approx(0.0).margin(1e-6));
   for (const BusResult& bus : r.buses) CHECK(std::abs(bus.final_delta_omega) < 1e-6);
   compareWithReference(net, r, referenceRun(net, scenario, {}));
+  // Tool: P = 1.0000 / 1.0000 / 0.0000 on 1-2 / 2-3 / 2-4, |dw| < 1e-6 rad/s at 60 s; RK4 the same.
 }
 
 TEST_CASE("Simulation 6.2: plain droop slips on the tie 2-4 after the 25 s step", "[scenario][chapter6]") {
@@ -130,6 +131,7 @@ TEST_CASE("Simulation 6.2: plain droop slips on the tie 2-4 after the 25 s step"
   CHECK(tie.max_abs_flow_from == Approx(4.0).epsilon(1e-6));
   CHECK(tie.max_abs_flow_to == Approx(4.0).epsilon(1e-6));
   CHECK(tie.max_abs_flow_from == Approx(tr.max_from[lineId(net, "2-4").value()]).epsilon(kPeakTol));
+  // Tool: slips at 31.41 s (RK4 31.35 s), groups {1,2,3} | {4}, peak 4.0000 at both ends.
 }
 
 TEST_CASE("Simulation 6.3: CED at bus 2 with the gamma_max of eq. (157) holds 2-4 within pmax", "[scenario][chapter6]") {
@@ -175,6 +177,7 @@ TEST_CASE("Simulation 6.4: a gamma_max below eq. (157) does not hold 2-4", "[sce
   CHECK(r.lines[tie].max_abs_flow == Approx(4.0).epsilon(1e-6));  // slipping: the capacity
   CHECK(tr.max_from[tie] == Approx(4.0).epsilon(kPeakTol));
   compareWithReference(net, r, tr);
+  // Tool: slips at 39.11 s (RK4 38.71 s), peak 4.0000.
 }
 
 TEST_CASE("Simulation 6.5: lossy lines, plain droop slips after the 25 s step; both ends reported", "[scenario][chapter6]") {
@@ -222,6 +225,7 @@ TEST_CASE("Simulation 6.5: lossy lines, plain droop slips after the 25 s step; b
   const double peak = 0.8 + std::sqrt(0.8 * 0.8 + 16.0);
   CHECK(tie.max_abs_flow_from == Approx(peak).epsilon(1e-6));
   CHECK(tie.max_abs_flow_to == Approx(peak).epsilon(1e-6));
+  // Tool: slips at 29.51 s (RK4 29.41 s); 2-4 peaks 4.8792 at both ends; 1-2 6.3074 at bus 1, 5.9242 at bus 2.
 }
 
 TEST_CASE("Lossy tie under CED at bus 2 (own end measured, no loss-aware target): the grid end is judged too",
