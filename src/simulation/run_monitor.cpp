@@ -222,6 +222,21 @@ void RunMonitor::watchPeak(std::size_t line, Measure measure, PeakWatch& watch, 
   watch.trend_valid = true;
 }
 
+double RunMonitor::crossingTime(std::size_t line, double level, double centre, double t0, double t1) {
+  // Bisection on the step's polynomial of the line angle: |theta - centre| is below `level` at t0
+  // and at or above it at t1.
+  const StepPolynomial& poly = stepPolynomial();
+  const Line& ends = dynamics_.network().line(LineIndex{line});
+  const std::size_t sf = dynamics_.stateOf(ends.from);
+  const std::size_t st = dynamics_.stateOf(ends.to);
+  double a = t0, b = t1;
+  for (int i = 0; i < tol::kPeakRefinementIterations; ++i) {
+    const double m = 0.5 * (a + b);
+    (std::abs(poly.component(sf, m) - poly.component(st, m) - centre) >= level ? b : a) = m;
+  }
+  return b;
+}
+
 void RunMonitor::observe(double t, std::span<const double> y, std::span<const double> rate, bool segment_start) {
   const Network& net = dynamics_.network();
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
@@ -249,9 +264,11 @@ void RunMonitor::observe(double t, std::span<const double> y, std::span<const do
       w.start_branch = branch;
       w.branch = branch;
     }
-    const double theta = std::abs(angle - kTwoPi * static_cast<double>(w.start_branch));
+    const double centre = kTwoPi * static_cast<double>(w.start_branch);
+    const double theta = std::abs(angle - centre);
     if (theta > tol::kPrincipalAngle) {
-      if (w.outside_since < 0.0 && w.been_inside) w.outside_since = t;
+      if (w.outside_since < 0.0 && w.been_inside)
+        w.outside_since = segment_start ? t : crossingTime(l, tol::kPrincipalAngle, centre, previous_t_, t);
     } else {
       w.been_inside = true;
       w.outside_since = -1.0;
@@ -260,9 +277,13 @@ void RunMonitor::observe(double t, std::span<const double> y, std::span<const do
     w.branch = branch;
     const bool dwelt = w.outside_since >= 0.0 && t - w.outside_since >= tol::kSlipDwellTime;
     if (!w.slipped && (theta >= tol::kSlipAngle || dwelt)) {
+      // When the rule first held: the crossing of pi inside the step, or the end of the dwell.
+      double when = t;
+      if (theta >= tol::kSlipAngle && !segment_start) when = crossingTime(l, tol::kSlipAngle, centre, previous_t_, t);
+      if (dwelt) when = std::min(when, w.outside_since + tol::kSlipDwellTime);
       w.slipped = true;
-      w.slip_time = t;
-      w.last_slip_time = t;
+      w.slip_time = when;
+      w.last_slip_time = when;
     }
     if (w.slipped && crossed) w.last_slip_time = t;
   }

@@ -85,6 +85,8 @@ class RunMonitor {
   // The step's polynomial, filled from step()'s source on first use in the step.
   [[nodiscard]] const StepPolynomial& stepPolynomial();
   void refinePeak(std::size_t line, Measure measure, PeakWatch& watch, double t0, double t1);
+  // When |theta - centre| of `line` reached `level` inside the step [t0, t1] (on its polynomial).
+  [[nodiscard]] double crossingTime(std::size_t line, double level, double centre, double t0, double t1);
   void watchPeak(std::size_t line, Measure measure, PeakWatch& watch, const LineFlow& flow, const LineFlow& slope,
                  double theta_rate, double t, bool segment_start);
   [[nodiscard]] double spread(std::span<const double> rate) const;

@@ -28,13 +28,12 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 // Tolerances of the comparisons with the RK4 reference (dt = 1e-3 s, global error ~1e-9 here; the
 // tool at rtol 1e-8, atol 1e-10): angles and frequencies at the end, line peaks (the tool locates
-// peaks inside steps, RK4 samples every 1 ms), slip times (the tool sees a crossing at its
-// internal steps: its time lies in [reference, reference + kSlipTimeLag], the steps being up to
-// ~0.4 s while an angle drifts slowly).
+// peaks inside steps, RK4 samples every 1 ms), slip times (the tool locates the crossing of pi, or
+// of pi/2 that starts the 1 s dwell, on its step's polynomial; RK4 sees it at its 1 ms samples).
 constexpr double kAngleTol = 1e-5;      // rad
 constexpr double kFrequencyTol = 1e-6;  // rad/s
 constexpr double kPeakTol = 1e-4;       // relative
-constexpr double kSlipTimeLag = 0.5;    // s
+constexpr double kSlipTimeTol = 5e-3;   // s
 constexpr double kDt = 1e-3;            // s
 
 Network chapter3() { return loadNetwork(sourcePath("tests/data/scenarios/six_bus_meshed_ch3.yaml")); }
@@ -154,11 +153,10 @@ TEST_CASE("Simulation 3.2: inputs Theorem 3.1 excludes: {1,2,4} and {3,5,6} slip
       first = std::min(first, tr.slip_time[l]);
     }
   CHECK(slipped == std::vector<std::string>{"5-4", "6-4"});
-  CHECK(r.slip.first_time >= first - 1e-3);
-  CHECK(r.slip.first_time <= first + kSlipTimeLag);
+  CHECK(r.slip.first_time == Approx(first).margin(kSlipTimeTol));
   compareWithReference(net, r, tr);
-  // Tool: 5-4 slips at 8.69 s (RK4 8.64 s: beyond pi/2 for 1 s; crosses pi at 12.43 s), 6-4 at 9.11 s
-  // (RK4 8.87 s); groups {1,2,4} | {3,5,6}; -2 turns on both by 30 s.
+  // Tool: 5-4 slips at 8.642 s (RK4 8.643 s: beyond pi/2 for 1 s; it crosses pi at 12.43 s); groups
+  // {1,2,4} | {3,5,6}; -2 turns on 5-4 and 6-4 by 30 s.
 }
 
 TEST_CASE("Simulation 3.3: started away from equilibrium, {3,5,6} separates and resynchronizes a turn on",
@@ -187,12 +185,11 @@ TEST_CASE("Simulation 3.3: started away from equilibrium, {3,5,6} separates and 
   CHECK(!std::isnan(tr.slip_time[lineId(net, "5-4").value()]));
   CHECK(!std::isnan(tr.slip_time[lineId(net, "6-4").value()]));
   const double first = std::min(tr.slip_time[lineId(net, "5-4").value()], tr.slip_time[lineId(net, "6-4").value()]);
-  CHECK(r.slip.first_time >= first - 1e-3);
-  CHECK(r.slip.first_time <= first + kSlipTimeLag);
+  CHECK(r.slip.first_time == Approx(first).margin(kSlipTimeTol));
   // Resynchronized at the equilibrium of the inputs: zero frequency (sum P_Ref = sum P0_L = 1).
   for (const double w : tr.omega) CHECK(std::abs(w) < 1e-6);
   compareWithReference(net, r, tr);
-  // Tool: 5-4 crosses pi at 0.278 s (RK4 0.271 s), 6-4 at 0.322 s (RK4 0.321 s), +1 turn each;
+  // Tool: 5-4 crosses pi at 0.2706 s (RK4 0.271 s), then 6-4 (RK4 0.321 s), +1 turn each;
   // resynchronized, spread 8.6e-8 rad/s at 60 s.
 }
 
@@ -244,10 +241,9 @@ TEST_CASE("Simulation 3.4: near the winding-number-1 equilibrium it leaves for t
   CHECK(r.slip.resynchronized);
   CHECK(r.synchronization == Synchronization::Resynchronized);
   const double first = tr.slip_time[lineId(net, crossed[0].c_str()).value()];
-  CHECK(r.slip.first_time >= first - 1e-3);
-  CHECK(r.slip.first_time <= first + kSlipTimeLag);
+  CHECK(r.slip.first_time == Approx(first).margin(kSlipTimeTol));
   compareWithReference(net, r, tr);
-  // Tool: 6-4 crosses pi at 8.079 s (RK4 8.065 s), +1 turn; one group; resynchronized at winding 0.
+  // Tool: 6-4 crosses pi at 8.0649 s (RK4 8.065 s), +1 turn; one group; resynchronized at winding 0.
 }
 
 TEST_CASE("Initial state: given frequencies are checked against those the angles imply (eq. 7)", "[scenario][chapter3]") {

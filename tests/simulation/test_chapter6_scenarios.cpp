@@ -32,9 +32,9 @@ constexpr double kDt = 2e-5;
 constexpr double kAngleTol = 1e-5;      // rad
 constexpr double kFrequencyTol = 1e-6;  // rad/s
 constexpr double kPeakTol = 1e-4;       // relative
-// The tool reports a slip at the first internal step where the rule holds (steps of up to ~0.4 s
-// while the angle drifts): its time lies in [reference, reference + kSlipTimeLag].
-constexpr double kSlipTimeLag = 0.5;    // s
+// Slip times: the tool locates the crossing (of pi, or of pi/2 that starts the 1 s dwell) on its
+// step's polynomial, RK4 at its samples.
+constexpr double kSlipTimeTol = 5e-3;   // s
 constexpr double kGammaMax = 1.1 * 19.0 / 3.5;  // eq. (157): tau_max / pmax with margin 1.1
 
 Network lossyGrid() { return loadNetwork(sourcePath("tests/data/scenarios/grid_tied3_lossy.yaml")); }
@@ -124,14 +124,13 @@ TEST_CASE("Simulation 6.2: plain droop slips on the tie 2-4 after the 25 s step"
   REQUIRE(r.slip.lines.size() == 1);
   CHECK(net.line(r.slip.lines[0]).id == "2-4");
   const ref::Trace tr = referenceRun(net, scenario, {});
-  CHECK(r.slip.first_time >= tr.slip_time[lineId(net, "2-4").value()] - 1e-3);
-  CHECK(r.slip.first_time <= tr.slip_time[lineId(net, "2-4").value()] + kSlipTimeLag);
+  CHECK(r.slip.first_time == Approx(tr.slip_time[lineId(net, "2-4").value()]).margin(kSlipTimeTol));
   // Slipping, the tie sweeps every angle: its peak is the capacity B V V = 4 at both ends.
   const LineResult& tie = r.lines[lineId(net, "2-4").value()];
   CHECK(tie.max_abs_flow_from == Approx(4.0).epsilon(1e-6));
   CHECK(tie.max_abs_flow_to == Approx(4.0).epsilon(1e-6));
   CHECK(tie.max_abs_flow_from == Approx(tr.max_from[lineId(net, "2-4").value()]).epsilon(kPeakTol));
-  // Tool: slips at 31.41 s (RK4 31.35 s), groups {1,2,3} | {4}, peak 4.0000 at both ends.
+  // Tool: slips at 31.3514 s (RK4 31.3514 s), groups {1,2,3} | {4}, peak 4.0000 at both ends.
 }
 
 TEST_CASE("Simulation 6.3: CED at bus 2 with the gamma_max of eq. (157) holds 2-4 within pmax", "[scenario][chapter6]") {
@@ -172,12 +171,11 @@ TEST_CASE("Simulation 6.4: a gamma_max below eq. (157) does not hold 2-4", "[sce
   REQUIRE(r.slip.detected);
   CHECK(lineIdsOf(net, r.slip.lines) == std::vector<std::string>{"2-4"});
   CHECK(r.slip.first_time > 25.0);
-  CHECK(r.slip.first_time >= tr.slip_time[tie] - 1e-3);
-  CHECK(r.slip.first_time <= tr.slip_time[tie] + kSlipTimeLag);
+  CHECK(r.slip.first_time == Approx(tr.slip_time[tie]).margin(kSlipTimeTol));
   CHECK(r.lines[tie].max_abs_flow == Approx(4.0).epsilon(1e-6));  // slipping: the capacity
   CHECK(tr.max_from[tie] == Approx(4.0).epsilon(kPeakTol));
   compareWithReference(net, r, tr);
-  // Tool: slips at 39.11 s (RK4 38.71 s), peak 4.0000.
+  // Tool: slips at 38.7142 s (RK4 38.7142 s), peak 4.0000.
 }
 
 TEST_CASE("Simulation 6.5: lossy lines, plain droop slips after the 25 s step; both ends reported", "[scenario][chapter6]") {
@@ -194,8 +192,7 @@ TEST_CASE("Simulation 6.5: lossy lines, plain droop slips after the 25 s step; b
   const std::vector<double>& times = r.series.time;
   REQUIRE(times.size() == 71);
   const ref::Trace tr = referenceRun(net, scenario, {}, times);
-  CHECK(r.slip.first_time >= tr.slip_time[lineId(net, "2-4").value()] - 1e-3);
-  CHECK(r.slip.first_time <= tr.slip_time[lineId(net, "2-4").value()] + kSlipTimeLag);
+  CHECK(r.slip.first_time == Approx(tr.slip_time[lineId(net, "2-4").value()]).margin(kSlipTimeTol));
   compareWithReference(net, r, tr);
 
   for (std::size_t l = 0; l < net.numLines(); ++l) {
@@ -225,7 +222,7 @@ TEST_CASE("Simulation 6.5: lossy lines, plain droop slips after the 25 s step; b
   const double peak = 0.8 + std::sqrt(0.8 * 0.8 + 16.0);
   CHECK(tie.max_abs_flow_from == Approx(peak).epsilon(1e-6));
   CHECK(tie.max_abs_flow_to == Approx(peak).epsilon(1e-6));
-  // Tool: slips at 29.51 s (RK4 29.41 s); 2-4 peaks 4.8792 at both ends; 1-2 6.3074 at bus 1, 5.9242 at bus 2.
+  // Tool: slips at 29.4119 s (RK4 29.4119 s); 2-4 peaks 4.8792 at both ends; 1-2 6.3074 at bus 1, 5.9242 at bus 2.
 }
 
 TEST_CASE("Lossy tie under CED at bus 2 (own end measured, no loss-aware target): the grid end is judged too",

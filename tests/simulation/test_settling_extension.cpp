@@ -151,7 +151,8 @@ TEST_CASE("a run heading for a phase slip is extended only until the slip, far b
   CHECK(r.extension.chunks == 1);
   CHECK(r.slip.first_time >= simulation_tolerance::kSlipDwellTime);
   CHECK(r.slip.first_time < 5.0);
-  CHECK(r.end_time == r.slip.first_time);  // the integration stopped at the slip
+  CHECK(r.end_time >= r.slip.first_time);  // the integration stopped at the step where it slipped
+  CHECK(r.end_time - r.slip.first_time < 0.5);
   CHECK(std::abs(r.lines[0].final_angle) >= std::numbers::pi);  // ... where the angle reached pi
   CHECK(r.end_time < 0.01 * r.extension.cap);
 }

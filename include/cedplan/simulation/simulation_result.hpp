@@ -37,7 +37,7 @@ struct LineResult {
   int turns = 0;                   // net crossings of +-pi from the branch it started on (phase slips)
   double final_angle = 0.0;   // delta_from - delta_to at the end (not wrapped)
   bool slipped = false;       // phase slip on this line (see simulation_tolerance)
-  double slip_time = 0.0;     // when the slip was detected
+  double slip_time = 0.0;     // when the slip rule first held (crossing of pi, or end of the dwell), on the step polynomial
 };
 
 struct BusResult {
