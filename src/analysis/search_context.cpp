@@ -86,7 +86,7 @@ bool SetTester::relaxed(const LineBits& set, std::size_t worker) {
 
 LineBits SetTester::failingLines(const LineBits& set, std::size_t worker) {
   FlowBoundEvaluator& evaluator = relaxed_.empty() ? target_[worker] : relaxed_[worker];
-  count();
+  static_cast<void>(count());  // always true: counting only
   const FlowBounds bounds = evaluator.bounds(set.toKeySet());
   LineBits out(network_.numLines());
   if (bounds.status == BoundsStatus::UnboundedCycle) {

@@ -132,13 +132,16 @@ LineChartSpec baseSpec(const std::string& id, const std::string& title, const st
 std::string runFacts(const Json& run, bool ced) {
   const LineLoading loading = worstLoading(run);
   std::string out = "<li>synchronized: <b>" + yesNo(flag(run, "synchronized")) + "</b>";
+  if (text(run, "start") == "given_state") out += " (started from the scenario's given initial state)";
   if (parseEnum<SimulationStatus>(text(run, "status", "ok")) != SimulationStatus::Ok) out += " (simulation " + escapeXml(text(run, "status")) + ")";
   out += "</li><li>max |P|/pmax " + formatNumber(loading.ratio, 3) + " on " + escapeXml(loading.line) + "</li>";
   const Json& slip = member(run, "phase_slip");
   if (flag(slip, "detected")) {
     std::string lines;
     for (const std::string& l : strings(member(slip, "lines"))) lines += (lines.empty() ? "" : ", ") + l;
-    out += "<li>phase slip at t = " + formatNumber(number(slip, "time"), 2) + " s across " + escapeXml(lines) + "</li>";
+    out += "<li>phase slip at t = " + formatNumber(number(slip, "time"), 2) + " s across " + escapeXml(lines) +
+           (flag(slip, "resynchronized") ? "; resynchronized after it (the groups re-locked at another winding)" : "") +
+           "</li>";
   } else if (flag(run, "synchronized")) {
     out += "<li>settles by t = " + formatNumber(number(run, "settling_time"), 2) + " s</li>";
   } else {
@@ -283,9 +286,13 @@ std::string scenarioSection(const Json& scenario, const PlottedScenario& plotted
   // Line flows with ±pmax: one reference pair per line drawn, merged where lines share pmax.
   const Block flows{"lines", "p_line"};
   const std::vector<std::string> lines = pair(flows, key_lines, left_out);
-  LineChartSpec p_ced = baseSpec(id + "-ced-p", "Line flows P, CED" + leftOutNote(left_out), "P (p.u.)", kPowerSpan);
-  LineChartSpec p_droop =
-      baseSpec(id + "-droop-p", "Line flows P, plain droop" + leftOutNote(left_out), "P (p.u.)", kPowerSpan);
+  // Lossy lines carry different flows at their two ends: the plot is of the from end (the JSON
+  // series has both, p_line and p_line_to).
+  const std::string end_note = member(droop, "lossy_note").is_string() ? " (from end; lossy lines)" : "";
+  LineChartSpec p_ced =
+      baseSpec(id + "-ced-p", "Line flows P" + end_note + ", CED" + leftOutNote(left_out), "P (p.u.)", kPowerSpan);
+  LineChartSpec p_droop = baseSpec(id + "-droop-p", "Line flows P" + end_note + ", plain droop" + leftOutNote(left_out),
+                                   "P (p.u.)", kPowerSpan);
   p_ced.series = seriesOf(ced, flows, lines, line_palette, "");
   p_droop.series = seriesOf(droop, flows, lines, line_palette, "");
   std::vector<std::pair<double, std::vector<std::string>>> pmax_groups;
