@@ -24,6 +24,7 @@ struct CedLaw {
   std::size_t line = 0;
   double gamma_max = 1.0;
   double epsilon = 0.2;
+  double limit = 0.0;  // the |P| the ramp enforces at the CED bus; 0: the line's pmax
 };
 
 // eq. (138).
@@ -72,8 +73,9 @@ struct Model {
       double ef = pf, et = pt;
       for (const CedLaw& c : ced) {
         if (c.line != l) continue;
-        if (c.bus == lines[l].from) ef = gamma(std::abs(pf), lines[l].pmax, c.gamma_max, c.epsilon) * pf;
-        if (c.bus == lines[l].to) et = gamma(std::abs(pt), lines[l].pmax, c.gamma_max, c.epsilon) * pt;
+        const double limit = c.limit > 0.0 ? c.limit : lines[l].pmax;
+        if (c.bus == lines[l].from) ef = gamma(std::abs(pf), limit, c.gamma_max, c.epsilon) * pf;
+        if (c.bus == lines[l].to) et = gamma(std::abs(pt), limit, c.gamma_max, c.epsilon) * pt;
       }
       sum[lines[l].from] += ef;
       sum[lines[l].to] += et;

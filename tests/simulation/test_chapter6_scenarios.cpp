@@ -14,6 +14,7 @@
 
 #include "cedplan/analysis/cut_check.hpp"
 #include "cedplan/io/network_loader.hpp"
+#include "cedplan/model/bounded_gain.hpp"
 #include "cedplan/simulation/simulator.hpp"
 #include "reference_rk4.hpp"
 #include "simulation_fixtures.hpp"
@@ -225,28 +226,36 @@ TEST_CASE("Simulation 6.5: lossy lines, plain droop slips after the 25 s step; b
   // Tool: slips at 29.4119 s (RK4 29.4119 s); 2-4 peaks 4.8792 at both ends; 1-2 6.3074 at bus 1, 5.9242 at bus 2.
 }
 
-TEST_CASE("Lossy tie under CED at bus 2 (own end measured, no loss-aware target): the grid end is judged too",
+TEST_CASE("Lossy tie under CED at bus 2 (own end measured, loss-aware target): both ends within pmax",
           "[scenario][chapter6]") {
   const Network net = lossyGrid();
   const Scenario& scenario = net.scenarios()[0];
+  const Line& line = net.line(lineId(net, "2-4"));
+  // The own-end target, by hand from the SPEC's lossy flow at V = 1: power flowing into bus 2
+  // arrives reduced, so the grid end reaches pmax first, at P(4,2) = G - G cos(phi) + B sin(phi)
+  // = pmax, i.e. phi* = atan2(G, B) + asin((pmax - G) / |Y|); bus 2's own end then carries
+  // P(2,4) = -(G - G cos(phi*) - B sin(phi*)) in magnitude = pmax - 2 G (1 - cos(phi*)).
+  const double g = line.conductance, b = line.susceptance, pmax = line.pmax;
+  const double phi = std::atan2(g, b) + std::asin((pmax - g) / std::hypot(g, b));
+  const double target = pmax - 2.0 * g * (1.0 - std::cos(phi));
+  CHECK(cedFlowLimit(net, lineId(net, "2-4"), busId(net, "2")) == Approx(target).epsilon(1e-12));
   const SimulationResult r = simulate(net, {{cedAt(net, "2", "2-4", kGammaMax, 0.2)}}, scenario, judgedAtDuration());
   REQUIRE(r.status == SimulationStatus::Ok);
-  const ref::Trace tr = referenceRun(net, scenario, {cedLaw(net, kGammaMax, 0.2)});
+  ref::CedLaw law = cedLaw(net, kGammaMax, 0.2);
+  law.limit = target;
+  const ref::Trace tr = referenceRun(net, scenario, {law});
   compareWithReference(net, r, tr);
   const LineResult& tie = r.lines[lineId(net, "2-4").value()];
-  // Eq. (1): the CED inverter at bus 2 bounds |P(2,4)| (its end) with the ramp of eq. (138); the
-  // ends differ by the line's loss, P(2,4) + P(4,2) = 2 G (1 - cos theta) at V = 1, and limit_at:
-  // both judges the larger.
-  CHECK(tie.max_abs_flow_from <= 3.5);
+  // Eq. (1): the CED inverter at bus 2 bounds |P(2,4)| (its end) by the ramp of eq. (138) on the
+  // target; the ends differ by the line's loss, P(2,4) + P(4,2) = 2 G (1 - cos theta) at V = 1,
+  // and limit_at: both judges the larger, which the target keeps within pmax.
+  CHECK(tie.max_abs_flow_from <= target);
+  CHECK(tie.max_abs_flow_to <= pmax);
   CHECK(tie.max_abs_flow == std::max(tie.max_abs_flow_from, tie.max_abs_flow_to));
-  // ... while the grid end, judged too, carries more than pmax: the run reports the tie violated.
-  const Line& line = net.line(lineId(net, "2-4"));
+  CHECK(tie.max_abs_flow <= pmax);  // limit_at: both, judged: not violated
   CHECK(tie.final_flow_to == Approx(flowAt(1.0, 1.0, line.conductance, line.susceptance, -tie.final_angle)).margin(1e-9));
-  CHECK(tie.max_abs_flow_to > 3.5 * 1.001);
-  CHECK(tie.max_abs_flow == tie.max_abs_flow_to);
-  // Tool: own end |P(2,4)| = 2.9198, grid end P(4,2) = 3.5897 > 3.5 (limit_at both: violated); RK4 the same to 1e-4.
-  CHECK(r.ced[0].gamma_peak ==
-        Approx(ref::gamma(tie.max_abs_flow_from, 3.5, kGammaMax, 0.2)).epsilon(1e-9));
+  CHECK(r.ced[0].gamma_peak == Approx(ref::gamma(tie.max_abs_flow_from, target, kGammaMax, 0.2)).epsilon(1e-9));
+  // Before the target (the ramp on pmax, wt14b's reading) the grid end reached 3.5897 > 3.5.
 }
 
 TEST_CASE("limit_at: pmax judged at the from end, the to end, or both", "[scenario][chapter6]") {
