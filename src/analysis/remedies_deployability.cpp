@@ -156,7 +156,14 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
   for (std::size_t b = 0; b < network.numBuses(); ++b)
     if (network.bus(BusIndex{b}).kind == BusKind::Network) passive.push_back(BusIndex{b});
   const double gain = typicalDroopGain(network);
-  const auto stopped = [&] { return remedy_options.progress.stopRequested() || options.search.progress.stopRequested(); };
+  const std::optional<double> loop_limit =
+      remedy_options.bus_set_time_limit ? remedy_options.bus_set_time_limit
+      : options.search.time_limit || options.search.search_budget
+          ? std::nullopt
+          : std::optional<double>(options.search.default_time_limit);
+  const Progress loop_progress = loop_limit ? remedy_options.progress.withTimeLimit(*loop_limit) : remedy_options.progress;
+  const auto interrupted = [&] { return remedy_options.progress.stopRequested() || options.search.progress.stopRequested(); };
+  const auto stopped = [&] { return loop_progress.stopRequested() || interrupted(); };
   const std::size_t largest = std::min(remedy_options.max_added_inverters, passive.size());
   // Every satisficing set contains the forced lines (with the present ratings the bounds are
   // unchanged), so each of their network-bus ends needs an added inverter; a forced line whose
@@ -211,9 +218,9 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
     }
     if (!out.complete) break;
   }
-  // Past max_bus_sets (not on a stop request): the passive ends of the smallest satisficing key
+  // Past max_bus_sets or the loop's time limit (not on a stop request): the passive ends of the smallest satisficing key
   // set shown by the design, which deploy it if anything does for that set; not proven smallest.
-  if (!out.complete && !stopped()) {
+  if (!out.complete && !interrupted()) {
     const KeySelection shown = selectKeySet(network, options);
     std::vector<BusIndex> ends;
     for (const LineIndex l : shown.deployment.key.lines())

@@ -480,6 +480,23 @@ TEST_CASE("remedies: a stop request ends the bus set search incomplete, with not
   CHECK(search.bus_sets_tried == 0);
 }
 
+TEST_CASE("remedies: the bus set loop's own time limit ends it incomplete, then the shown set's passive ends are "
+          "tried",
+          "[remedies]") {
+  const Network net = passivePath();
+  RemedyOptions options;
+  options.bus_set_time_limit = 0.0;  // past before the first bus set
+  const RemedySearch search = addInverterRemedies(net, DesignOptions{}, options);
+  INFO(search.note);
+  CHECK_FALSE(search.complete);
+  CHECK(search.bus_sets_tried == 0);
+  // Not a stop request: the fallback still runs, and the ends of key line 2-3 deploy it.
+  REQUIRE(search.remedies.size() == 2);
+  CHECK(search.remedies[0].bus == busId(net, "2"));
+  CHECK(search.remedies[1].bus == busId(net, "3"));
+  CHECK(search.note.find("not proven") != std::string::npos);
+}
+
 TEST_CASE("remedies: applyRemedies changes exactly what each remedy names", "[remedies]") {
   const Network net = cedplan::testing::sixBusRadial();
   Remedy rate;

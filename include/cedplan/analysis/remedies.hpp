@@ -86,6 +86,11 @@ struct RemedyOptions {
   // add_ced_inverter: at most this many added inverters, and this many bus sets tried.
   std::size_t max_added_inverters = 3;
   std::size_t max_bus_sets = 400;
+  // add_ced_inverter: the bus set loop stops (incomplete) once this many seconds have passed;
+  // unset: the design search's default_time_limit when the design's search has neither a time
+  // limit nor a work budget (each candidate's search may take that long: 400 of them would not
+  // end), else no limit of its own (the command's --time-limit, via progress, still applies).
+  std::optional<double> bus_set_time_limit;
   // Fixed-point passes (rating = duty bound of the re-rated network) before giving up.
   std::size_t max_duty_iterations = 25;
   // Ratings are rounded outward to a multiple of this (p.u.): readable numbers in the file, and
