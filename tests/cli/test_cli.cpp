@@ -331,7 +331,7 @@ TEST_CASE("bounds on a meshed network without a key line says unbounded_cycle wi
   const nlohmann::json doc = nlohmann::json::parse(r.out);
   CHECK(doc["status"] == "unbounded_cycle");
   CHECK(schemaViolations(doc, "bounds.schema.json").empty());
-  CHECK_THAT(doc["hint"].get<std::string>(), Catch::Contains("--method lp") && Catch::Contains("kvl") && Catch::Contains("--key"));
+  CHECK_THAT(doc["hint"].get<std::string>(), Catch::Contains("--method kvl") && Catch::Contains("lp") && Catch::Contains("--key"));
   CHECK_THAT(r.err, Catch::StartsWith("cedplan bounds: unbounded_cycle: Procedure 5.1"));
   // With the hint's advice it answers: lp and kvl both bound a key-free cycle.
   for (const char* method : {"kvl", "lp"}) {
@@ -477,10 +477,13 @@ TEST_CASE("run: the summary report of a larger network is a fraction of the full
   REQUIRE(s["scenarios"].size() >= 16);
   // A summarized scenario's size does not grow with the network's lines and buses: ~1-2 KB here,
   // where a scenario in full is tens of KB.
-  std::size_t summarized = 0, summarized_bytes = 0, full_bytes = 0, full_count = 0;
+  // With a valid design a scenario holds two runs (CED and plain droop): the bound is per run.
+  std::size_t summarized = 0, summarized_runs = 0, summarized_bytes = 0, full_bytes = 0, full_count = 0;
   for (std::size_t i = 0; i < s["scenarios"].size(); ++i) {
     if (s["scenarios"][i]["detail"] == "summary") {
       ++summarized;
+      for (const char* control : {"ced", "droop"})
+        if (s["scenarios"][i].contains(control) && !s["scenarios"][i][control].is_null()) ++summarized_runs;
       summarized_bytes += s["scenarios"][i].dump(2).size();
     }
     ++full_count;
@@ -488,7 +491,8 @@ TEST_CASE("run: the summary report of a larger network is a fraction of the full
   }
   REQUIRE(summarized > 0);
   INFO("summary " << summary.size() << " B, full " << full.size() << " B, " << summarized << " summarized");
-  CHECK(summarized_bytes / summarized < 4000);
+  REQUIRE(summarized_runs >= summarized);
+  CHECK(summarized_bytes / summarized_runs < 4000);
   CHECK(full_bytes / full_count > 10 * (summarized_bytes / summarized));
   CHECK(summary.size() * 2 < full.size());
 }

@@ -329,9 +329,10 @@ TEST_CASE("progress: run --time-limit bounds the whole run, which ends stopped b
           "[cli][progress][time-limit]") {
   const std::string report = scratchPath("progress", "time-limited-report.json");
   std::filesystem::remove(report);
-  // 2000 samples take minutes; a limit of 2 s ends the run during the verification.
+  // 20000 samples take about 15 s on two cores (2000 took 1.6 s on 2026-12-22); a limit of 2 s
+  // ends the run during the verification.
   const auto start = std::chrono::steady_clock::now();
-  const CliResult r = runCli({"run", kSixBus, "--samples", "2000", "--time-limit", "2", "-o", report});
+  const CliResult r = runCli({"run", kSixBus, "--samples", "20000", "--time-limit", "2", "-o", report});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   INFO(r.err);
   CHECK(r.exit_code == 1);
@@ -342,11 +343,11 @@ TEST_CASE("progress: run --time-limit bounds the whole run, which ends stopped b
   CHECK(doc["stopped_by"] == "time_limit");
   CHECK(doc["verdict"]["status"] == "interrupted");
   CHECK(doc["verdict"]["valid"] == false);
-  // 1 from the file + 2000 samples, with up to 10 stress points and 4 duty corners: fewer of those
+  // 1 from the file + 20000 samples, with up to 10 stress points and 4 duty corners: fewer of those
   // when the limit ran out during the design's comparison of alternatives or the stress LPs.
   const std::size_t planned = doc["verdict"]["scenarios_planned"].get<std::size_t>();
-  CHECK(planned >= 2001);
-  CHECK(planned <= 2015);
+  CHECK(planned >= 20001);
+  CHECK(planned <= 20015);
   CHECK(doc["verdict"]["scenarios"].get<std::size_t>() < planned);
   for (const json& s : doc["scenarios"]) CHECK(s["ced"]["status"] == "ok");  // a cut-short run is never kept
   CHECK_THAT(doc["verdict"]["reasons"][0].get<std::string>(), Catch::Contains("stopped by the time limit after"));

@@ -78,7 +78,7 @@ TEST_CASE("html: every section is present", "[report][html]") {
     INFO(id);
     CHECK_FALSE(section(html, id).empty());
   }
-  CHECK(html.find("Bounds on line flows (LP relaxation) for key lines {3-4}") != std::string::npos);
+  CHECK(html.find("Bounds on line flows (LP relaxation with the angle law) for key lines {3-4}") != std::string::npos);
   CHECK(html.find("Key line search") != std::string::npos);
   CHECK(html.find("Configuration: CED inverters") != std::string::npos);
   // The network diagram: six buses, five lines, key line 3-4.

@@ -24,13 +24,13 @@ namespace cedplan {
 struct DesignOptions {
   std::optional<KeyLineSet> key;  // given key set; otherwise chosen by the search
   // The search used when no key set is given: a proven-minimal key set among those that admit
-  // a Definition 6.6 placement. Its bound options are the design's for every bound (lp by
-  // default; kvl, docs/lp-method.md §4, is tighter on meshes but not yet fast enough on large
-  // ones to be the default: docs/performance.md).
+  // a Definition 6.6 placement. Its bound options are the design's for every bound: kvl by
+  // default (docs/lp-method.md §4: the angle law kept, rigorous for the lossless model, equal to
+  // Procedure 5.1 on trees; on 100 generated 30-bus meshes it designs 98 where lp designs none).
   SearchOptions search = [] {
     SearchOptions options;
     options.mode = SearchMode::Minimal;
-    options.bounds = BoundOptions{BoundMethod::Lp};
+    options.bounds = BoundOptions{BoundMethod::Kvl};
     options.deployable = true;
     return options;
   }();

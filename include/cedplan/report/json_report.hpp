@@ -28,8 +28,8 @@ class NumericalError : public std::runtime_error {
 // What to do when Procedure 5.1 meets a cycle without a key line (bounds JSON "hint", issue 11).
 inline constexpr const char* kUnboundedCycleHint =
     "Procedure 5.1 (faithful, tightened) needs a key line on every cycle: key a line of this cycle "
-    "(--key), or use --method lp (the default of design and run), which bounds loop flows by the "
-    "lines' capacity rows, or kvl, which also keeps the angle law round every cycle";
+    "(--key), or use --method kvl (the default of design and run), which keeps the angle law round "
+    "every cycle, or lp, which bounds loop flows by the lines' capacity rows only";
 
 [[nodiscard]] nlohmann::ordered_json jsonNumber(double value, const char* what);
 
