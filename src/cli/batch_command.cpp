@@ -212,6 +212,13 @@ int runBatch(const GlobalOptions& global, const BatchCommand& options) {
   for (const std::string& input : all) refuseSameFile("-o", options.output, "the input", input);
   // Started before OUT is touched: a system that cannot start -j threads changes nothing.
   WorkerPool pool(std::min<std::size_t>(options.jobs, std::max<std::size_t>(all.size(), 1)));
+  // The workers already fill the cores: each network's design then runs on its worker's thread
+  // alone (no search pool, kvl's two blocks one after the other; results do not depend on it).
+  DesignOptions design = options.design;
+  if (pool.size() > 1) {
+    design.search.threads = 1;
+    design.search.bounds.threads = 1;
+  }
   const std::set<std::string> done =
       prepareOutput(options, batchHeaderLine(options.design, global.limits, global.allow_outside_range), all,
                     global.limits);
@@ -237,7 +244,7 @@ int runBatch(const GlobalOptions& global, const BatchCommand& options) {
       skipped[i] = 1;
       return;
     }
-    BatchRow row = designRow(todo[i], global, options.design);
+    BatchRow row = designRow(todo[i], global, design);
     const std::lock_guard lock(mutex);
     rows[i] = std::move(row);
     while (written < rows.size() && rows[written]) {
