@@ -15,6 +15,7 @@
 #include "cedplan/analysis/cut_check.hpp"
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/simulation/simulator.hpp"
+#include "reference_comparison.hpp"
 #include "reference_rk4.hpp"
 #include "support/example_networks.hpp"
 #include "support/json_schema.hpp"
@@ -79,17 +80,7 @@ ref::Trace referenceRun(const Network& net, const Scenario& scenario) {
 // The tool's end state against the reference: line angles (unwrapped from the same start),
 // frequencies, and each end's peak |P|.
 void compareWithReference(const Network& net, const SimulationResult& r, const ref::Trace& tr) {
-  for (std::size_t l = 0; l < net.numLines(); ++l) {
-    const Line& line = net.line(LineIndex{l});
-    INFO("line " << line.id);
-    CHECK(r.lines[l].final_angle == Approx(tr.delta[line.from.value()] - tr.delta[line.to.value()]).margin(kAngleTol));
-    CHECK(r.lines[l].max_abs_flow_from == Approx(tr.max_from[l]).epsilon(kPeakTol));
-    CHECK(r.lines[l].max_abs_flow_to == Approx(tr.max_to[l]).epsilon(kPeakTol));
-  }
-  for (std::size_t b = 0; b < net.numBuses(); ++b) {
-    INFO("bus " << net.bus(BusIndex{b}).id);
-    CHECK(r.buses[b].final_delta_omega == Approx(tr.omega[b]).margin(kFrequencyTol));
-  }
+  cedplan::testing::checkAgainstReference(net, r, tr, {kAngleTol, kFrequencyTol, kPeakTol});
 }
 
 double wrapped(double theta) { return std::remainder(theta, 2.0 * kPi); }

@@ -16,6 +16,7 @@
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/model/bounded_gain.hpp"
 #include "cedplan/simulation/simulator.hpp"
+#include "reference_comparison.hpp"
 #include "reference_rk4.hpp"
 #include "simulation_fixtures.hpp"
 #include "support/example_networks.hpp"
@@ -66,17 +67,7 @@ ref::Trace referenceRun(const Network& net, const Scenario& scenario, std::vecto
 }
 
 void compareWithReference(const Network& net, const SimulationResult& r, const ref::Trace& tr) {
-  for (std::size_t l = 0; l < net.numLines(); ++l) {
-    const Line& line = net.line(LineIndex{l});
-    INFO("line " << line.id);
-    CHECK(r.lines[l].final_angle == Approx(tr.delta[line.from.value()] - tr.delta[line.to.value()]).margin(kAngleTol));
-    CHECK(r.lines[l].max_abs_flow_from == Approx(tr.max_from[l]).epsilon(kPeakTol));
-    CHECK(r.lines[l].max_abs_flow_to == Approx(tr.max_to[l]).epsilon(kPeakTol));
-  }
-  for (std::size_t b = 0; b < net.numBuses(); ++b) {
-    INFO("bus " << net.bus(BusIndex{b}).id);
-    CHECK(r.buses[b].final_delta_omega == Approx(tr.omega[b]).margin(kFrequencyTol));
-  }
+  cedplan::testing::checkAgainstReference(net, r, tr, {kAngleTol, kFrequencyTol, kPeakTol});
 }
 
 // SPEC §2's lossy flow at bus k, written out: P(k,m) = V_k^2 G - V_k V_m (G cos theta - B sin theta).
