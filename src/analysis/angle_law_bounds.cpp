@@ -98,7 +98,7 @@ void AngleLawBoundsEngine::remember(const KeyLineSet& key) {
   const auto same = std::find_if(known.begin(), known.end(), [&](const Known& k) { return k.key == key; });
   if (same != known.end()) known.erase(same);
   if (known.size() >= kKnownSets) known.erase(known.begin() + (key.empty() ? 0 : 1));  // keep the key-free one
-  known.push_back(Known{key, std::move(domains)});
+  known.push_back(Known{key, std::move(domains), within});
   std::stable_partition(known.begin(), known.end(), [](const Known& k) { return k.key.empty(); });
 }
 
@@ -161,6 +161,28 @@ AngleLawBoundsEngine::BlockSweep AngleLawBoundsEngine::sweepBlock(Block& block, 
   return out;
 }
 
+// A test starts from the domains of its remembered subsets, where most lines are known within:
+// the few others are bounded first, in that (valid) starting model. A set that only keys lines
+// beyond their limits then passes in a handful of LPs instead of sweeps over every cycle line.
+AngleLawBoundsEngine::Outcome AngleLawBoundsEngine::checkUnknown(const Progress& stop) {
+  Block& block = blocks[0];
+  for (std::size_t l = 0; l < network.numLines(); ++l) {
+    if (within[l] != 0) continue;
+    if (stop.stopRequested()) return Outcome::Stopped;
+    const LineIndex line{l};
+    const std::optional<double> ub = bound(block, line, +1);
+    if (!ub) return Outcome::Infeasible;
+    const std::optional<double> lb = bound(block, line, -1);
+    if (!lb) return Outcome::Infeasible;
+    upper[l] = std::min(upper[l], *ub);
+    lower[l] = std::max(lower[l], *lb);
+    const double pmax = network.line(line).pmax;
+    if (!atMostLimit(upper[l], pmax) || !atMostLimit(-lower[l], pmax)) return Outcome::Converged;  // the sweeps decide
+    within[l] = 1;
+  }
+  return Outcome::Satisficing;
+}
+
 // docs/lp-method.md §5: the angle-domain fixpoint, block Jacobi over two blocks of Gauss-Seidel.
 AngleLawBoundsEngine::Outcome AngleLawBoundsEngine::tighten(const KeyLineSet& key, bool until_satisficing,
                                                             const Progress& stop, std::string& why) {
@@ -173,8 +195,23 @@ AngleLawBoundsEngine::Outcome AngleLawBoundsEngine::tighten(const KeyLineSet& ke
   bases.resize(2 * num_lines);
   for (Block& block : blocks) block.previous_slot = {kNoSlot, kNoSlot};
   for (std::size_t l = 0; l < num_lines; ++l) within[l] = key.contains(LineIndex{l}) ? 1 : 0;  // |f| <= pmax is a row
+  for (const Known& k : known)
+    if (k.key.isSubsetOf(key))
+      for (std::size_t l = 0; l < num_lines; ++l) within[l] = within[l] != 0 || k.within[l] != 0 ? 1 : 0;
   const bool parallel = threads > 1 && !blocks[0].lines.empty() && !blocks[1].lines.empty();
   sweeps_ = 0;
+  if (until_satisficing) {
+    const Outcome checked = checkUnknown(stop);
+    if (checked == Outcome::Infeasible) {
+      why = blocks[0].why;
+      return Outcome::Infeasible;
+    }
+    if (checked == Outcome::Stopped) return checked;
+    if (checked == Outcome::Satisficing) {
+      remember(key);
+      return checked;
+    }
+  }
   while (sweeps_ < kMaxSweeps) {
     ++sweeps_;
     std::array<BlockSweep, kBlocks> swept;
@@ -274,14 +311,26 @@ FlowBounds AngleLawBoundsEngine::bounds(const KeyLineSet& key, const Progress& s
   return result;
 }
 
-bool AngleLawBoundsEngine::isSatisficing(const KeyLineSet& key) {
+bool AngleLawBoundsEngine::isSatisficing(const KeyLineSet& key, const Progress& stop, bool& stopped) {
   std::string why;
+  stopped = false;
   // A search tests many key sets: the key-free fixpoint, once, starts every one of them.
-  if (known.empty() && !key.empty() && tighten(KeyLineSet(network.numLines()), false, Progress{}, why) == Outcome::Infeasible)
-    return false;
-  const Outcome outcome = tighten(key, true, Progress{}, why);
+  if (known.empty() && !key.empty()) {
+    const Outcome alone = tighten(KeyLineSet(network.numLines()), false, stop, why);
+    if (alone == Outcome::Infeasible) return false;
+    if (alone == Outcome::Stopped) {
+      known.clear();  // a later test computes it again
+      stopped = true;
+      return false;
+    }
+  }
+  const Outcome outcome = tighten(key, true, stop, why);
   if (outcome == Outcome::Satisficing) return true;
   if (outcome == Outcome::Infeasible) return false;
+  if (outcome == Outcome::Stopped) {
+    stopped = true;
+    return false;
+  }
   // Converged with a line beyond its pmax (or no line at all: then a point must exist).
   if (network.numLines() == 0) return detail::feasible(*blocks[0].relaxation);
   const std::size_t num_lines = network.numLines();

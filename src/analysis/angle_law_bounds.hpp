@@ -35,7 +35,11 @@ struct AngleLawBoundsEngine {
 
   // Theorem 5.1 with the angle-law bounds: true as soon as one sweep has every non-key line within
   // pmax; false when the fixpoint is reached (or the relaxation is empty) with one beyond.
-  [[nodiscard]] bool isSatisficing(const KeyLineSet& key);
+  // `stopped` tells a false that only means `stop` asked before the answer was known.
+  [[nodiscard]] bool isSatisficing(const KeyLineSet& key, const Progress& stop, bool& stopped);
+
+  // 2: the blocks of a sweep in parallel; 1: one after the other (the results are the same).
+  void setThreads(std::size_t count) { threads = count; }
 
  private:
   enum class Outcome { Converged, Satisficing, Infeasible, Stopped };
@@ -58,6 +62,9 @@ struct AngleLawBoundsEngine {
   // Sweeps to the fixpoint; with `until_satisficing` returns as soon as a sweep certifies the set.
   Outcome tighten(const KeyLineSet& key, bool until_satisficing, const Progress& stop, std::string& why);
   BlockSweep sweepBlock(Block& block, bool until_satisficing, const Progress& stop);
+  // Before the first sweep of a test: bound only the lines not yet known within, in the starting
+  // model; true when all are within (the set passes with no sweep at all).
+  Outcome checkUnknown(const Progress& stop);
   void prepare(const KeyLineSet& key);
   [[nodiscard]] std::optional<double> bound(Block& block, LineIndex line, int sense);
 
@@ -69,9 +76,12 @@ struct AngleLawBoundsEngine {
   std::vector<Solved> solved;  // per line and sense, within the current key set
 
   // Fixpoint domains of recent key sets: a later superset starts from them (prepare).
+  // A line within pmax there is within in every superset's model (it only shrinks), so a
+  // superset's test need not bound it again to know.
   struct Known {
     KeyLineSet key;
     std::vector<AngleDomain> domains;  // per line
+    std::vector<char> within;          // per line: bounds within pmax at that fixpoint
   };
   std::vector<Known> known;
   void remember(const KeyLineSet& key);

@@ -31,6 +31,11 @@ FlowBoundEvaluator::~FlowBoundEvaluator() = default;
 FlowBoundEvaluator::FlowBoundEvaluator(FlowBoundEvaluator&&) noexcept = default;
 FlowBoundEvaluator& FlowBoundEvaluator::operator=(FlowBoundEvaluator&&) noexcept = default;
 
+void FlowBoundEvaluator::setThreads(std::size_t threads) {
+  options_.threads = threads;
+  if (kvl_) kvl_->setThreads(threads);
+}
+
 // Procedure 5.1, eqs. (104)-(115); Theorem 5.1 per line.
 FlowBounds FlowBoundEvaluator::bounds(const KeyLineSet& key) {
   const Network& network = *network_;
@@ -68,7 +73,7 @@ FlowBounds FlowBoundEvaluator::bounds(const KeyLineSet& key) {
 bool FlowBoundEvaluator::isSatisficing(const KeyLineSet& key) {
   const Network& network = *network_;
   if (lp_) return lp_->isSatisficing(key, *buffers_);
-  if (kvl_) return kvl_->isSatisficing(key);
+  if (kvl_) return kvl_->isSatisficing(key, stop_, last_stopped_);
   prepareHalfEdges(network, key, *buffers_);
   if (findKeyFreeCycle(*buffers_)) return false;
   HalfEdgeEvaluator evaluator(options_.method, *buffers_);

@@ -181,6 +181,13 @@ void FlowRelaxation::setKeyLines(const KeyLineSet& key) {
   }
 }
 
+void FlowRelaxation::narrowFlowLimit(LineIndex line, double limit) {
+  double& current = model_->flow_limit[line.value()];
+  if (limit >= current) return;
+  current = limit;
+  applyFlowBounds(line.value());
+}
+
 // |f| <= the line's limit and, with an angle row, C sin of the domain's ends (sin is monotone
 // on the cohesive region, so the domain bounds the flow too).
 void FlowRelaxation::applyFlowBounds(std::size_t line) {

@@ -23,7 +23,7 @@ SearchResult searchIrreducible(const Network& network, const SearchOptions& opti
   SearchResult result;
   IrreducibleSearch& out = result.detail.emplace<IrreducibleSearch>();
   const LineBits everything = LineBits::all(num_lines);
-  if (!tester.relaxed(everything, 0)) {
+  if (!tester.relaxed(everything, 0) && !tester.aborted()) {
     result.summary.everything_fails = true;
     result.summary.tested = tester.tested();
     return result;
@@ -51,6 +51,10 @@ SearchResult searchIrreducible(const Network& network, const SearchOptions& opti
       continue;
     }
     if (test == Test::Relaxed && !tester.target(d.set, 0)) {
+      if (tester.aborted()) {
+        complete = false;
+        continue;
+      }
       ++result.summary.undeployable;
       continue;
     }

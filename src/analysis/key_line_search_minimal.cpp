@@ -29,10 +29,6 @@
 namespace cedplan::search {
 
 namespace {
-// The final irreducibility proof of the best set may overrun the time limit and the work budget
-// by this share of them (a descent is two rounds of |set| tests).
-constexpr double kProofGraceShare = 0.1;
-
 struct Incumbent {
   std::optional<LineBits> best;
   void offer(const LineBits& set) {
@@ -73,9 +69,12 @@ constexpr std::size_t kAscentRounds = 8;
 // or the rounds run out.
 template <class Settle>
 std::optional<LineBits> ascend(SetTester& tester, const LineBits& universe, Deadline& deadline, const Settle& settle) {
-  LineBits set(tester.numLines());
+  // From the lines an outside proof forces (in every satisficing set): keying them first leaves
+  // fewer lines over pmax than the key-free bounds do.
+  LineBits set = tester.knownForced().without(universe.complement());
   for (std::size_t round = 0; round < kAscentRounds && !deadline.passed(); ++round) {
-    const LineBits failing = tester.failingLines(set, 0);
+    const LineBits failing =
+        round == 0 && tester.perLineMonotone() && set == tester.knownForced() ? tester.forcedCandidates() : tester.failingLines(set, 0);
     settle();  // one test, on this thread: the budget counts it deterministically
     if (failing.none()) return tester.target(set, 0) ? std::optional<LineBits>(set) : std::nullopt;
     const LineBits added = failing.without(universe.complement());
@@ -107,7 +106,7 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   MinimalSearch& out = result.detail.emplace<MinimalSearch>();
 
   const LineBits everything = LineBits::all(num_lines);
-  if (!tester.relaxed(everything, 0)) {  // Q monotone: no subset of E passes either
+  if (!tester.relaxed(everything, 0) && !tester.aborted()) {  // Q monotone: no subset of E passes either
     out.size.proven = true;
     result.summary.everything_fails = true;
     result.summary.tested = tester.tested();
@@ -117,7 +116,7 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
   // placeable lines failing Q, proves that no deployable set is satisficing.
   const LineBits universe = options.deployable ? placeableLines(network) : everything;
   LineBits never = universe.complement();
-  const bool universe_fails = options.deployable && !tester.relaxed(universe, 0);
+  const bool universe_fails = options.deployable && !tester.relaxed(universe, 0) && !tester.aborted();
   // The bottom-up start before the forced lines (L tests): a time limit then still leaves a set.
   const std::optional<LineBits> climbed = universe_fails ? std::nullopt : ascend(tester, universe, deadline, settle);
   settle();
@@ -192,12 +191,20 @@ SearchResult searchMinimal(const Network& network, const SearchOptions& options)
     }
     const bool candidate_relaxed = !tester.targetIsRelaxation() && tester.relaxed(candidate, 0);
     settle();
+    if (tester.aborted()) {  // a false cut short proves nothing: no core from it
+      stop = deadline.stopReason();
+      break;
+    }
     if (candidate_relaxed) {
       core = candidate.complement();  // P fails, Q passes, candidate smallest: see file comment
     } else {
       const LineBits grown = growFailing(tester, candidate, growOrder(num_lines, incumbent), deadline);
       core = grown.complement();
       settle();
+      if (tester.aborted()) {
+        stop = deadline.stopReason();
+        break;
+      }
       // Every one-larger set passes Q (maximal failing): a start for a better upper bound.
       if ((iteration & (iteration - 1)) == 0 && !core.none() && !deadline.passed()) {
         LineBits start = grown;

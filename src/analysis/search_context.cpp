@@ -1,5 +1,6 @@
 #include "analysis/search_context.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "cedplan/analysis/placement.hpp"
@@ -57,14 +58,23 @@ SetTester::SetTester(const Network& network, const SearchOptions& options, Worke
       target_is_relaxation_(relaxationOf(options.bounds.method) == options.bounds.method && !options.deployable),
       cycles_(mustHitCycles(options.bounds.method)),
       pool_(pool),
-      progress_(options.progress) {
+      progress_(options.progress),
+      bound_threads_(options.bounds.threads),
+      per_line_monotone_(relaxationOf(options.bounds.method) == BoundMethod::Lp ||
+                         relaxationOf(options.bounds.method) == BoundMethod::Kvl),
+      known_forced_(network.numLines()) {
+  for (const LineIndex l : options.known_forced) known_forced_.set(l.value());
   BoundOptions target = options.bounds;
   if (pool.size() > 1) target.threads = 1;  // the workers already fill the cores
   BoundOptions relaxed{relaxationOf(options.bounds.method), options.bounds.capacity_rows};
   relaxed.threads = target.threads;
+  // A test in flight ends at the limit plus the final proof's grace, or at an interrupt.
+  Progress stop = options.progress;
+  const double limit = wallClockLimit(options);
+  if (std::isfinite(limit)) stop = stop.withTimeLimit(limit * (1.0 + kProofGraceShare));
   for (std::size_t w = 0; w < pool.size(); ++w) {
-    target_.emplace_back(network, target);
-    if (relaxed.method != options.bounds.method) relaxed_.emplace_back(network, relaxed);
+    target_.emplace_back(network, target, stop);
+    if (relaxed.method != options.bounds.method) relaxed_.emplace_back(network, relaxed, stop);
   }
 }
 
@@ -74,21 +84,34 @@ bool SetTester::count() {
   return true;
 }
 
+FlowBoundEvaluator& SetTester::evaluator(std::vector<FlowBoundEvaluator>& of, std::size_t worker) {
+  FlowBoundEvaluator& e = of[worker];
+  if (pool_.size() > 1) e.setThreads(worker == 0 && !pool_.busy() ? bound_threads_ : 1);
+  return e;
+}
+
+bool SetTester::verdict(FlowBoundEvaluator& evaluator, const LineBits& set) {
+  static_cast<void>(count());  // always true: counting only
+  const bool passes = evaluator.isSatisficing(set.toKeySet());
+  if (evaluator.lastTestStopped()) aborted_.store(true);
+  return passes;
+}
+
 bool SetTester::target(const LineBits& set, std::size_t worker) {
   if (deployable_ && !isDeployable(network_, set.toKeySet())) return false;
-  return count() && target_[worker].isSatisficing(set.toKeySet());
+  return verdict(evaluator(target_, worker), set);
 }
 
 bool SetTester::relaxed(const LineBits& set, std::size_t worker) {
-  FlowBoundEvaluator& evaluator = relaxed_.empty() ? target_[worker] : relaxed_[worker];
-  return count() && evaluator.isSatisficing(set.toKeySet());
+  return verdict(evaluator(relaxed_.empty() ? target_ : relaxed_, worker), set);
 }
 
 LineBits SetTester::failingLines(const LineBits& set, std::size_t worker) {
-  FlowBoundEvaluator& evaluator = relaxed_.empty() ? target_[worker] : relaxed_[worker];
+  FlowBoundEvaluator& evaluator = this->evaluator(relaxed_.empty() ? target_ : relaxed_, worker);
   static_cast<void>(count());  // always true: counting only
   const FlowBounds bounds = evaluator.bounds(set.toKeySet());
   LineBits out(network_.numLines());
+  if (bounds.status == BoundsStatus::Stopped) aborted_.store(true);
   if (bounds.status == BoundsStatus::UnboundedCycle) {
     for (const LineIndex l : bounds.cycle)
       if (!set.test(l.value())) out.set(l.value());
@@ -98,6 +121,14 @@ LineBits SetTester::failingLines(const LineBits& set, std::size_t worker) {
   for (std::size_t l = 0; l < bounds.lines.size(); ++l)
     if (!bounds.lines[l].ok && !set.test(l)) out.set(l);
   return out;
+}
+
+const LineBits& SetTester::forcedCandidates() {
+  if (!forced_candidates_) {
+    const std::size_t num_lines = network_.numLines();
+    forced_candidates_ = per_line_monotone_ ? failingLines(known_forced_, 0) : LineBits::all(num_lines);
+  }
+  return *forced_candidates_;
 }
 
 std::vector<char> SetTester::targetBatch(const std::vector<LineBits>& sets) {

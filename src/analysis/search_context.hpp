@@ -63,6 +63,10 @@ class Deadline {
   std::chrono::steady_clock::time_point start_;
 };
 
+// The final irreducibility proof of the best set may overrun the time limit and the work budget
+// by this share of them (a descent is two rounds of |set| tests).
+constexpr double kProofGraceShare = 0.1;
+
 // The wall-clock limit of a scalable search: --time-limit, else none with a work budget (the
 // budget alone bounds the search, reproducibly), else options.default_time_limit.
 [[nodiscard]] double wallClockLimit(const SearchOptions& options);
@@ -95,6 +99,9 @@ class SetTester {
   [[nodiscard]] bool targetIsRelaxation() const { return target_is_relaxation_; }
   [[nodiscard]] bool cyclesMustBeHit() const { return cycles_; }
   [[nodiscard]] std::uint64_t tested() const { return tested_.load(); }
+  // True once a test was cut short by the time limit or an interrupt (kvl tests take seconds):
+  // its false meant nothing, so from then on no false may be used as a proof.
+  [[nodiscard]] bool aborted() const { return aborted_.load(); }
 
   // P and Q on one set, run by `worker` with that worker's evaluators.
   [[nodiscard]] bool target(const LineBits& set, std::size_t worker);
@@ -102,12 +109,24 @@ class SetTester {
   // The lines outside `set` whose bounds exceed pmax under Q with `set` keyed (one test), for a
   // bottom-up start; empty when Q passes or gives no per-line answer (an empty relaxation).
   [[nodiscard]] LineBits failingLines(const LineBits& set, std::size_t worker);
+  // The lines not known forced that can be forced (in every satisficing set): for lp and kvl
+  // those beyond pmax with the known forced lines keyed (a line's bound only falls as others are
+  // keyed, so a line within pmax there is within in E minus itself), every line otherwise. One
+  // test, the first call only; call it outside a batch.
+  [[nodiscard]] const LineBits& forcedCandidates();
+  [[nodiscard]] bool perLineMonotone() const { return per_line_monotone_; }
+  // SearchOptions::known_forced.
+  [[nodiscard]] const LineBits& knownForced() const { return known_forced_; }
   // Batches over the pool; result i is the verdict on sets[i].
   [[nodiscard]] std::vector<char> targetBatch(const std::vector<LineBits>& sets);
   [[nodiscard]] std::vector<char> relaxedBatch(const std::vector<LineBits>& sets);
 
  private:
   [[nodiscard]] bool count();
+  bool verdict(FlowBoundEvaluator& evaluator, const LineBits& set);
+  // The evaluator `worker` tests with: outside a batch, worker 0 has every thread of the bound
+  // options (the kvl blocks in parallel), inside one a single thread.
+  FlowBoundEvaluator& evaluator(std::vector<FlowBoundEvaluator>& of, std::size_t worker);
 
   const Network& network_;
   bool deployable_;
@@ -118,7 +137,12 @@ class SetTester {
   std::vector<FlowBoundEvaluator> target_;
   std::vector<FlowBoundEvaluator> relaxed_;
   std::atomic<std::uint64_t> tested_{0};
+  std::atomic<bool> aborted_{false};
   Progress progress_;  // told every kProgressStride tests
+  std::size_t bound_threads_;  // the bound options' threads, for tests outside a batch
+  bool per_line_monotone_;     // Q is lp or kvl
+  std::optional<LineBits> forced_candidates_;
+  LineBits known_forced_;
 };
 
 }  // namespace cedplan::search

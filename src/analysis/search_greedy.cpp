@@ -14,11 +14,16 @@ LineBits forcedLines(SetTester& tester, const Deadline& deadline) {
   // run past --time-limit 1 by seconds). A line whose test was skipped is not claimed forced:
   // the result stays a subset of the lines in every satisficing set, so every bound built on it
   // holds. The work budget is settled before the batch, so the budget part is deterministic.
-  tester.pool().run(num_lines, [&](std::size_t l, std::size_t worker) {
+  // Only lines that can be forced are tested (lp, kvl: those beyond pmax with no key line), and
+  // not those an outside proof already forces.
+  for (const std::size_t l : tester.knownForced().indices()) is_forced[l] = 1;
+  const std::vector<std::size_t> candidates = tester.forcedCandidates().without(tester.knownForced()).indices();
+  tester.pool().run(candidates.size(), [&](std::size_t i, std::size_t worker) {
     if (deadline.passed()) return;
+    const std::size_t l = candidates[i];
     LineBits set = LineBits::all(num_lines);
     set.reset(l);
-    is_forced[l] = tester.relaxed(set, worker) ? 0 : 1;
+    is_forced[l] = tester.relaxed(set, worker) || tester.aborted() ? 0 : 1;
   });
   for (std::size_t l = 0; l < num_lines; ++l)
     if (is_forced[l] != 0) forced.set(l);
@@ -55,6 +60,8 @@ Descent descend(SetTester& tester, Test test, LineBits start, const std::vector<
         d.set = std::move(smaller);
         dropped = true;
         d.removals.clear();
+      } else if (tester.aborted()) {
+        return d;  // cut short: not a failing removal, and no proof
       } else {
         d.removals.push_back({LineIndex{l}, false});
       }

@@ -1,5 +1,6 @@
 #include "commands.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <algorithm>
 #include <iostream>
@@ -15,6 +16,8 @@
 #include "cedplan/io/network_loader.hpp"
 #include "cedplan/model/scenario_range.hpp"
 #include "cedplan/report/json_report.hpp"
+#include "cedplan/report/key_line_witness_json.hpp"
+#include "cedplan/simulation/key_line_witness.hpp"
 #include "cedplan/report/outcome_text.hpp"
 #include "cedplan/report/simulation_report.hpp"
 #include "cedplan/simulation/main_job.hpp"
@@ -150,9 +153,36 @@ int runSearch(const GlobalOptions& global, const SearchCommand& command) {
   ProgressLine progress(progressWanted(global.quiet));
   SearchOptions search = command.search;
   search.progress = Progress(progress);
+  // The scalable searches with a rigorous relaxation: the lines a nonlinear witness proves
+  // needed are forced without a test (docs/lp-method.md §6), within the same time limit.
+  const bool witnessed = search.mode != SearchMode::All && network.isLossless() &&
+                         (search.bounds.method == BoundMethod::Kvl || search.bounds.method == BoundMethod::Lp);
+  std::vector<std::optional<KeyLineWitness>> witnesses;
+  if (witnessed) {
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<LineIndex> all(network.numLines());
+    for (std::size_t l = 0; l < all.size(); ++l) all[l] = LineIndex{l};
+    witnesses = findKeyLineWitnesses(network, all, {search.threads});
+    search.known_forced = witnessedNeededLines(witnesses);
+    if (search.time_limit) {
+      const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      search.time_limit = std::max(*search.time_limit - spent, 1e-3);
+    }
+  }
   const SearchResult result = searchKeyLineSets(network, search);
   progress.finish();
-  emit(searchReport(network, search, result), command.io.output);
+  nlohmann::ordered_json doc = searchReport(network, search, result);
+  if (witnessed) {
+    // The witness of every line of the best set, and of every line a witness proves needed.
+    std::vector<LineIndex> shown = search.known_forced;
+    const std::vector<KeyLineSet> best = result.minimal();
+    if (!best.empty())
+      for (const LineIndex l : best.front().lines())
+        if (std::find(shown.begin(), shown.end(), l) == shown.end()) shown.push_back(l);
+    std::sort(shown.begin(), shown.end());
+    doc["witnesses"] = keyLineWitnessesJson(network, witnesses, shown);
+  }
+  emit(doc, command.io.output);
   return result.interrupted() ? interruptExitCode() : kDone;
 }
 

@@ -74,6 +74,7 @@ void WorkerPool::run(std::size_t count, const std::function<void(std::size_t, st
     error_ = nullptr;
     ++generation_;
   }
+  busy_.store(true);
   wake_.notify_all();
   drain(0);
   std::exception_ptr error;
@@ -83,6 +84,7 @@ void WorkerPool::run(std::size_t count, const std::function<void(std::size_t, st
     task_ = nullptr;
     error = error_;
   }
+  busy_.store(false);
   if (error) std::rethrow_exception(error);
 }
 

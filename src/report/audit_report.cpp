@@ -12,15 +12,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-json pointJson(const Injections& x) {
-  json pref = json::array(), pload = json::array();
-  for (std::size_t k = 0; k < x.pref.size(); ++k) {
-    pref.push_back(jsonNumber(x.pref[k], "pref"));
-    pload.push_back(jsonNumber(x.pload[k], "pload"));
-  }
-  return {{"pref", std::move(pref)}, {"pload", std::move(pload)}};
-}
-
 json cutJson(const Network& network, const std::optional<CriticalCut>& cut) {
   if (!cut) return nullptr;
   return {{"buses", busIdsJson(network, cut->buses)},
@@ -39,7 +30,7 @@ json loadabilityJson(const Network& network, const RangeLoadability& r, bool wit
   doc["method"] = toString(r.method);
   doc["synchronization_excluded"] = r.lambda < 1.0;
   doc["critical_cut"] = cutJson(network, r.critical_cut);
-  if (with_corner) doc["corner"] = pointJson(r.corner);
+  if (with_corner) doc["corner"] = injectionsJson(r.corner);
   doc["cut_checks"] = r.cut_checks;
   return doc;
 }
@@ -93,14 +84,14 @@ json auditReport(const Network& network, const NetworkAudit& audit) {
     j["loading"] = jsonNumber(row.loading, "loading");
     j["direction"] = row.sense > 0 ? "from_to" : "to_from";
     j["needs_ced"] = row.needs_ced;
-    j["corner"] = row.corner ? pointJson(*row.corner) : json(nullptr);
+    j["corner"] = row.corner ? injectionsJson(*row.corner) : json(nullptr);
     if (row.witness) {
       j["witness"] = {{"flow", jsonNumber(row.witness_flow, "witness.flow")},
                       {"abs_flow", jsonNumber(*row.witness, "witness.abs_flow")},
                       {"loading", jsonNumber(*row.witness / line.pmax, "witness.loading")},
                       {"gap", jsonNumber(row.bound - *row.witness, "witness.gap")},
                       {"source", row.witness_source},
-                      {"point", pointJson(row.witness_point)}};
+                      {"point", injectionsJson(row.witness_point)}};
     } else {
       j["witness"] = nullptr;
     }
@@ -133,7 +124,7 @@ json auditReport(const Network& network, const NetworkAudit& audit) {
                    {"pass", s.dcbPass()},
                    {"approximate", !network.isRadial()},
                    {"line", network.line(s.dcb_line).id},
-                   {"corner", pointJson(s.dcb_corner)}};
+                   {"corner", injectionsJson(s.dcb_corner)}};
     sync["cutset"] = {{"projection_norm", jsonNumber(s.projection_norm, "cutset.projection_norm")},
                       {"threshold", jsonNumber(s.cutset_threshold, "cutset.threshold")},
                       {"alpha", jsonNumber(s.cutset_alpha, "cutset.alpha")},

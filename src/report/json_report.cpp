@@ -30,6 +30,15 @@ json lineIdsJson(const Network& network, const std::vector<LineIndex>& lines) {
   return ids;
 }
 
+json injectionsJson(const Injections& x) {
+  json pref = json::array(), pload = json::array();
+  for (std::size_t k = 0; k < x.pref.size(); ++k) {
+    pref.push_back(jsonNumber(x.pref[k], "pref"));
+    pload.push_back(jsonNumber(x.pload[k], "pload"));
+  }
+  return {{"pref", std::move(pref)}, {"pload", std::move(pload)}};
+}
+
 json busIdsJson(const Network& network, const std::vector<BusIndex>& buses) {
   json ids = json::array();
   for (const BusIndex b : buses) ids.push_back(network.bus(b).id);

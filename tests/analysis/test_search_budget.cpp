@@ -34,7 +34,7 @@ std::string searchJson(const Network& net, const SearchOptions& options) {
 TEST_CASE("a work budget that cuts the search gives byte-identical JSON for 1 and 2 threads and across runs",
           "[search][budget]") {
   // `cedplan generate --buses 30 --extra-lines 3 --network-fraction 0 --seed 1`: its deployable
-  // minimal search (what `design` runs) needs more than 60 units of work (125 tests), irreducible
+  // minimal search (what `design` runs) needs more than 50 units of work, irreducible
   // more than 50. (The batch default's typical input, the same with 10 % passive buses, is now
   // proven without a deployable set in 38 tests: its forced lines crowd each other.)
   const Network batch_net = generateNetwork({30, 3, 0.0}, 1);
@@ -47,7 +47,7 @@ TEST_CASE("a work budget that cuts the search gives byte-identical JSON for 1 an
     bool deployable;
     std::uint64_t budget;
   };
-  for (const Case& c : {Case{&batch_net, SearchMode::Minimal, true, 40}, Case{&batch_net, SearchMode::Minimal, true, 60},
+  for (const Case& c : {Case{&batch_net, SearchMode::Minimal, true, 40}, Case{&batch_net, SearchMode::Minimal, true, 50},
                         Case{&batch_net, SearchMode::Irreducible, true, 50}, Case{&mesh, SearchMode::Irreducible, false, 150},
                         Case{&mesh, SearchMode::Minimal, false, 40}}) {
     for (const BoundMethod method : {BoundMethod::Faithful, BoundMethod::Tightened, BoundMethod::Lp}) {

@@ -110,6 +110,14 @@ class FlowBoundEvaluator {
   // first failing line).
   [[nodiscard]] bool isSatisficing(const KeyLineSet& key);
 
+  // True when the last isSatisficing said false only because the stop request came first (kvl;
+  // the other methods finish a test in milliseconds and are never cut short).
+  [[nodiscard]] bool lastTestStopped() const { return last_stopped_; }
+
+  // Threads of the next calls (kvl: its two blocks in parallel or in turn; the results are the
+  // same). A search gives a worker both cores while the other worker is idle.
+  void setThreads(std::size_t threads);
+
  private:
   const Network* network_;
   BoundOptions options_;
@@ -117,6 +125,7 @@ class FlowBoundEvaluator {
   std::unique_ptr<HalfEdgeBuffers> buffers_;
   std::unique_ptr<LpBoundsEngine> lp_;  // BoundMethod::Lp only
   std::unique_ptr<AngleLawBoundsEngine> kvl_;  // BoundMethod::Kvl only
+  bool last_stopped_ = false;
 };
 
 // One-off forms of the evaluator's calls (a fresh evaluator each).

@@ -99,6 +99,9 @@ class FlowRelaxation {
   // Replaces the key line set: |P| <= pmax on exactly these lines (with the capacity rows,
   // if on, everywhere). Keeps the basis, so the next solve is warm-started.
   void setKeyLines(const KeyLineSet& key);
+  // |P| <= limit on this line from now on (until the next setKeyLines), when below its current
+  // limit: a witness search keeps a state's overloaded lines further inside. Keeps the basis.
+  void narrowFlowLimit(LineIndex line, double limit);
 
   // With the angle law: the domain of a line's angle, its cuts and |f| <= C sin(bound) follow
   // it (a bridge only gets the flow limits: its angle is free). Keeps the basis.

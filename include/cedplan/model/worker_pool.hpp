@@ -34,6 +34,8 @@ class WorkerPool {
   // task(i, worker) for every i in [0, count), indices handed out in increasing order; returns
   // when all ran; rethrows the first exception a task threw.
   void run(std::size_t count, const std::function<void(std::size_t, std::size_t)>& task);
+  // True while run() hands tasks to more than one worker.
+  [[nodiscard]] bool busy() const { return busy_.load(); }
 
  private:
   void drain(std::size_t worker);
@@ -46,6 +48,7 @@ class WorkerPool {
   const std::function<void(std::size_t, std::size_t)>* task_ = nullptr;
   std::size_t count_ = 0;
   std::atomic<std::size_t> next_{0};
+  std::atomic<bool> busy_{false};
   std::size_t generation_ = 0;
   std::size_t active_ = 0;
   bool stop_ = false;

@@ -35,6 +35,8 @@ inline constexpr const char* kUnboundedCycleHint =
 
 [[nodiscard]] nlohmann::ordered_json lineIdsJson(const Network& network, const KeyLineSet& set);
 [[nodiscard]] nlohmann::ordered_json lineIdsJson(const Network& network, const std::vector<LineIndex>& lines);
+// A range point: {pref: [...], pload: [...]}, one value per bus in bus order.
+[[nodiscard]] nlohmann::ordered_json injectionsJson(const Injections& inputs);
 [[nodiscard]] nlohmann::ordered_json busIdsJson(const Network& network, const std::vector<BusIndex>& buses);
 
 [[nodiscard]] nlohmann::ordered_json boundsReport(const Network& network, const KeyLineSet& key,
