@@ -21,7 +21,7 @@ foreach(module model io analysis simulation report cli)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(test_sources)
     add_executable(test_${module} ${test_sources})
-    target_link_libraries(test_${module} PRIVATE cedplan_test_main cedplan_test_support)
+    target_link_libraries(test_${module} PRIVATE cedplan_test_main cedplan_test_support Eigen3::Eigen)  # Eigen: independent oracles
     target_compile_options(test_${module} PRIVATE -Wall -Wextra)
     add_dependencies(test_${module} cedplan)
     catch_discover_tests(test_${module} TEST_PREFIX "${module}: "
