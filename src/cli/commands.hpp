@@ -39,15 +39,21 @@ struct ValidateCommand {
   std::vector<std::string> networks;
 };
 
+// bounds and search use the bound method of design, run and batch by default (issue 12): kvl,
+// the angle law kept (docs/lp-method.md); --method faithful reproduces the dissertation's tables.
 struct BoundsCommand {
   NetworkOutput io;
   std::string key;  // comma-separated line ids
-  BoundOptions bounds;
+  BoundOptions bounds = DesignOptions{}.bounds();
 };
 
 struct SearchCommand {
   NetworkOutput io;
-  SearchOptions search;
+  SearchOptions search = [] {
+    SearchOptions options;
+    options.bounds = DesignOptions{}.bounds();
+    return options;
+  }();
 };
 
 struct CutsCommand {

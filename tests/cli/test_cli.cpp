@@ -254,7 +254,9 @@ TEST_CASE("why a search stopped is typed in the JSON: work_budget on a 300-bus r
   REQUIRE(generated.exit_code == 0);
   const std::string net = (dir.path() / "generated-3.yaml").string();
   // Not --deployable: there the network's passive buses prove at once that no deployable set exists.
-  const CliResult cut = runCli({"search", net, "--mode", "minimal", "--search-budget", "5"});
+  // faithful: with kvl (the default) the nonlinear witnesses force every needed line of this tree
+  // before the first test, and the search is proven within the budget.
+  const CliResult cut = runCli({"search", net, "--mode", "minimal", "--method", "faithful", "--search-budget", "5"});
   REQUIRE(cut.exit_code == 0);
   const json search = parsedOutput(cut);
   CHECK(search["stopped_by"] == "work_budget");
