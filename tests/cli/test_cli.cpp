@@ -498,3 +498,40 @@ TEST_CASE("run: the summary report of a larger network is a fraction of the full
   CHECK(full_bytes / full_count > 10 * (summarized_bytes / summarized));
   CHECK(summary.size() * 2 < full.size());
 }
+
+TEST_CASE("search shows the nonlinear witness of each key line: on six-bus radial, a range point where 3-4 carries "
+          "more than pmax with the other lines within theirs (tree flows by hand)",
+          "[cli][witness]") {
+  const CliResult r = runCli({"search", sourcePath("examples/six_bus_radial.yaml"), "--mode", "minimal"});
+  REQUIRE(r.exit_code == 0);
+  const json doc = parsedOutput(r);
+  CHECK(doc["method"] == "kvl");
+  CHECK(doc["forced"] == json::array({"3-4"}));
+  REQUIRE(doc["witnesses"].size() == 1);
+  const json& w = doc["witnesses"][0];
+  CHECK(w["line"] == "3-4");
+  CHECK(w["needed"] == true);
+  // On a tree the flows follow from the injections alone (Kirchhoff's current law): 3-4 carries
+  // what buses 1, 2, 3 inject; 1-3 and 2-3 what buses 1 and 2 inject; 4-5 and 4-6 minus what 5 and
+  // 6 inject. Buses in file order 1..6, lines 1-3, 2-3, 3-4, 4-5, 4-6 with pmax 1.5, 1.5, 1, 1.5, 1.5.
+  std::vector<double> s(6);
+  double balance = 0.0;
+  const std::vector<double> pg_min{0, 0, -1, -1, 0, 0}, pg_max{1, 1, 1, 1, 1, 1}, pl_max{1, 1, 4, 4, 1, 1};
+  for (std::size_t k = 0; k < 6; ++k) {
+    const double pref = w["point"]["pref"][k].get<double>(), pload = w["point"]["pload"][k].get<double>();
+    CHECK(pref >= pg_min[k] - 1e-12);
+    CHECK(pref <= pg_max[k] + 1e-12);
+    CHECK(pload >= -1e-12);
+    CHECK(pload <= pl_max[k] + 1e-12);
+    s[k] = pref - pload;
+    balance += s[k];
+  }
+  CHECK(std::abs(balance) < 1e-9);
+  const double f34 = s[0] + s[1] + s[2];
+  CHECK(w["flow"].get<double>() == Approx(f34).margin(1e-6));
+  CHECK(std::abs(f34) > 1.0);
+  CHECK(std::abs(f34) <= 1.5);  // the capacity B*V*V: a cohesive state
+  for (const double f : {s[0], s[1], -s[4], -s[5]}) CHECK(std::abs(f) <= 1.5);
+  CHECK(w["others_max_loading"].get<double>() <= 1.0);
+  CHECK(schemaViolations(doc, "search.schema.json").empty());
+}
