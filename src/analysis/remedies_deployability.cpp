@@ -36,7 +36,12 @@ std::optional<Settled> settleAddedRatings(const Network& network, const DesignOp
   for (s.passes = 1; s.passes <= remedy_options.max_duty_iterations; ++s.passes) {
     if (remedy_options.progress.stopRequested()) return std::nullopt;
     const Network converted = withBusChanges(network, s.changes);
-    s.design = designConfiguration(converted, options);
+    // The added ratings only widen from the buses' present ones: the range box only grows, and a
+    // state with Δω = 0 stays an equilibrium (P_G = P_Ref), so every witness of `network`
+    // (lp-method.md §6) is one of `converted`.
+    DesignOptions converted_options = options;
+    if (options.search.known_forced_network == &network) converted_options.search.known_forced_network = &converted;
+    s.design = designConfiguration(converted, converted_options);
     ++designs;
     if (!s.design.valid) return std::nullopt;
     s.duties = boundInverterDuties(converted, controlFromDesign(s.design), remedy_options.duty);
@@ -204,7 +209,13 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
       // monotone in the box), so a set that deploys nothing here cannot be made to.
       std::vector<BusChange> plain;
       for (const BusIndex b : buses) plain.push_back({b, network.bus(b).pg_min, network.bus(b).pg_max, gain});
-      const KeySelection selection = selectKeySet(withBusChanges(network, plain), options);
+      const Network converted = withBusChanges(network, plain);
+      // At its bus's present rating an added inverter leaves the range box as it was, and a
+      // state with Δω = 0 (every witness, lp-method.md §6) an equilibrium: P_G = P_Ref there. So
+      // the witnessed lines of `network` are needed in `converted` too.
+      DesignOptions converted_options = options;
+      if (options.search.known_forced_network == &network) converted_options.search.known_forced_network = &converted;
+      const KeySelection selection = selectKeySet(converted, converted_options);
       const bool deploys = selection.outcome == KeySelectionOutcome::Chosen ||
                            (selection.outcome == KeySelectionOutcome::Given && selection.deployment.deployable());
       if (!deploys) continue;

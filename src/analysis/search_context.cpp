@@ -63,7 +63,8 @@ SetTester::SetTester(const Network& network, const SearchOptions& options, Worke
       per_line_monotone_(relaxationOf(options.bounds.method) == BoundMethod::Lp ||
                          relaxationOf(options.bounds.method) == BoundMethod::Kvl),
       known_forced_(network.numLines()) {
-  for (const LineIndex l : options.known_forced) known_forced_.set(l.value());
+  if (options.known_forced_network == &network)
+    for (const LineIndex l : options.known_forced) known_forced_.set(l.value());
   BoundOptions target = options.bounds;
   if (pool.size() > 1) target.threads = 1;  // the workers already fill the cores
   BoundOptions relaxed{relaxationOf(options.bounds.method), options.bounds.capacity_rows};

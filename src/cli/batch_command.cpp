@@ -17,6 +17,7 @@
 #include "cedplan/model/enum_names.hpp"
 #include "cedplan/model/worker_pool.hpp"
 #include "batch_file.hpp"
+#include "cedplan/simulation/key_line_witness.hpp"
 #include "cedplan/report/json_report.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -86,7 +87,8 @@ BatchRow designRow(const std::string& path, const GlobalOptions& global, const D
   std::vector<Diagnostic> warnings;
   try {
     const Network network = loadInputNetwork(global, path, warnings);
-    const DesignOptions options = checkedDesignOptions(network, design_options, std::nullopt);
+    DesignOptions options = checkedDesignOptions(network, design_options, std::nullopt);
+    static_cast<void>(forceWitnessedLines(network, options.search));  // lp-method.md §6
     const RatedDesign rated = designByWorstCase(network, options);
     status = !rated.design.valid                                         ? BatchStatus::NoValidConfiguration
              : rated.rating.status == RatingStatus::WithinRating          ? BatchStatus::Ok

@@ -155,15 +155,10 @@ int runSearch(const GlobalOptions& global, const SearchCommand& command) {
   search.progress = Progress(progress);
   // The scalable searches with a rigorous relaxation: the lines a nonlinear witness proves
   // needed are forced without a test (docs/lp-method.md §6), within the same time limit.
-  const bool witnessed = search.mode != SearchMode::All && network.isLossless() &&
-                         (search.bounds.method == BoundMethod::Kvl || search.bounds.method == BoundMethod::Lp);
-  std::vector<std::optional<KeyLineWitness>> witnesses;
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<std::optional<KeyLineWitness>> witnesses = forceWitnessedLines(network, search);
+  const bool witnessed = !witnesses.empty();
   if (witnessed) {
-    const auto start = std::chrono::steady_clock::now();
-    std::vector<LineIndex> all(network.numLines());
-    for (std::size_t l = 0; l < all.size(); ++l) all[l] = LineIndex{l};
-    witnesses = findKeyLineWitnesses(network, all, {search.threads});
-    search.known_forced = witnessedNeededLines(witnesses);
     if (search.time_limit) {
       const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       search.time_limit = std::max(*search.time_limit - spent, 1e-3);
@@ -228,6 +223,8 @@ int runDesign(const GlobalOptions& global, const DesignCommand& command) {
   refuseOutputOverNetwork(command.io);
   const Network network = loadInputNetwork(global, command.io.network);
   DesignOptions options = checkedDesignOptions(network, command.design, command.key);
+  // The lines a nonlinear witness proves needed are forced without a test (lp-method.md §6).
+  if (!options.key) static_cast<void>(forceWitnessedLines(network, options.search));
   ProgressLine progress(progressWanted(global.quiet));  // Ctrl-C kills design as usual
   options.search.progress = Progress(progress);
   RatedDesignOptions rated_options;

@@ -214,6 +214,17 @@ std::vector<std::optional<KeyLineWitness>> findKeyLineWitnesses(const Network& n
   return out;
 }
 
+std::vector<std::optional<KeyLineWitness>> forceWitnessedLines(const Network& network, SearchOptions& search) {
+  const bool rigorous = search.bounds.method == BoundMethod::Kvl || search.bounds.method == BoundMethod::Lp;
+  if (search.mode == SearchMode::All || !rigorous || !network.isLossless()) return {};
+  std::vector<LineIndex> all(network.numLines());
+  for (std::size_t l = 0; l < all.size(); ++l) all[l] = LineIndex{l};
+  std::vector<std::optional<KeyLineWitness>> witnesses = findKeyLineWitnesses(network, all, {search.threads});
+  search.known_forced = witnessedNeededLines(witnesses);
+  search.known_forced_network = &network;
+  return witnesses;
+}
+
 std::vector<LineIndex> witnessedNeededLines(std::span<const std::optional<KeyLineWitness>> witnesses) {
   std::vector<LineIndex> out;
   for (const auto& w : witnesses)

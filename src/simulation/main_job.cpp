@@ -1,5 +1,7 @@
 #include "cedplan/simulation/main_job.hpp"
 
+#include "cedplan/simulation/key_line_witness.hpp"
+
 #include <algorithm>
 #include <sstream>
 
@@ -207,6 +209,8 @@ MainJob runMainJob(const Network& network, const MainJobOptions& options) {
   DesignOptions design_options = options.design;
   design_options.search.progress = progress;
   if (options.epsilon) design_options.epsilon = *options.epsilon;  // fixed: the design starts there too
+  // The lines a nonlinear witness proves needed are forced without a test (lp-method.md §6).
+  if (!design_options.key) static_cast<void>(forceWitnessedLines(network, design_options.search));
   // The design chosen by its worst-case duties (key set, placement, epsilon); the bound decides
   // the rating, and its corners are simulated too.
   RatedDesignOptions rated_options;

@@ -264,8 +264,9 @@ TEST_CASE("why a search stopped is typed in the JSON: work_budget on a 300-bus r
   CHECK(search["proven"] == false);
   CHECK_THAT(search["note"].get<std::string>(), Catch::Contains("stopped by the work budget"));
   // design embeds the search, with the same typed stop, and says it in its reason (six-bus radial:
-  // one unit of work does not reach {3-4}).
-  const CliResult design = runCli({"design", sourcePath("examples/six_bus_radial.yaml"), "--search-budget", "1"});
+  // one unit of work does not reach {3-4}; faithful, since with kvl the witness of 3-4 forces it).
+  const CliResult design =
+      runCli({"design", sourcePath("examples/six_bus_radial.yaml"), "--method", "faithful", "--search-budget", "1"});
   CHECK(design.exit_code == 1);
   const json doc = parsedOutput(design);
   CHECK(doc["search"]["stopped_by"] == "work_budget");

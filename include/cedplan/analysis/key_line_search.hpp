@@ -40,9 +40,12 @@ struct SearchOptions {
   // Scalable modes only (irreducible, minimal):
   bool deployable = false;      // only key sets every line of which has a Definition 6.6 deployment
   std::size_t threads = 2;      // worker threads (1 = sequential); results do not depend on it
-  // Lines an outside proof puts in every satisficing set (the nonlinear witnesses of
-  // simulation/key_line_witness.hpp): forced without a test, and reported as such.
+  // Lines an outside proof puts in every satisficing set of `known_forced_network` (the nonlinear
+  // witnesses of simulation/key_line_witness.hpp): forced without a test, and reported as such.
+  // A search of any other network object (a remedy's modified copy) ignores them, unless its
+  // caller has shown that the proof carries over and points this at the copy.
   std::vector<LineIndex> known_forced;
+  const Network* known_forced_network = nullptr;
   // Not on the command line:
   std::size_t max_lines_for_all = 24;  // mode all refuses networks with more lines unless forced
   // Wall-clock limit when neither time_limit nor search_budget is set, so that minimal always

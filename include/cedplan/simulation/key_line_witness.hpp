@@ -15,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include "cedplan/analysis/key_line_search.hpp"
 #include "cedplan/model/ids.hpp"
 #include "cedplan/model/network.hpp"
 #include "cedplan/model/scenario.hpp"
@@ -43,6 +44,11 @@ struct KeyLineWitnessOptions {
 [[nodiscard]] std::vector<std::optional<KeyLineWitness>> findKeyLineWitnesses(const Network& network,
                                                                               std::span<const LineIndex> lines,
                                                                               const KeyLineWitnessOptions& options = {});
+
+// For a scalable search (or design's) with lp or kvl on a lossless network: the witnesses of every
+// line, and the lines they prove needed set as `search`'s known forced lines of `network`. Returns
+// the witnesses (one per line), or nothing when the search gains nothing from them.
+std::vector<std::optional<KeyLineWitness>> forceWitnessedLines(const Network& network, SearchOptions& search);
 
 // The lines of `witnesses` that prove their line needed.
 [[nodiscard]] std::vector<LineIndex> witnessedNeededLines(std::span<const std::optional<KeyLineWitness>> witnesses);
