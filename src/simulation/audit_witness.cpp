@@ -7,6 +7,7 @@
 #include "cedplan/analysis/dc_worst_case.hpp"
 #include "cedplan/model/worker_pool.hpp"
 #include "cedplan/simulation/equilibrium.hpp"
+#include "cedplan/simulation/key_line_witness.hpp"
 
 namespace cedplan {
 
@@ -63,7 +64,27 @@ std::size_t addWitnesses(const Network& network, NetworkAudit& audit, const Witn
     }
     flows[i] = std::move(f);
   });
+  // The lines over pmax also get their key-line witness search (sequential LP from their corner
+  // with the other lines within their limits, key_line_witness.hpp): a cohesive equilibrium of the
+  // range too, often more loading than the corners above.
+  std::vector<LineIndex> over;
+  for (const LineAudit& row : audit.lines)
+    if (row.needs_ced) over.push_back(row.line);
+  const std::vector<std::optional<KeyLineWitness>> key_witnesses =
+      findKeyLineWitnesses(network, over, {std::max<std::size_t>(1, options.threads)});
   std::size_t found = 0;
+  for (std::size_t i = 0; i < over.size(); ++i) {
+    const std::optional<KeyLineWitness>& w = key_witnesses[i];
+    if (!w) continue;
+    ++found;
+    LineAudit& row = audit.lines[over[i].value()];
+    if (!row.witness || std::abs(w->flow) > *row.witness) {
+      row.witness = std::abs(w->flow);
+      row.witness_flow = w->flow;
+      row.witness_point = w->point;
+      row.witness_source = "sequential LP, other lines within pmax";
+    }
+  }
   for (std::size_t i = 0; i < candidates.size(); ++i) {
     if (!flows[i]) continue;
     ++found;
