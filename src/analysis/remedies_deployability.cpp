@@ -27,14 +27,28 @@ struct Settled {
 // bound the duties, widen each added rating to its duty bound (rounded outward), until the
 // design is valid and every added inverter's duty bound lies within its rating. Ratings only
 // widen, so the flow bounds only grow: a pass whose design is not valid ends the attempt.
+// The added ratings so far, for a note: "bus 38 [-4.0190, 4.0190]".
+std::string ratingList(const Network& network, const std::vector<BusChange>& changes) {
+  std::string out;
+  for (const BusChange& c : changes)
+    out += (out.empty() ? "" : ", ") + busName(network, c.bus) + " [" + number(c.pg_min) + ", " + number(c.pg_max) + "]";
+  return out;
+}
+
+// `why_not`: when nullopt, why the ratings did not settle (for the remedies' note).
 std::optional<Settled> settleAddedRatings(const Network& network, const DesignOptions& options,
                                           const std::vector<BusIndex>& buses, const RemedyOptions& remedy_options,
-                                          std::size_t& designs) {
+                                          std::size_t& designs, std::string* why_not = nullptr) {
   const double gain = typicalDroopGain(network);
   Settled s;
+  const auto fail = [&](std::string why) -> std::optional<Settled> {
+    if (why_not != nullptr) *why_not = std::move(why);
+    return std::nullopt;
+  };
   for (const BusIndex b : buses) s.changes.push_back({b, network.bus(b).pg_min, network.bus(b).pg_max, gain});
   for (s.passes = 1; s.passes <= remedy_options.max_duty_iterations; ++s.passes) {
-    if (remedy_options.progress.stopRequested()) return std::nullopt;
+    if (remedy_options.progress.stopRequested())
+      return fail("the rating search stopped at the time limit with " + ratingList(network, s.changes));
     const Network converted = withBusChanges(network, s.changes);
     // The added ratings only widen from the buses' present ones: the range box only grows, and a
     // state with Δω = 0 stays an equilibrium (P_G = P_Ref), so every witness of `network`
@@ -43,13 +57,16 @@ std::optional<Settled> settleAddedRatings(const Network& network, const DesignOp
     if (options.search.known_forced_network == &network) converted_options.search.known_forced_network = &converted;
     s.design = designConfiguration(converted, converted_options);
     ++designs;
-    if (!s.design.valid) return std::nullopt;
+    if (!s.design.valid)
+      return fail(s.passes == 1 ? "the design with them is not valid"
+                                : "rated at their duty bounds, " + ratingList(network, s.changes) +
+                                      ", the wider range leaves no valid design");
     s.duties = boundInverterDuties(converted, controlFromDesign(s.design), remedy_options.duty);
-    if (s.duties.status != DutyBoundsStatus::Ok) return std::nullopt;
+    if (s.duties.status != DutyBoundsStatus::Ok) return fail("their worst-case duties could not be bounded");
     bool widened = false;
     for (BusChange& c : s.changes) {
       const InverterDuty* d = s.duties.find(c.bus);
-      if (d == nullptr) return std::nullopt;
+      if (d == nullptr) return fail(busName(network, c.bus) + " serves no key line in the design");
       if (!withinDutyTolerance(d->supply.bound - c.pg_max, c.pg_max, remedy_options.duty)) {
         c.pg_max = roundUp(d->supply.bound, remedy_options.rating_step);
         widened = true;
@@ -66,7 +83,8 @@ std::optional<Settled> settleAddedRatings(const Network& network, const DesignOp
       return s;
     }
   }
-  return std::nullopt;
+  return fail("the ratings do not settle: each pass widens them to their duty bounds, which grow with them (after " +
+              std::to_string(remedy_options.max_duty_iterations) + " passes " + ratingList(network, s.changes) + ")");
 }
 
 // The remedies of a settled bus set: the line each added inverter serves in its design.
@@ -170,6 +188,7 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
   const auto interrupted = [&] { return remedy_options.progress.stopRequested() || options.search.progress.stopRequested(); };
   const auto stopped = [&] { return loop_progress.stopRequested() || interrupted(); };
   const std::size_t largest = std::min(remedy_options.max_added_inverters, passive.size());
+  std::string deploy_note;  // the first bus set that deploys a key set but whose ratings do not settle
   // Every satisficing set contains the forced lines (with the present ratings the bounds are
   // unchanged), so each of their network-bus ends needs an added inverter; a forced line whose
   // ends both carry other forced lines is deployed by no key set whatever is added.
@@ -219,7 +238,14 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
       const bool deploys = selection.outcome == KeySelectionOutcome::Chosen ||
                            (selection.outcome == KeySelectionOutcome::Given && selection.deployment.deployable());
       if (!deploys) continue;
-      std::optional<Settled> settled = settleAddedRatings(network, options, buses, remedy_options, out.designs);
+      std::string why_not;
+      std::optional<Settled> settled = settleAddedRatings(network, options, buses, remedy_options, out.designs, &why_not);
+      if (!settled && deploy_note.empty())
+        deploy_note = std::string(buses.size() == 1 ? "an inverter at bus " : "inverters at buses ") +
+                      busList(network, buses) + (buses.size() == 1 ? " makes " : " make ") +
+                      lineList(network, selection.deployment.key.lines()) +
+                      (buses.size() == 1 ? " deployable at its present rating, but " : " deployable at their present ratings, but ") +
+                      why_not;
       if (settled && (!best || settled->added_range < best->added_range - remedy_options.rating_step))
         best = std::move(settled);
     } while (nextSubset(pick, others.size()));
@@ -252,6 +278,7 @@ RemedySearch addInverterRemedies(const Network& network, const DesignOptions& op
              : !out.complete ? "no bus set found within the limits (" + std::to_string(out.bus_sets_tried) + " tried)"
                              : "no set of at most " + std::to_string(largest) +
                                    " added inverters makes a satisficing key set deployable";
+  if (!deploy_note.empty()) out.note = deploy_note + " (" + out.note + ")";
   return out;
 }
 

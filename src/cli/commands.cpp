@@ -243,6 +243,7 @@ int runDesign(const GlobalOptions& global, const DesignCommand& command) {
   else
     std::cerr << "cedplan design: " << ratedDesignSummary(network, rated) << "\n";
   for (const std::string& line : remedyLines(report["remedies"])) std::cerr << "  remedy " << line << "\n";
+  if (report.contains("remedies_note")) std::cerr << "  remedies: " << report["remedies_note"].get<std::string>() << "\n";
   return rated.design.valid ? kDone : kNoValidConfiguration;
 }
 

@@ -18,7 +18,7 @@ nlohmann::ordered_json keyLineWitnessesJson(const Network& network,
       row["flow"] = jsonNumber(w->flow, "witness flow");
       row["loading"] = jsonNumber(w->loading, "witness loading");
       row["others_max_loading"] = jsonNumber(w->others_loading, "witness others_max_loading");
-      row["most_loaded_other"] = network.line(w->most_loaded_other).id;
+      if (w->most_loaded_other) row["most_loaded_other"] = network.line(*w->most_loaded_other).id;
       if (w->proves_needed) row["point"] = injectionsJson(w->point);
     }
     out.push_back(std::move(row));

@@ -27,7 +27,7 @@ struct KeyLineWitness {
   double flow = 0.0;            // signed, from -> to, p.u., at the equilibrium
   double loading = 0.0;         // |flow| / pmax of the line
   double others_loading = 0.0;  // the largest |f| / pmax of every other line there
-  LineIndex most_loaded_other;  // the line attaining others_loading
+  std::optional<LineIndex> most_loaded_other;  // the line attaining others_loading (none: no other line carries flow)
   Injections point;             // the range point: P_Ref and P0_L per bus
   // loading > 1 with every other line within its pmax: the line is in every satisficing set.
   bool proves_needed = false;
