@@ -191,6 +191,7 @@ std::vector<std::optional<KeyLineWitness>> findKeyLineWitnesses(const Network& n
   std::vector<std::optional<LineIndex>> cohesive_line(pool.size());  // the line each screen leaves unlimited
   const std::vector<double> limits = limitsOf(network);
   pool.run(lines.size(), [&](std::size_t i, std::size_t worker) {
+    if (options.stop.stopRequested()) return;
     const LineIndex line = lines[i];
     if (!screens[worker]) {
       screens[worker] = std::make_unique<FlowRelaxation>(network, allBut(network.numLines(), line),
@@ -209,7 +210,7 @@ std::vector<std::optional<KeyLineWitness>> findKeyLineWitnesses(const Network& n
     }
   });
   pool.run(lines.size(), [&](std::size_t i, std::size_t) {
-    if (!senses[i].empty()) out[i] = witnessFor(network, lines[i], senses[i], options);
+    if (!senses[i].empty() && !options.stop.stopRequested()) out[i] = witnessFor(network, lines[i], senses[i], options);
   });
   return out;
 }
@@ -219,7 +220,10 @@ std::vector<std::optional<KeyLineWitness>> forceWitnessedLines(const Network& ne
   if (search.mode == SearchMode::All || !rigorous || !network.isLossless()) return {};
   std::vector<LineIndex> all(network.numLines());
   for (std::size_t l = 0; l < all.size(); ++l) all[l] = LineIndex{l};
-  std::vector<std::optional<KeyLineWitness>> witnesses = findKeyLineWitnesses(network, all, {search.threads});
+  KeyLineWitnessOptions options;
+  options.threads = search.threads;
+  options.stop = search.time_limit ? search.progress.withTimeLimit(*search.time_limit) : search.progress;
+  std::vector<std::optional<KeyLineWitness>> witnesses = findKeyLineWitnesses(network, all, options);
   search.known_forced = witnessedNeededLines(witnesses);
   search.known_forced_network = &network;
   return witnesses;

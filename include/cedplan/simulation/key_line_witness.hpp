@@ -18,6 +18,7 @@
 #include "cedplan/analysis/key_line_search.hpp"
 #include "cedplan/model/ids.hpp"
 #include "cedplan/model/network.hpp"
+#include "cedplan/model/progress.hpp"
 #include "cedplan/model/scenario.hpp"
 
 namespace cedplan {
@@ -36,6 +37,9 @@ struct KeyLineWitness {
 struct KeyLineWitnessOptions {
   std::size_t threads = 1;
   std::size_t iterations = 8;  // equilibria per line and sense (sequential LP steps)
+  // A stop request (or its deadline) skips the lines not started yet: they get no witness, and
+  // every witness found stays valid.
+  Progress stop;
 };
 
 // One entry per line of `lines`: nullopt when the relaxation cannot load the line past pmax with the
@@ -47,7 +51,8 @@ struct KeyLineWitnessOptions {
 
 // For a scalable search (or design's) with lp or kvl on a lossless network: the witnesses of every
 // line, and the lines they prove needed set as `search`'s known forced lines of `network`. Returns
-// the witnesses (one per line), or nothing when the search gains nothing from them.
+// the witnesses (one per line), or nothing when the search gains nothing from them. Within the
+// search's time limit and stop request (lines not reached get no witness).
 std::vector<std::optional<KeyLineWitness>> forceWitnessedLines(const Network& network, SearchOptions& search);
 
 // The lines of `witnesses` that prove their line needed.
